@@ -1,0 +1,13 @@
+# cli/: the `bspcsg` program. Each subcommand lives in its own file.
+add_executable(bspcsg
+  main.cpp
+  boolean_cmd.cpp
+  model_cmd.cpp
+)
+target_link_libraries(bspcsg PRIVATE bspcsg_runtime)
+foreach(lib bspcsg_front bspcsg_eval bspcsg_geom bspcsg_io)
+  if(TARGET ${lib})
+    target_link_libraries(bspcsg PRIVATE ${lib})
+  endif()
+endforeach()
+target_compile_definitions(bspcsg PRIVATE BSPCSG_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,129 @@
+// bspcsg/kernel.h — the one public header of the exact solid-BSP geometry kernel.
+//
+// A Kernel owns one integer grid (a power-of-two step chosen from the model's bounding box so
+// that every coordinate fits in kGridBits bits), one plane table and one hash-consed node arena.
+// Solids are values: a collapsed BSP root plus the boundary as exact plane-based polygons.
+// Every geometric decision is exact; only ToMesh rounds (exact point → nearest double).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bspcsg/mesh.h"
+
+namespace bspcsg {
+
+enum class Op : uint8_t { kUnion, kIntersection, kDifference, kXor };
+enum class Membership : uint8_t { kOutside, kInside, kOnBoundary };
+
+// Mesh → BSP splitting-plane choice. kAxisBalanced: axis-aligned median splits near the top
+// (bounds subtrees, keeps merges local), then the paper's balanced heuristic, then fewest splits.
+enum class Heuristic : uint8_t { kFewestSplits, kBalanced, kAxisBalanced };
+
+struct Box {
+  Vec3 min{1e300, 1e300, 1e300};
+  Vec3 max{-1e300, -1e300, -1e300};
+  bool Empty() const { return min[0] > max[0] || min[1] > max[1] || min[2] > max[2]; }
+  void Extend(const Vec3& p) {
+    for (int i = 0; i < 3; ++i) {
+      if (p[i] < min[i]) min[i] = p[i];
+      if (p[i] > max[i]) max[i] = p[i];
+    }
+  }
+  void Extend(const Box& b) {
+    if (!b.Empty()) { Extend(b.min); Extend(b.max); }
+  }
+};
+
+struct KernelOptions {
+  Heuristic heuristic = Heuristic::kAxisBalanced;
+  uint32_t seed = 0x5eed;  // construction randomness is seeded: builds are deterministic
+};
+
+struct KernelStats {
+  uint64_t mergeCalls = 0;
+  uint64_t lpCalls = 0;          // feasibility questions asked
+  uint64_t lpWitnessHits = 0;    // answered by the parent's witness point (O(1))
+  uint64_t lpSolves = 0;         // answered by an LP solve
+  uint64_t prunedRegions = 0;    // certified empty (exact Farkas certificate)
+  uint64_t uncertified = 0;      // float said empty, no exact certificate: kept (costs size only)
+  uint64_t exactFallbacks = 0;   // predicate evaluations that left the float filter
+  uint64_t fragments = 0;        // boundary fragments produced by clipping
+  double secondsBuild = 0, secondsMerge = 0, secondsBoundary = 0, secondsMesh = 0;
+};
+
+enum class Status : uint8_t { kOk, kEmptyMesh, kNonFinite, kOutOfRange, kOpenMesh, kNonManifold };
+const char* ToString(Status s);
+
+class Kernel;
+
+// A solid: value type, cheap to copy. Only meaningful with the Kernel that made it.
+class Solid {
+ public:
+  Solid() = default;
+  bool IsEmpty() const { return root_ == 0; }  // node 0 is OUT
+  bool IsFull() const { return root_ == 1; }   // node 1 is IN
+  uint32_t Root() const { return root_; }
+
+ private:
+  friend class Kernel;
+  struct Boundary;
+  uint32_t root_ = 0;
+  std::shared_ptr<const Boundary> boundary_;
+};
+
+struct SolidSizes {
+  uint64_t treeSize = 0;       // nodes of the uncollapsed tree (internal nodes + leaves)
+  uint64_t collapsedSize = 0;  // distinct nodes reachable from the root (incl. leaves)
+  uint32_t height = 0;
+};
+
+class Kernel {
+ public:
+  static constexpr int kGridBits = 26;  // |coordinate| < 2^25 grid steps; see exact.h budgets
+
+  explicit Kernel(const Box& modelBounds, KernelOptions options = {});
+  ~Kernel();
+  Kernel(const Kernel&) = delete;
+  Kernel& operator=(const Kernel&) = delete;
+
+  double GridStep() const;  // a power of two
+  int GridExponent() const;
+
+  // Builds a solid from a closed, consistently oriented (outward) polygon mesh.
+  // Vertices are snapped to the grid; faces that become degenerate are dropped; non-planar
+  // faces are triangulated. On failure returns the status and a one-line message.
+  Status FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std::string* message);
+
+  Solid Boolean(Op op, const Solid& a, const Solid& b);
+  Solid Complement(const Solid& a);  // within the kernel's bounding region
+
+  // The boundary as a closed, consistently oriented 2-manifold triangle mesh (empty when the
+  // solid is empty). triangleMaterial holds the material of each triangle's source face.
+  TriMesh ToMesh(const Solid& s);
+
+  Membership Classify(const Solid& s, const Vec3& point) const;
+  // Exact-grid variant: point given in grid units.
+  Membership ClassifyGrid(const Solid& s, const std::array<int64_t, 3>& point) const;
+
+  // Volume of the IN cells (in model units), integrated over the cells of the tree.
+  double CellVolume(const Solid& s);
+  SolidSizes Sizes(const Solid& s) const;
+  size_t DistinctNodes() const;  // nodes in the arena
+  size_t PlaneCount() const;
+
+  KernelStats& Stats();
+
+  // Converts model coordinates to grid units (rounded to nearest) and back.
+  std::array<int64_t, 3> ToGrid(const Vec3& p) const;
+  Vec3 FromGrid(const std::array<int64_t, 3>& g) const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace bspcsg

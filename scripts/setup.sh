@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs every Debian package the build, the tests and the benchmarks need.
+# Idempotent; run as root (or with sudo available). Used by the README quick start and .ci/run.
+set -euo pipefail
+PKGS="build-essential cmake ninja-build pkg-config libopenmesh-dev libglm-dev libgtest-dev \
+libboost-dev libdraco-dev libtinygltf-dev nlohmann-json3-dev libbenchmark-dev libstb-dev openscad"
+missing=""
+for p in $PKGS; do dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"; done
+if [ -n "$missing" ]; then
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends $missing
+fi
