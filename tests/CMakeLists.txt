@@ -2,7 +2,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 set(BSPCSG_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
-foreach(area runtime front eval geom io cli lang)
+foreach(area runtime front eval geom io backend cli lang)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
