@@ -1,0 +1,2 @@
+echo("plain", ["in", "vec"], [["nested"]], "with \"quote\"");
+echo(str(["q\"x"]));

@@ -1,0 +1,3 @@
+for (c = "xyz") echo(c);
+echo([for (c = "") c]);
+echo([each "abc"]);

@@ -1,0 +1,1 @@
+echo(len(""), len("a"), len("hello world"), len("€€"), len(5), len(undef), len(true));

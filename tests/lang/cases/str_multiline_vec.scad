@@ -1,0 +1,3 @@
+v = ["one",
+  "two", "three"];
+echo(v, len(v[2]));

@@ -1,0 +1,3 @@
+f = function(x) x + 1;
+echo(str(f));
+echo(str("f=", f));

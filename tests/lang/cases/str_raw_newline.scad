@@ -1,0 +1,3 @@
+s = "ab
+cd";
+echo(s, len(s));
