@@ -1,0 +1,4 @@
+echo("before");
+x = 3;
+assert(x > 5, "too small");
+echo("after");

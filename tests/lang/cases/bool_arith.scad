@@ -1,0 +1,1 @@
+echo(true + true, true * 2, true + 1, -false);

@@ -1,0 +1,1 @@
+echo(true, false, !true, !false, !!1, !0, true == 1, false == 0);

@@ -1,0 +1,1 @@
+echo(true > false, false < true, true >= true, false <= false, true < 1);

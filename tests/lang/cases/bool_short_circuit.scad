@@ -1,0 +1,4 @@
+function boom() = echo("evaluated") true;
+echo(false && boom());
+echo(true || boom());
+echo(true && boom());

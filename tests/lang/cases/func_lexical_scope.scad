@@ -1,0 +1,7 @@
+y = 1;
+function f() = y;
+module m() {
+  y = 2;
+  echo(f());
+}
+m();

@@ -1,0 +1,2 @@
+function f(a,,b) = [a, b];
+echo(f(1, 2));

@@ -1,0 +1,3 @@
+f = function(x) "variable";
+function f(x) = "function";
+echo(f(1));

@@ -1,0 +1,3 @@
+echo(nosuch(1));
+x = undefined_fn() + 1;
+echo(x);

@@ -1,0 +1,1 @@
+echo(is_num(), is_undef(1, 2), is_list());

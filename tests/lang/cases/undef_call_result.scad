@@ -1,0 +1,2 @@
+function f() = undef;
+echo(f(), f() == undef, is_undef(f()));

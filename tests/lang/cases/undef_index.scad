@@ -1,0 +1,1 @@
+echo(undef[0], undef.x, undef[undef]);

@@ -1,0 +1,2 @@
+echo(undef ? "t" : "f", !undef, undef && true, undef || true);
+if (undef) echo("no"); else echo("else");

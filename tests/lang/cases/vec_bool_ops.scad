@@ -1,0 +1,1 @@
+echo([1, 2] + true, [true] + [true], [1, 2] * true);
