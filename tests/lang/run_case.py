@@ -17,7 +17,6 @@ import argparse
 import difflib
 import os
 import re
-import shlex
 import subprocess
 import sys
 import tempfile
@@ -35,6 +34,7 @@ DROPPED_SUBSTRINGS = (
 IN_FILE_RE = re.compile(r"in file ([^,]*), line")
 # bspcsg's own diagnostic form `path:LINE:COL: error: message` (and warning) -> OpenSCAD form.
 OWN_DIAG_RE = re.compile(r"^(.*?):(\d+):(\d+): (error|warning): (.*)$")
+ARG_WORD_RE = re.compile(r'(?:"(?:\\.|[^"\\])*"|[^\s"])+')
 # Seconds a single case may run before it counts as a hang (CTest's TIMEOUT is 20).
 CASE_TIME_LIMIT = 18
 
@@ -65,7 +65,9 @@ def header_args(path, key):
     for line in head:
         m = re.match(r"\s*//\s*%s:(.*)$" % re.escape(key), line)
         if m:
-            return shlex.split(m.group(1))
+            # Words split at blanks; a double-quoted part (an OpenSCAD string) stays in its word
+            # with its quotes, since `-D s="a"` must reach the program as `s="a"`.
+            return ARG_WORD_RE.findall(m.group(1))
     return []
 
 

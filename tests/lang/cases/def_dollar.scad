@@ -1,0 +1,4 @@
+// args: -D $fn=24
+echo($fn);
+module m() echo($fn);
+m();

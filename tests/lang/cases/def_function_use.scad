@@ -1,0 +1,3 @@
+// args: -D n=4
+function sq(k) = k * k;
+echo(sq(n));

@@ -1,0 +1,2 @@
+// args: -D x=5
+echo(x, x * 2);

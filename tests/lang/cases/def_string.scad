@@ -1,0 +1,2 @@
+// args: -D s="a"
+echo(s, len(s));

@@ -1,0 +1,3 @@
+// args: -D y=x+1
+x = 10;
+echo(x, y);

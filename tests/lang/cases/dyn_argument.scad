@@ -1,0 +1,3 @@
+module m() echo($fn, $r);
+m($fn = 12, $r = "r");
+m();

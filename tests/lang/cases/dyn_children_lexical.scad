@@ -1,0 +1,3 @@
+module outer() { echo("outer", $children); inner() { echo("child of inner", $children); } }
+module inner() children();
+outer() { cube(); cube(); }

@@ -1,0 +1,1 @@
+echo($fn, $fa, $fs, $t, $vpt, $vpr, $vpd, $vpf);

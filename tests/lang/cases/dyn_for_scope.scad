@@ -1,0 +1,2 @@
+module show() echo($i);
+for ($i = [1:2]) show();

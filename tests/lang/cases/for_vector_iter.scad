@@ -1,0 +1,1 @@
+for (v = [[1, 2], "s", 3, undef]) echo(v);

@@ -1,0 +1,2 @@
+include <lib/does_not_exist.scad>
+echo("still runs");

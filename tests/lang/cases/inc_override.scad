@@ -1,0 +1,3 @@
+include <lib/override.scad>
+ov = "from main";
+echo(ov, get_ov());

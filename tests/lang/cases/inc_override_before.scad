@@ -1,0 +1,3 @@
+ov = "from main";
+include <lib/override.scad>
+echo(ov, get_ov());

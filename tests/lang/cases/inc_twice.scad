@@ -1,0 +1,3 @@
+include <lib/shapes.scad>
+include <lib/shapes.scad>
+echo(lib_value);

@@ -1,0 +1,3 @@
+include <lib/warn.scad>
+echo(lib_bad());
+lib_bad_module();

@@ -1,0 +1,1 @@
+echo([for (i = [1:3]) assert(i < 5) i]);

@@ -1,0 +1,1 @@
+echo([for (i = [1:3]) echo(i) i * 2]);

@@ -1,0 +1,3 @@
+// Helper: includes another helper file relative to its own folder.
+include <shapes.scad>
+nested_value = lib_value + 1;

@@ -1,0 +1,5 @@
+module m() {
+  echo(v);
+  v = 5;
+}
+m();

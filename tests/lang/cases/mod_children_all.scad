@@ -1,0 +1,2 @@
+module twice() { children(); children(); }
+twice() { echo("a"); echo("b"); }

@@ -1,0 +1,5 @@
+module setter() {
+  $v = "from module";
+  children();
+}
+setter() echo($v);

@@ -1,0 +1,2 @@
+children();
+echo($children);

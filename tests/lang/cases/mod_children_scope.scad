@@ -1,0 +1,6 @@
+module m() {
+  x = "module";
+  children();
+}
+x = "caller";
+m() echo(x);

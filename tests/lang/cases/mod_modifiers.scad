@@ -1,0 +1,4 @@
+*echo("disabled");
+!echo("root");
+#echo("highlight");
+%echo("background");

@@ -1,0 +1,3 @@
+module outer() inner() children();
+module inner() { echo("inner", $children); children(); }
+outer() echo("leaf");

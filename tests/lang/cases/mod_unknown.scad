@@ -1,0 +1,2 @@
+nosuchmodule(1, 2);
+echo("after");

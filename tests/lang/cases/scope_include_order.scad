@@ -1,0 +1,4 @@
+x = 1;
+function f() = x;
+echo(f());
+x = 2;

@@ -1,0 +1,3 @@
+echo(q);
+z = q + 1;
+echo(z);

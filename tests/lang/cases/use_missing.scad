@@ -1,0 +1,2 @@
+use <lib/nothing_here.scad>
+echo("after use");

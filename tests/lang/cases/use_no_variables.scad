@@ -1,0 +1,2 @@
+use <lib/shapes.scad>
+echo(lib_value);

@@ -1,0 +1,3 @@
+use <lib/shapes.scad>
+function lib_double(x) = "local wins";
+echo(lib_double(1));

@@ -1,0 +1,3 @@
+x = 1;
+echo(foo(x));
+echo(bar());

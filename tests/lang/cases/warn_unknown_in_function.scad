@@ -1,0 +1,3 @@
+function f(x) = x + y;
+echo(f(1));
+echo(f(2));

@@ -1,0 +1,5 @@
+module m() {
+  echo(zz);
+  unknown_child();
+}
+m();

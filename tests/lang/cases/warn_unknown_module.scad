@@ -1,0 +1,3 @@
+cube(1);
+frobnicate(size = 3);
+  indented_unknown();

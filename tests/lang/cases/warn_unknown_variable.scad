@@ -1,0 +1,3 @@
+echo(nope);
+a = [nope2, 1];
+echo(a);
