@@ -1,0 +1,74 @@
+// boundary.cpp — incremental boundary clipping (Naylor et al. 1990, as the paper did).
+//
+// A fragment f of ∂A is pushed down B's tree with two positions: the node reached by the
+// points just in front of f and the one reached by the points just behind it. Away from B's
+// planes both move together; on a node plane coplanar with f they part. At the leaves, f keeps
+// the pieces where the result differs across it: op(OUT, B_front) != op(IN, B_back), flipped
+// when the result is inside in front. ∂B against A likewise, except that pieces where A itself
+// changes across them lie on ∂A too and are dropped: A's copy of the face is the one kept, so
+// coincident faces yield exactly one face.
+#include "internal.h"
+
+namespace bspcsg::kernel {
+
+namespace {
+struct Clipper {
+  Core& core;
+  OpTable op;
+  bool facesAreA;
+  std::vector<Poly>* out;
+
+  void Emit(Poly&& f, NodeId vFront, NodeId vBack) {
+    NodeId rFront, rBack;
+    if (facesAreA) {
+      rFront = Apply(op, kOut, vFront);
+      rBack = Apply(op, kIn, vBack);
+    } else {
+      if (vFront != vBack) return;  // on ∂A as well: A's fragment represents it
+      rFront = Apply(op, vFront, kOut);
+      rBack = Apply(op, vBack, kIn);
+    }
+    if (rFront == rBack) return;
+    if (rBack == kOut) FlipPoly(&f);
+    out->push_back(std::move(f));
+  }
+
+  void Descend(Poly f, NodeId nf, NodeId nb) {
+    Poly back, front;
+    for (;;) {
+      NodeId n = !IsLeaf(nf) ? nf : nb;
+      if (IsLeaf(n)) {
+        Emit(std::move(f), nf, nb);
+        return;
+      }
+      const Node N = core.nodes.Get(n);
+      const HalfSpace h = N.plane << 1;
+      if (PlaneOf(f.support) == N.plane) {  // coplanar: the two sides part here
+        if (nf == n) nf = core.nodes.InFront(n, f.support);
+        if (nb == n) nb = core.nodes.Behind(n, f.support);
+        continue;
+      }
+      PolySide side = SplitPoly(f, h, core.verts, &back, &front);
+      auto step = [&](NodeId cur, NodeId child) { return cur == n ? child : cur; };
+      if (side == PolySide::kBack) {
+        nf = step(nf, N.below), nb = step(nb, N.below);
+      } else if (side == PolySide::kFront) {
+        nf = step(nf, N.above), nb = step(nb, N.above);
+      } else {
+        Descend(std::move(back), step(nf, N.below), step(nb, N.below));
+        f = std::move(front);
+        back = Poly(), front = Poly();
+        nf = step(nf, N.above), nb = step(nb, N.above);
+      }
+    }
+  }
+};
+}  // namespace
+
+void ClipBoundary(Core& core, const std::vector<Poly>& faces, NodeId other, OpTable op,
+                  bool facesAreA, std::vector<Poly>* out) {
+  Clipper c{core, op, facesAreA, out};
+  for (const Poly& f : faces) c.Descend(f, other, other);
+}
+
+}  // namespace bspcsg::kernel

@@ -1,0 +1,151 @@
+// build.cpp — mesh → BSP construction by autopartition with the paper's heuristics
+// (fewest split faces; a few balanced random levels first) and axis-aligned median splits
+// near the top (they bound subtrees so merges stay local).
+//
+// Leaf rule: a cell child gets a leaf only under a face plane f: with no polygons left in front
+// of f the front half-cell is OUT (it touches f's outside), with none behind it is IN. Axis
+// splits are used only when both sides keep polygons, so every leaf comes from that rule.
+#include <algorithm>
+#include <cmath>
+
+#include "internal.h"
+
+namespace bspcsg::kernel {
+
+namespace {
+constexpr int kAxisMaxDepth = 10;      // axis-aligned median splits at most this deep
+constexpr size_t kAxisMinPolys = 48;   // ... and only for cells with at least this many faces
+constexpr int kBalancedLevels = 4;     // then this many levels of balanced random splits
+constexpr int kCandidates = 6;         // splitting-plane candidates scored per node
+constexpr size_t kScoreSample = 160;   // faces sampled to score a candidate
+
+struct Builder {
+  Core& core;
+  Heuristic heuristic;
+  uint64_t rng;
+
+  uint64_t Next() {
+    rng ^= rng << 13, rng ^= rng >> 7, rng ^= rng << 17;
+    return rng;
+  }
+
+  // Scores candidate h on a sample: splits and imbalance.
+  void Score(const std::vector<Poly>& polys, HalfSpace h, int* splits, int* front, int* back) {
+    *splits = *front = *back = 0;
+    size_t n = polys.size();
+    size_t step = n > kScoreSample ? n / kScoreSample : 1;
+    for (size_t i = 0; i < n; i += step) {
+      int dummy;
+      switch (ClassifyPoly(polys[i], h, core.verts, &dummy)) {
+        case PolySide::kBack: ++*back; break;
+        case PolySide::kFront: ++*front; break;
+        case PolySide::kSpanning: ++*splits; break;
+        case PolySide::kCoplanar: break;
+      }
+    }
+  }
+
+  bool AxisSplit(const std::vector<Poly>& polys, HalfSpace* out) {
+    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    std::vector<double> cent[3];
+    for (auto& c : cent) c.reserve(polys.size());
+    for (const Poly& p : polys) {
+      double c[3] = {0, 0, 0};
+      for (VertexId v : p.v) {
+        const double* x = core.verts.Get(v).x;
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], x[k]);
+          hi[k] = std::max(hi[k], x[k]);
+          c[k] += x[k];
+        }
+      }
+      for (int k = 0; k < 3; ++k) cent[k].push_back(c[k] / double(p.v.size()));
+    }
+    int order[3] = {0, 1, 2};
+    std::sort(order, order + 3, [&](int a, int b) { return hi[a] - lo[a] > hi[b] - lo[b]; });
+    for (int k : order) {
+      auto& c = cent[k];
+      std::nth_element(c.begin(), c.begin() + c.size() / 2, c.end());
+      double m = std::floor(c[c.size() / 2]);
+      if (!(m > lo[k] && m < hi[k])) m = std::floor((lo[k] + hi[k]) / 2);
+      if (!(m > lo[k] && m < hi[k])) continue;
+      int64_t n[3] = {0, 0, 0};
+      n[k] = 1;
+      HalfSpace h = core.planes.Intern(n, -exact::Int128(int64_t(m)));
+      int s, f, b;
+      Score(polys, h, &s, &f, &b);
+      if (f + s > 0 && b + s > 0) {
+        *out = h;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  HalfSpace FaceSplit(const std::vector<Poly>& polys, bool balanced) {
+    HalfSpace best = polys[0].support;
+    double bestScore = 1e300;
+    int cands = std::min<int>(kCandidates, int(polys.size()));
+    for (int c = 0; c < cands; ++c) {
+      const Poly& p = polys[polys.size() <= size_t(kCandidates) ? c : Next() % polys.size()];
+      int s, f, b;
+      Score(polys, p.support, &s, &f, &b);
+      double score = balanced ? std::abs(f - b) + 0.5 * s : s * 4.0 + 0.25 * std::abs(f - b);
+      if (score < bestScore) bestScore = score, best = p.support;
+    }
+    return best;
+  }
+
+  NodeId BuildFace(std::vector<Poly>& polys, int depth) { return Build(polys, depth, false); }
+
+  NodeId Build(std::vector<Poly>& polys, int depth, bool allowAxis = true) {
+    HalfSpace h;
+    bool axis = false;
+    if (allowAxis && heuristic == Heuristic::kAxisBalanced && depth < kAxisMaxDepth &&
+        polys.size() >= kAxisMinPolys && AxisSplit(polys, &h)) {
+      axis = true;
+    } else {
+      int balancedUntil = heuristic == Heuristic::kFewestSplits ? 0
+                          : heuristic == Heuristic::kBalanced   ? kBalancedLevels
+                                                                : kAxisMaxDepth + kBalancedLevels;
+      h = FaceSplit(polys, depth < balancedUntil && polys.size() > 8);
+    }
+    std::vector<Poly> backs, fronts;
+    Poly b, f;
+    for (Poly& p : polys) {
+      switch (SplitPoly(p, h, core.verts, &b, &f)) {
+        case PolySide::kBack: backs.push_back(std::move(p)); break;
+        case PolySide::kFront: fronts.push_back(std::move(p)); break;
+        case PolySide::kSpanning:
+          backs.push_back(std::move(b));
+          fronts.push_back(std::move(f));
+          b = Poly(), f = Poly();
+          break;
+        case PolySide::kCoplanar:
+          // On an axis plane a face goes to the side where its solid is; on a face plane it
+          // is consumed by the node.
+          if (axis) (p.support == h ? backs : fronts).push_back(std::move(p));
+          break;
+      }
+    }
+    if (axis && (backs.empty() || fronts.empty())) {
+      // The sampled score missed: both sides must keep faces. Fall back to a face plane.
+      polys = std::move(backs.empty() ? fronts : backs);
+      return BuildFace(polys, depth);
+    }
+    polys.clear();
+    polys.shrink_to_fit();
+    NodeId in = backs.empty() ? kIn : Build(backs, depth + 1);
+    NodeId out = fronts.empty() ? kOut : Build(fronts, depth + 1);
+    return core.nodes.MakeNode(h, in, out);
+  }
+};
+}  // namespace
+
+NodeId BuildBsp(Core& core, std::vector<Poly> polys, Heuristic heuristic, uint64_t seed) {
+  if (polys.empty()) return kOut;
+  Builder b{core, heuristic, seed | 1};
+  return b.Build(polys, 0);
+}
+
+}  // namespace bspcsg::kernel

@@ -1,0 +1,99 @@
+// exact.h — bit budgets and exact integer arithmetic for plane-based geometry.
+//
+// Notation: grid coordinates are integers with |x| <= 2^25 (Kernel::kGridBits = 26, signed).
+//   plane      n·x + d = 0, n from a cross product of grid differences, d = -n·p
+//   |n_i|      <= 2 * 2^26 * 2^26        = 2^53      (kNormalBits)
+//   |d|        <= 3 * 2^53 * 2^25        < 2^80      (kOffsetBits)
+//   vertex     homogeneous (X, Y, Z, W) of three planes by Cramer's rule
+//   |W|        <= 6 * (2^53)^3           < 2^162     (kDetBits)
+//   |X|        <= 6 * (2^53)^2 * 2^80    < 2^189     (kCoordBits)
+//   classify   n·X + d·W                 < 2^244     (kClassifyBits)
+//   Farkas     sum of lambda_i d_i, lambda = 3x3 dets of normals: < 2^244
+// All fit a signed 256-bit integer; the static_asserts below keep the budget honest.
+#pragma once
+#include <boost/multiprecision/cpp_int.hpp>
+#include <cmath>
+#include <cstdint>
+
+namespace bspcsg::exact {
+
+using Int256 = boost::multiprecision::int256_t;
+using Int128 = __int128;
+
+constexpr int kGridBits = 26;
+constexpr int kNormalBits = 2 * kGridBits + 1;
+constexpr int kOffsetBits = kNormalBits + kGridBits + 2;
+constexpr int kDetBits = 3 * kNormalBits + 3;
+constexpr int kCoordBits = 2 * kNormalBits + kOffsetBits + 3;
+constexpr int kClassifyBits = kNormalBits + kCoordBits + 2;
+static_assert(kNormalBits <= 62, "normals must fit int64");
+static_assert(kOffsetBits <= 126, "offsets must fit int128");
+static_assert(kClassifyBits <= 255, "classification must fit int256");
+static_assert(kOffsetBits + kDetBits + 2 <= 255, "Farkas sums must fit int256");
+
+inline int Sign(const Int256& v) { return v.sign(); }
+inline int Sign(Int128 v) { return (v > 0) - (v < 0); }
+inline int Sign(int64_t v) { return (v > 0) - (v < 0); }
+inline int Sign(double v) { return (v > 0) - (v < 0); }
+
+inline Int256 Wide(Int128 v) {
+  bool neg = v < 0;
+  unsigned __int128 u = neg ? (unsigned __int128)(-(v + 1)) + 1 : (unsigned __int128)v;
+  Int256 r = Int256(uint64_t(u >> 64));
+  r <<= 64;
+  r += uint64_t(u);
+  return neg ? Int256(-r) : r;
+}
+
+inline double ToDouble(Int128 v) { return double(v); }
+inline double ToDouble(const Int256& v) { return v.convert_to<double>(); }
+
+// 3x3 determinant of int64 rows (each |entry| < 2^62 is not required; budget checked by caller).
+inline Int256 Det3(const int64_t a[3], const int64_t b[3], const int64_t c[3]) {
+  auto m = [](int64_t x, int64_t y) { return Int256(x) * Int256(y); };
+  Int256 c0 = m(b[1], c[2]) - m(b[2], c[1]);
+  Int256 c1 = m(b[0], c[2]) - m(b[2], c[0]);
+  Int256 c2 = m(b[0], c[1]) - m(b[1], c[0]);
+  return Int256(a[0]) * c0 - Int256(a[1]) * c1 + Int256(a[2]) * c2;
+}
+
+// Correctly rounded num/den (den != 0) to double: the same rational always gives the same
+// double, whatever its representation, so exact points weld to identical output coordinates.
+inline double RoundedQuotient(const Int256& num, const Int256& den) {
+  if (num == 0) return 0.0;
+  bool neg = (num.sign() < 0) != (den.sign() < 0);
+  using U = boost::multiprecision::uint256_t;
+  U n = U(abs(num)), d = U(abs(den));
+  int nb = int(msb(n)), db = int(msb(d));
+  // Scale so the quotient has at least 64 significant bits: q = floor(n * 2^s / d).
+  int s = 66 - (nb - db);
+  U q, r;
+  if (s >= 0) {
+    // n * 2^s may overflow 256 bits only if nb + s > 255: then shift d instead.
+    if (nb + s <= 254) {
+      n <<= s;
+    } else {
+      int excess = nb + s - 254;
+      n <<= (s - excess);
+      d >>= excess;  // loses low bits of d only when d is huge; keep sticky below
+    }
+  } else {
+    d <<= -s;
+  }
+  divide_qr(n, d, q, r);
+  // Reduce q to 62 bits + sticky, then convert (uint64 → double rounds to nearest even).
+  int qb = int(msb(q));
+  int drop = qb > 61 ? qb - 61 : 0;
+  bool sticky = r != 0;
+  if (drop > 0) {
+    U mask = (U(1) << drop) - 1;
+    if ((q & mask) != 0) sticky = true;
+    q >>= drop;
+  }
+  uint64_t top = q.convert_to<uint64_t>();
+  top = (top << 1) | (sticky ? 1 : 0);
+  double v = std::ldexp(double(top), drop - s - 1);
+  return neg ? -v : v;
+}
+
+}  // namespace bspcsg::exact

@@ -1,0 +1,113 @@
+// geometry.h — the interned plane table, the vertex table and the exact predicates on them.
+//
+// Notation: a *plane* index p names canonical integers (a, b, c, d): gcd-reduced, first
+// non-zero of (a, b, c) positive, so equal planes are one index. A *half-space* id h is
+// p << 1 | flip; Eval(h, x) = (flip ? -1 : 1) * (n·x + d), and h denotes {x : Eval(h, x) <= 0}
+// ("behind" h). For a face, h is its oriented support plane: the solid lies behind it.
+// A vertex is a grid point or the intersection of three planes; classification of a vertex
+// against a plane is exact (float filter first, then 256-bit integers).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "exact.h"
+
+namespace bspcsg::kernel {
+
+using HalfSpace = uint32_t;
+inline HalfSpace Flip(HalfSpace h) { return h ^ 1u; }
+inline uint32_t PlaneOf(HalfSpace h) { return h >> 1; }
+inline bool IsFlipped(HalfSpace h) { return h & 1u; }
+
+using GridPoint = std::array<int64_t, 3>;
+
+struct Plane {
+  int64_t n[3];
+  exact::Int128 d;
+  double fn[3], fd;   // the same numbers as doubles (n exact, d rounded)
+  double un[3], ud;   // unit-normal form, for the float LP only
+};
+
+class PlaneTable {
+ public:
+  // Interns the plane through three grid points (counter-clockwise: normal by right hand).
+  // Returns false for collinear points.
+  bool FromPoints(const GridPoint& a, const GridPoint& b, const GridPoint& c, HalfSpace* out);
+  // Interns n·x + d = 0 (oriented: the half-space is n·x + d <= 0). n must be non-zero.
+  HalfSpace Intern(const int64_t n[3], exact::Int128 d);
+  const Plane& Get(uint32_t p) const { return planes_[p]; }
+  size_t Size() const { return planes_.size(); }
+
+  // Sign of Eval(h, g) for a grid point: exact in 128 bits.
+  int SideOfGrid(HalfSpace h, const GridPoint& g) const {
+    const Plane& P = planes_[PlaneOf(h)];
+    exact::Int128 v = exact::Int128(P.n[0]) * g[0] + exact::Int128(P.n[1]) * g[1] +
+                      exact::Int128(P.n[2]) * g[2] + P.d;
+    int s = exact::Sign(v);
+    return IsFlipped(h) ? -s : s;
+  }
+  // Float Eval(h, x) with an absolute error bound: the sign is certain when |v| > err.
+  double EvalFloat(HalfSpace h, const double x[3], double* err) const;
+
+ private:
+  struct Key {
+    int64_t a, b, c;
+    exact::Int128 d;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const;
+  };
+  std::vector<Plane> planes_;
+  std::unordered_map<Key, uint32_t, KeyHash> index_;
+};
+
+// Vertices are referenced by 32-bit ids into the VertexTable.
+using VertexId = uint32_t;
+
+struct Vertex {
+  exact::Int256 X, Y, Z, W;  // homogeneous exact point (W > 0)
+  double x[3];               // X/W, Y/W, Z/W correctly rounded (also the output position)
+  double fX[4];              // X, Y, Z, W as doubles (relative error <= 2^-53)
+  bool isGrid = false;
+  GridPoint grid{};          // valid when isGrid
+};
+
+class VertexTable {
+ public:
+  explicit VertexTable(const PlaneTable* planes) : planes_(planes) {}
+  VertexId AddGrid(const GridPoint& g);
+  // Intersection of three independent planes (deduplicated by the unordered triple).
+  VertexId AddIntersection(uint32_t p0, uint32_t p1, uint32_t p2);
+  const Vertex& Get(VertexId v) const { return verts_[v]; }
+  size_t Size() const { return verts_.size(); }
+
+  // Exact sign of Eval(h, v): -1 behind, 0 on, +1 in front.
+  int Side(HalfSpace h, VertexId v) const;
+  mutable uint64_t exactFallbacks = 0;
+
+ private:
+  struct TripleHash {
+    size_t operator()(const std::array<uint32_t, 3>& t) const {
+      uint64_t x = t[0] * 0x9E3779B97F4A7C15ull ^ (uint64_t(t[1]) << 21) ^ (uint64_t(t[2]) << 42);
+      x ^= x >> 29;
+      return size_t(x * 0xBF58476D1CE4E5B9ull);
+    }
+  };
+  struct GridHash {
+    size_t operator()(const GridPoint& g) const {
+      uint64_t x = uint64_t(g[0]) * 0x9E3779B97F4A7C15ull ^ uint64_t(g[1]) * 0xC2B2AE3D27D4EB4Full ^
+                   uint64_t(g[2]) * 0x165667B19E3779F9ull;
+      x ^= x >> 31;
+      return size_t(x);
+    }
+  };
+  const PlaneTable* planes_;
+  std::vector<Vertex> verts_;
+  std::unordered_map<std::array<uint32_t, 3>, VertexId, TripleHash> byTriple_;
+  std::unordered_map<GridPoint, VertexId, GridHash> byGrid_;
+};
+
+}  // namespace bspcsg::kernel

@@ -1,0 +1,408 @@
+// kernel.cpp — the public API of bspcsg/kernel.h over the private core (internal.h):
+// grid choice, mesh validation and import, booleans, point membership, sizes, cell volume.
+#include "bspcsg/kernel.h"
+
+#include <chrono>
+#include <cmath>
+#include <unordered_map>
+
+#include "internal.h"
+
+namespace bspcsg {
+
+using namespace kernel;
+
+struct Solid::Boundary {
+  std::vector<Poly> faces;
+};
+
+struct Kernel::Impl {
+  Core core;
+  KernelOptions options;
+  KernelStats stats;
+  int exponent = 0;
+  double step = 1;
+  int64_t lo[3], hi[3];
+};
+
+namespace {
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+constexpr int64_t kGridLimit = (int64_t(1) << (Kernel::kGridBits - 1)) - 8;  // box margin
+}  // namespace
+
+const char* ToString(Status s) {
+  switch (s) {
+    case Status::kOk: return "ok";
+    case Status::kEmptyMesh: return "mesh has no faces";
+    case Status::kNonFinite: return "non-finite vertex coordinate";
+    case Status::kOutOfRange: return "vertex outside the kernel's bounding box";
+    case Status::kOpenMesh: return "mesh is not closed";
+    case Status::kNonManifold: return "mesh is not a consistently oriented manifold";
+  }
+  return "?";
+}
+
+Kernel::Kernel(const Box& bounds, KernelOptions options) : impl_(std::make_unique<Impl>()) {
+  impl_->options = options;
+  double m = 0;
+  if (!bounds.Empty())
+    for (int i = 0; i < 3; ++i) m = std::max({m, std::fabs(bounds.min[i]), std::fabs(bounds.max[i])});
+  int e = -30;
+  if (m > 0 && std::isfinite(m)) e = int(std::ceil(std::log2(m / double(kGridLimit - 8))));
+  while (m / std::ldexp(1.0, e) > double(kGridLimit - 8)) ++e;
+  impl_->exponent = e;
+  impl_->step = std::ldexp(1.0, e);
+  Core& c = impl_->core;
+  for (int k = 0; k < 3; ++k) {
+    double a = bounds.Empty() ? 0 : bounds.min[k], b = bounds.Empty() ? 0 : bounds.max[k];
+    impl_->lo[k] = int64_t(std::floor(a / impl_->step)) - 2;
+    impl_->hi[k] = int64_t(std::ceil(b / impl_->step)) + 2;
+    int64_t n[3] = {0, 0, 0};
+    n[k] = 1;
+    c.box[2 * k] = c.planes.Intern(n, -exact::Int128(impl_->hi[k]));
+    n[k] = -1;
+    c.box[2 * k + 1] = c.planes.Intern(n, exact::Int128(impl_->lo[k]));
+    c.boxCenter[k] = 0.5 * (double(impl_->lo[k]) + double(impl_->hi[k]));
+    c.scale = std::max(c.scale, double(impl_->hi[k] - impl_->lo[k]));
+  }
+}
+
+Kernel::~Kernel() = default;
+double Kernel::GridStep() const { return impl_->step; }
+int Kernel::GridExponent() const { return impl_->exponent; }
+KernelStats& Kernel::Stats() { return impl_->stats; }
+size_t Kernel::DistinctNodes() const { return impl_->core.nodes.Size(); }
+size_t Kernel::PlaneCount() const { return impl_->core.planes.Size(); }
+
+std::array<int64_t, 3> Kernel::ToGrid(const Vec3& p) const {
+  return {int64_t(std::llround(p[0] / impl_->step)), int64_t(std::llround(p[1] / impl_->step)),
+          int64_t(std::llround(p[2] / impl_->step))};
+}
+Vec3 Kernel::FromGrid(const std::array<int64_t, 3>& g) const {
+  return {double(g[0]) * impl_->step, double(g[1]) * impl_->step, double(g[2]) * impl_->step};
+}
+
+namespace {
+using exact::Int128;
+
+// Orientation of (a, b, c) projected by dropping axis `drop`, exact.
+int Orient2(const GridPoint& a, const GridPoint& b, const GridPoint& c, int drop, bool flip) {
+  int i = (drop + 1) % 3, j = (drop + 2) % 3;
+  Int128 v = Int128(b[i] - a[i]) * (c[j] - a[j]) - Int128(b[j] - a[j]) * (c[i] - a[i]);
+  int s = exact::Sign(v);
+  return flip ? -s : s;
+}
+
+// Ear-clipping triangulation of a simple polygon by exact 2-D orientation.
+void EarClip(const std::vector<GridPoint>& pts, const std::vector<VertexId>& ids,
+             std::vector<std::array<VertexId, 3>>* tris) {
+  // Newell normal for the projection axis and orientation.
+  double nn[3] = {0, 0, 0};
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const auto& a = pts[i];
+    const auto& b = pts[(i + 1) % pts.size()];
+    nn[0] += double(a[1] - b[1]) * double(a[2] + b[2]);
+    nn[1] += double(a[2] - b[2]) * double(a[0] + b[0]);
+    nn[2] += double(a[0] - b[0]) * double(a[1] + b[1]);
+  }
+  int drop = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::fabs(nn[k]) > std::fabs(nn[drop])) drop = k;
+  bool flip = nn[drop] < 0;
+  std::vector<size_t> idx(pts.size());
+  for (size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  size_t guard = 0;
+  while (idx.size() > 3 && guard < 4 * pts.size() * pts.size()) {
+    ++guard;
+    size_t n = idx.size();
+    bool clipped = false;
+    for (size_t i = 0; i < n; ++i) {
+      size_t a = idx[(i + n - 1) % n], b = idx[i], c = idx[(i + 1) % n];
+      if (Orient2(pts[a], pts[b], pts[c], drop, flip) <= 0) continue;
+      bool inside = false;
+      for (size_t k : idx) {
+        if (k == a || k == b || k == c) continue;
+        if (Orient2(pts[a], pts[b], pts[k], drop, flip) >= 0 &&
+            Orient2(pts[b], pts[c], pts[k], drop, flip) >= 0 &&
+            Orient2(pts[c], pts[a], pts[k], drop, flip) >= 0) {
+          inside = true;
+          break;
+        }
+      }
+      if (inside) continue;
+      tris->push_back({ids[a], ids[b], ids[c]});
+      idx.erase(idx.begin() + i);
+      clipped = true;
+      break;
+    }
+    if (!clipped) break;
+  }
+  // Whatever is left (a triangle, or a degenerate remainder): fan it.
+  for (size_t i = 2; i < idx.size(); ++i) tris->push_back({ids[idx[0]], ids[idx[i - 1]], ids[idx[i]]});
+}
+}  // namespace
+
+Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std::string* message) {
+  double t0 = Now();
+  Core& core = impl_->core;
+  auto fail = [&](Status s, const std::string& m) {
+    if (message) *message = m;
+    return s;
+  };
+  std::vector<GridPoint> grid(mesh.vertices.size());
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(mesh.vertices[i][k]))
+        return fail(Status::kNonFinite, "non-finite vertex coordinate (vertex " + std::to_string(i) + ")");
+    grid[i] = ToGrid(mesh.vertices[i]);
+    for (int k = 0; k < 3; ++k)
+      if (grid[i][k] <= impl_->lo[k] || grid[i][k] >= impl_->hi[k])
+        return fail(Status::kOutOfRange, "vertex " + std::to_string(i) + " lies outside the model bounds");
+  }
+  // Faces → convex planar polygons (or triangles), on grid vertex ids.
+  struct Face {
+    std::vector<VertexId> v;
+  };
+  std::vector<Face> faces;
+  for (const auto& f : mesh.faces) {
+    for (uint32_t i : f)
+      if (i >= grid.size()) return fail(Status::kNonManifold, "face index out of range");
+    std::vector<VertexId> ids;
+    std::vector<GridPoint> pts;
+    for (uint32_t i : f) {
+      VertexId id = core.verts.AddGrid(grid[i]);
+      if (!ids.empty() && ids.back() == id) continue;
+      ids.push_back(id);
+      pts.push_back(grid[i]);
+    }
+    while (ids.size() > 1 && ids.front() == ids.back()) ids.pop_back(), pts.pop_back();
+    if (ids.size() < 3) continue;
+    bool convexPlanar = false;
+    if (ids.size() > 3) {
+      HalfSpace h;
+      size_t k = 2;
+      while (k < pts.size() && !core.planes.FromPoints(pts[0], pts[1], pts[k], &h)) ++k;
+      if (k < pts.size()) {
+        convexPlanar = true;
+        for (const auto& p : pts)
+          if (core.planes.SideOfGrid(h, p) != 0) convexPlanar = false;
+        const Plane& P = core.planes.Get(PlaneOf(h));
+        int drop = 0;
+        for (int a = 1; a < 3; ++a)
+          if (std::llabs(P.n[a]) > std::llabs(P.n[drop])) drop = a;
+        bool flipped = (P.n[drop] < 0) != IsFlipped(h);
+        int positive = 0;
+        for (size_t i = 0; convexPlanar && i < pts.size(); ++i) {
+          int o = Orient2(pts[(i + pts.size() - 1) % pts.size()], pts[i], pts[(i + 1) % pts.size()],
+                          drop, flipped);
+          if (o < 0) convexPlanar = false;
+          positive += o > 0;
+        }
+        if (positive < 3) convexPlanar = false;
+      }
+    }
+    if (ids.size() == 3 || convexPlanar) {
+      faces.push_back({ids});
+    } else {
+      std::vector<std::array<VertexId, 3>> tris;
+      EarClip(pts, ids, &tris);
+      for (auto& t : tris) faces.push_back({{t[0], t[1], t[2]}});
+    }
+  }
+  // Closedness: every directed edge is matched by as many reverse uses.
+  std::unordered_map<uint64_t, int> balance;
+  for (const Face& f : faces)
+    for (size_t i = 0; i < f.v.size(); ++i) {
+      VertexId a = f.v[i], b = f.v[(i + 1) % f.v.size()];
+      if (a < b) ++balance[uint64_t(a) << 32 | b];
+      else --balance[uint64_t(b) << 32 | a];
+    }
+  size_t open = 0;
+  for (auto& [k, c] : balance) open += c != 0;
+  if (open) return fail(Status::kOpenMesh, "mesh is not closed (" + std::to_string(open) + " unmatched edges)");
+  // Polygons with support and edge planes.
+  std::vector<Poly> polys;
+  polys.reserve(faces.size());
+  for (const Face& f : faces) {
+    Poly p;
+    p.tag = material;
+    const GridPoint* g[3];
+    // Support plane from the first non-collinear triple.
+    bool ok = false;
+    for (size_t k = 2; k < f.v.size() && !ok; ++k)
+      ok = core.planes.FromPoints(core.verts.Get(f.v[0]).grid, core.verts.Get(f.v[1]).grid,
+                                  core.verts.Get(f.v[k]).grid, &p.support);
+    if (!ok) continue;  // degenerate (collinear) face: no area
+    const Plane& S = core.planes.Get(PlaneOf(p.support));
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+      if (std::llabs(S.n[a]) > std::llabs(S.n[axis])) axis = a;
+    p.v = f.v;
+    const size_t n = f.v.size();
+    for (size_t i = 0; i < n; ++i) {
+      g[0] = &core.verts.Get(f.v[i]).grid;
+      g[1] = &core.verts.Get(f.v[(i + 1) % n]).grid;
+      int64_t d[3] = {(*g[1])[0] - (*g[0])[0], (*g[1])[1] - (*g[0])[1], (*g[1])[2] - (*g[0])[2]};
+      // Edge plane through the edge and the axis `axis` (not parallel to the face).
+      int64_t e[3] = {0, 0, 0};
+      e[axis] = 1;
+      int64_t m[3] = {d[1] * e[2] - d[2] * e[1], d[2] * e[0] - d[0] * e[2], d[0] * e[1] - d[1] * e[0]};
+      Int128 off = -(Int128(m[0]) * (*g[0])[0] + Int128(m[1]) * (*g[0])[1] + Int128(m[2]) * (*g[0])[2]);
+      HalfSpace h = core.planes.Intern(m, off);
+      // Orient: the polygon lies behind its edge planes.
+      int side = 0;
+      for (size_t k = 0; k < n && side == 0; ++k) side = core.planes.SideOfGrid(h, core.verts.Get(f.v[k]).grid);
+      if (side > 0) h = Flip(h);
+      p.e.push_back(h);
+    }
+    polys.push_back(std::move(p));
+  }
+  if (polys.empty()) return fail(Status::kEmptyMesh, "mesh has no faces with area");
+  Solid s;
+  auto boundary = std::make_shared<Solid::Boundary>();
+  boundary->faces = polys;
+  s.root_ = BuildBsp(core, std::move(polys), impl_->options.heuristic, impl_->options.seed);
+  s.boundary_ = std::move(boundary);
+  *out = s;
+  impl_->stats.secondsBuild += Now() - t0;
+  return Status::kOk;
+}
+
+Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b) {
+  Core& core = impl_->core;
+  OpTable t = TableOf(op);
+  double t0 = Now();
+  Solid r;
+  r.root_ = MergeTrees(core, a.root_, b.root_, t, &impl_->stats);
+  double t1 = Now();
+  auto boundary = std::make_shared<Solid::Boundary>();
+  static const std::vector<Poly> kNone;
+  const auto& fa = a.boundary_ ? a.boundary_->faces : kNone;
+  const auto& fb = b.boundary_ ? b.boundary_->faces : kNone;
+  ClipBoundary(core, fa, b.root_, t, true, &boundary->faces);
+  ClipBoundary(core, fb, a.root_, t, false, &boundary->faces);
+  impl_->stats.fragments += boundary->faces.size();
+  r.boundary_ = std::move(boundary);
+  impl_->stats.secondsMerge += t1 - t0;
+  impl_->stats.secondsBoundary += Now() - t1;
+  return r;
+}
+
+Solid Kernel::Complement(const Solid& a) {
+  Solid r;
+  r.root_ = ComplementTree(impl_->core, a.root_);
+  auto boundary = std::make_shared<Solid::Boundary>();
+  if (a.boundary_) boundary->faces = a.boundary_->faces;
+  for (Poly& p : boundary->faces) FlipPoly(&p);
+  r.boundary_ = std::move(boundary);
+  return r;
+}
+
+TriMesh Kernel::ToMesh(const Solid& s) {
+  double t0 = Now();
+  TriMesh m;
+  if (s.boundary_) m = AssembleMesh(impl_->core, s.boundary_->faces, impl_->step);
+  impl_->stats.secondsMesh += Now() - t0;
+  return m;
+}
+
+namespace {
+int SideOfDouble(const Core& core, HalfSpace h, const double x[3]) {
+  double err, v = core.planes.EvalFloat(h, x, &err);
+  if (v > err) return 1;
+  if (v < -err) return -1;
+  // Exact: x = X / 2^k with integers X (k chosen so every coordinate is an integer).
+  int k = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (x[i] == 0) continue;
+    int ex;
+    std::frexp(x[i], &ex);
+    k = std::max(k, 53 - ex);
+  }
+  k = std::min(k, 120);
+  const Plane& P = core.planes.Get(PlaneOf(h));
+  exact::Int256 acc = exact::Wide(P.d) << k;
+  for (int i = 0; i < 3; ++i) {
+    double scaled = std::ldexp(x[i], k);
+    exact::Int256 X = exact::Int256(int64_t(0));
+    // scaled is an integer below 2^(25 + 120); split into two 64-bit halves.
+    double hiPart = std::floor(std::ldexp(scaled, -64));
+    double loPart = scaled - std::ldexp(hiPart, 64);
+    X = exact::Int256(int64_t(hiPart));
+    X <<= 64;
+    X += exact::Int256(int64_t(std::llround(loPart)));
+    acc += X * exact::Int256(P.n[i]);
+  }
+  int s = acc.sign();
+  return IsFlipped(h) ? -s : s;
+}
+
+Membership Descend(const Core& core, NodeId n, const double x[3], int depth) {
+  while (!IsLeaf(n)) {
+    const Node& N = core.nodes.Get(n);
+    int s = SideOfDouble(core, N.plane << 1, x);
+    if (s < 0) n = N.below;
+    else if (s > 0) n = N.above;
+    else {
+      Membership a = Descend(core, N.below, x, depth + 1);
+      Membership b = Descend(core, N.above, x, depth + 1);
+      return a == b ? a : Membership::kOnBoundary;
+    }
+  }
+  return n == kIn ? Membership::kInside : Membership::kOutside;
+}
+}  // namespace
+
+Membership Kernel::Classify(const Solid& s, const Vec3& p) const {
+  double x[3] = {p[0] / impl_->step, p[1] / impl_->step, p[2] / impl_->step};
+  for (int k = 0; k < 3; ++k)
+    if (!(x[k] > double(impl_->lo[k]) && x[k] < double(impl_->hi[k]))) return Membership::kOutside;
+  return Descend(impl_->core, s.root_, x, 0);
+}
+
+Membership Kernel::ClassifyGrid(const Solid& s, const std::array<int64_t, 3>& g) const {
+  double x[3] = {double(g[0]), double(g[1]), double(g[2])};
+  for (int k = 0; k < 3; ++k)
+    if (!(g[k] > impl_->lo[k] && g[k] < impl_->hi[k])) return Membership::kOutside;
+  return Descend(impl_->core, s.root_, x, 0);
+}
+
+SolidSizes Kernel::Sizes(const Solid& s) const {
+  const Core& core = impl_->core;
+  SolidSizes r;
+  std::unordered_map<NodeId, double> memo;
+  std::vector<NodeId> stack = {s.root_};
+  // Post-order DP for the uncollapsed size; distinct count = memo size.
+  std::vector<std::pair<NodeId, bool>> work = {{s.root_, false}};
+  while (!work.empty()) {
+    auto [n, expanded] = work.back();
+    work.pop_back();
+    if (memo.count(n)) continue;
+    if (IsLeaf(n)) {
+      memo[n] = 1;
+      continue;
+    }
+    const Node& N = core.nodes.Get(n);
+    if (!expanded) {
+      work.push_back({n, true});
+      if (!memo.count(N.below)) work.push_back({N.below, false});
+      if (!memo.count(N.above)) work.push_back({N.above, false});
+    } else {
+      memo[n] = 1 + memo[N.below] + memo[N.above];
+    }
+  }
+  double total = memo[s.root_];
+  r.treeSize = total > 1.8e19 ? UINT64_MAX : uint64_t(total);
+  r.collapsedSize = memo.size();
+  r.height = core.nodes.Height(s.root_);
+  return r;
+}
+
+double Kernel::CellVolume(const Solid& s) {
+  return 0;  // implemented in cells.cpp
+}
+
+}  // namespace bspcsg

@@ -1,0 +1,302 @@
+// region.cpp — feasibility of the open region R ∩ h: witness test, float Seidel LP for a new
+// witness or an emptiness candidate, exact Farkas certificate for every "empty".
+#include "region.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bspcsg::kernel {
+
+using exact::Int256;
+
+namespace {
+constexpr double kBigFactor = 8.0;  // artificial LP bounds: this many times the model scale
+
+inline double Dot(const double a[3], const double b[3]) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+inline void Cross(const double a[3], const double b[3], double r[3]) {
+  r[0] = a[1] * b[2] - a[2] * b[1];
+  r[1] = a[2] * b[0] - a[0] * b[2];
+  r[2] = a[0] * b[1] - a[1] * b[0];
+}
+inline bool Normalize(double v[3]) {
+  double l = std::sqrt(Dot(v, v));
+  if (l < 1e-300) return false;
+  for (int i = 0; i < 3; ++i) v[i] /= l;
+  return true;
+}
+}  // namespace
+
+Region::Region(const PlaneTable* planes, const std::array<HalfSpace, 6>& box,
+               const double center[3], double scale)
+    : planes_(planes), scale_(scale) {
+  for (HalfSpace h : box) {
+    const Plane& P = planes_->Get(PlaneOf(h));
+    double s = IsFlipped(h) ? -1 : 1;
+    cons_.push_back({{s * P.un[0], s * P.un[1], s * P.un[2]}, s * P.ud, h});
+    hs_.push_back(h);
+  }
+  witness_.push_back({center[0], center[1], center[2]});
+  witnessOk_.push_back(1);
+}
+
+void Region::Pop() {
+  hs_.pop_back();
+  cons_.pop_back();
+  witness_.pop_back();
+  witnessOk_.pop_back();
+}
+
+bool Region::StrictlyInside(const double x[3]) const {
+  for (HalfSpace h : hs_) {
+    double err, v = planes_->EvalFloat(h, x, &err);
+    if (!(v < -err)) return false;
+  }
+  return true;
+}
+
+bool Region::CertifyEmpty(const HalfSpace* hsIn, int count) const {
+  // Pad with box half-spaces (a zero multiplier is allowed) to exactly four constraints.
+  std::vector<std::array<HalfSpace, 4>> tries;
+  if (count == 4) {
+    tries.push_back({hsIn[0], hsIn[1], hsIn[2], hsIn[3]});
+  } else if (count == 3) {
+    for (int b = 0; b < 6; ++b) tries.push_back({hsIn[0], hsIn[1], hsIn[2], hs_[b]});
+  } else if (count == 2) {
+    for (int b = 0; b < 6; ++b)
+      for (int c = b + 2; c < 6; ++c) tries.push_back({hsIn[0], hsIn[1], hs_[b], hs_[c]});
+  } else {
+    return false;
+  }
+  for (const auto& t : tries) {
+    int64_t m[4][3];
+    exact::Int128 e[4];
+    for (int j = 0; j < 4; ++j) {
+      const Plane& P = planes_->Get(PlaneOf(t[j]));
+      int64_t s = IsFlipped(t[j]) ? -1 : 1;
+      for (int k = 0; k < 3; ++k) m[j][k] = s * P.n[k];
+      e[j] = s * P.d;
+    }
+    Int256 lambda[4];
+    int pos = 0, neg = 0;
+    for (int j = 0; j < 4; ++j) {
+      const int64_t* r[3];
+      int q = 0;
+      for (int k = 0; k < 4; ++k)
+        if (k != j) r[q++] = m[k];
+      lambda[j] = exact::Det3(r[0], r[1], r[2]);
+      if (j & 1) lambda[j] = -lambda[j];
+      pos += lambda[j].sign() > 0;
+      neg += lambda[j].sign() < 0;
+    }
+    if ((pos && neg) || (!pos && !neg)) continue;
+    Int256 sum = 0;
+    for (int j = 0; j < 4; ++j) sum += lambda[j] * exact::Wide(e[j]);
+    if (neg) sum = -sum;
+    if (sum.sign() >= 0) return true;  // Σλn = 0, Σλd >= 0, λ >= 0: open region empty
+  }
+  return false;
+}
+
+bool Region::Lp1(int pi, int pj, const std::vector<int>& order, size_t upto, const double obj[3],
+                 const double o[3], const double dir[3], double x[3], int* defK, int cert[4]) {
+  // Constraints: box, order[0..upto); the line lies on constraints pi and pj.
+  const double big = kBigFactor * scale_, tol = 1e-11 * scale_;
+  double lo = -big, hi = big;
+  int loC = -1, hiC = -1;
+  auto visit = [&](int c) -> bool {
+    if (c == pi || c == pj) return true;
+    const Constraint& C = cons_[c];
+    double a = Dot(C.n, dir), b = Dot(C.n, o) + C.d;
+    if (std::fabs(a) < 1e-13) {
+      if (b > tol) {
+        cert[0] = pi, cert[1] = pj, cert[2] = c, cert[3] = -1;
+        return false;
+      }
+      return true;
+    }
+    double w = -b / a;
+    if (a > 0) {
+      if (w < hi) hi = w, hiC = c;
+    } else {
+      if (w > lo) lo = w, loC = c;
+    }
+    return true;
+  };
+  for (int c = 0; c < 6; ++c)
+    if (!visit(c)) return false;
+  for (size_t t = 0; t < upto; ++t)
+    if (!visit(order[t])) return false;
+  if (lo > hi + tol) {
+    cert[0] = pi, cert[1] = pj, cert[2] = loC, cert[3] = hiC;
+    return false;
+  }
+  double cd = Dot(obj, dir);
+  double w = cd > 0 ? lo : (cd < 0 ? hi : lo);
+  *defK = cd > 0 ? loC : (cd < 0 ? hiC : loC);
+  for (int i = 0; i < 3; ++i) x[i] = o[i] + w * dir[i];
+  return true;
+}
+
+bool Region::Lp2(int pi, const std::vector<int>& order, size_t upto, const double obj[3],
+                 double x[3], int def[3], int cert[4]) {
+  const Constraint& P = cons_[pi];
+  const double big = kBigFactor * scale_, tol = 1e-11 * scale_;
+  double s[3], t[3];
+  double on = Dot(obj, P.n);
+  for (int i = 0; i < 3; ++i) s[i] = obj[i] - on * P.n[i];
+  if (!Normalize(s)) {
+    double a[3] = {1, 0, 0};
+    if (std::fabs(P.n[0]) > 0.9) a[0] = 0, a[1] = 1;
+    Cross(P.n, a, s);
+    Normalize(s);
+  }
+  Cross(P.n, s, t);
+  double o[3] = {-P.d * P.n[0], -P.d * P.n[1], -P.d * P.n[2]};
+  // Start at the corner of an artificial square on the plane that minimises obj (along -s).
+  for (int i = 0; i < 3; ++i) x[i] = o[i] - big * s[i] - big * t[i];
+  int defJ = -1, defK = -1;
+  auto handle = [&](int c, size_t prefixUpto, bool inBox) -> bool {
+    if (c == pi) return true;
+    const Constraint& C = cons_[c];
+    if (Dot(C.n, x) + C.d <= tol) return true;
+    double dir[3];
+    Cross(P.n, C.n, dir);
+    double len2 = Dot(dir, dir);
+    if (len2 < 1e-24) {  // parallel to the plane and violated at x: violated on all of it?
+      if (Dot(C.n, o) + C.d > tol && Dot(C.n, P.n) > 0) {
+        cert[0] = pi, cert[1] = c, cert[2] = cert[3] = -1;
+        return false;
+      }
+      if (Dot(C.n, P.n) < 0 && -P.d * Dot(C.n, P.n) + C.d > tol) {
+        cert[0] = pi, cert[1] = c, cert[2] = cert[3] = -1;
+        return false;
+      }
+      return true;  // float noise: ignore
+    }
+    double u[3] = {dir[0], dir[1], dir[2]};
+    // A point on both planes: (h1 (n2 × u) + h2 (u × n1)) / |u|^2 with h = -d.
+    double n2xu[3], uxn1[3], lp[3];
+    Cross(C.n, u, n2xu);
+    Cross(u, P.n, uxn1);
+    for (int i = 0; i < 3; ++i) lp[i] = (-P.d * n2xu[i] - C.d * uxn1[i]) / len2;
+    Normalize(u);
+    double nx[3];
+    int k = -1;
+    // The 1-D problem sees all six box constraints (the optimum satisfies them anyway) and
+    // the constraints processed before c.
+    size_t up = inBox ? 0 : prefixUpto;
+    if (!Lp1(pi, c, order, up, obj, lp, u, nx, &k, cert)) return false;
+    for (int i = 0; i < 3; ++i) x[i] = nx[i];
+    defJ = c, defK = k;
+    return true;
+  };
+  for (int c = 0; c < 6; ++c)
+    if (!handle(c, 0, true)) return false;
+  for (size_t q = 0; q < upto; ++q)
+    if (!handle(order[q], q, false)) return false;
+  def[0] = pi, def[1] = defJ, def[2] = defK;
+  return true;
+}
+
+bool Region::SolveMin(const double obj[3], double x[3], int cert[4]) {
+  const int m = int(cons_.size());
+  // Start at the box corner minimising obj.
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; ++k) {
+    hi[k] = -cons_[2 * k].d;     // x_k <= hi  (n = +e_k)
+    lo[k] = cons_[2 * k + 1].d;  // -x_k + lo <= 0
+  }
+  for (int k = 0; k < 3; ++k) x[k] = obj[k] > 0 ? lo[k] : hi[k];
+  int def[3] = {obj[0] > 0 ? 1 : 0, obj[1] > 0 ? 3 : 2, obj[2] > 0 ? 5 : 4};
+  order_.clear();
+  for (int c = 6; c < m; ++c) order_.push_back(c);
+  for (size_t i = order_.size(); i > 1; --i) {  // deterministic shuffle (xorshift)
+    rng_ ^= rng_ << 13, rng_ ^= rng_ >> 7, rng_ ^= rng_ << 17;
+    std::swap(order_[i - 1], order_[rng_ % i]);
+  }
+  const double tol = 1e-11 * scale_;
+  for (size_t t = 0; t < order_.size(); ++t) {
+    const Constraint& C = cons_[order_[t]];
+    if (Dot(C.n, x) + C.d <= tol) continue;
+    if (!Lp2(order_[t], order_, t, obj, x, def, cert)) return false;
+  }
+  cert[0] = def[0], cert[1] = def[1], cert[2] = def[2], cert[3] = -1;
+  return true;
+}
+
+bool Region::Push(HalfSpace h) {
+  ++stats.calls;
+  const Plane& P = planes_->Get(PlaneOf(h));
+  const double sgn = IsFlipped(h) ? -1 : 1;
+  Constraint C{{sgn * P.un[0], sgn * P.un[1], sgn * P.un[2]}, sgn * P.ud, h};
+  const auto& w = witness_.back();
+  if (witnessOk_.back()) {
+    double err, v = planes_->EvalFloat(h, w.data(), &err);
+    if (v < -err) {
+      ++stats.witnessHits;
+      hs_.push_back(h);
+      cons_.push_back(C);
+      witness_.push_back(w);
+      witnessOk_.push_back(1);
+      return true;
+    }
+  }
+  ++stats.solves;
+  double q[3];
+  int cert[4];
+  bool feasible = SolveMin(C.n, q, cert);
+  auto certIds = [&](HalfSpace extra, bool withExtra) {
+    HalfSpace ids[4];
+    int n = 0;
+    if (withExtra) ids[n++] = extra;
+    for (int i = 0; i < 4 && n < 4; ++i)
+      if (cert[i] >= 0) ids[n++] = cons_[cert[i]].h;
+    return CertifyEmpty(ids, n);
+  };
+  const double tolSmall = 1e-9 * scale_;
+  if (!feasible) {
+    if (certIds(h, false)) {
+      ++stats.pruned;
+      return false;
+    }
+  } else {
+    double hq = Dot(C.n, q) + C.d;
+    if (hq > -tolSmall) {
+      if (cert[1] >= 0 && cert[2] >= 0 && certIds(h, true)) {
+        ++stats.pruned;
+        return false;
+      }
+    } else {
+      // New witness between the old one and the LP optimum q (strictly inside h).
+      hs_.push_back(h);
+      cons_.push_back(C);
+      double cand[3];
+      bool ok = false;
+      if (witnessOk_.back()) {
+        double hp = Dot(C.n, w.data()) + C.d;
+        double t0 = hp / (hp - hq);
+        for (double t : {0.5, t0 + (1 - t0) * 0.5, t0 + (1 - t0) * 0.9}) {
+          if (t <= t0 || t >= 1) continue;
+          for (int i = 0; i < 3; ++i) cand[i] = w[i] + t * (q[i] - w[i]);
+          if (StrictlyInside(cand)) {
+            ok = true;
+            break;
+          }
+        }
+      }
+      witness_.push_back({cand[0], cand[1], cand[2]});
+      witnessOk_.push_back(ok ? 1 : 0);
+      return true;
+    }
+  }
+  ++stats.uncertified;
+  hs_.push_back(h);
+  cons_.push_back(C);
+  witness_.push_back(w);
+  witnessOk_.push_back(0);
+  return true;
+}
+
+}  // namespace bspcsg::kernel
