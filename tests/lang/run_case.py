@@ -134,6 +134,10 @@ def check_case(binary, script, expected_path):
 
 
 def check_error(binary, script, reference_path):
+    # A script bspcsg runs with `-o` is judged against OpenSCAD's STL export when recorded.
+    stl_reference = reference_path[:-4] + ".stl.out"
+    if os.path.exists(stl_reference):
+        reference_path = stl_reference
     want, want_exit = read_expected(reference_path)
     tmp = tempfile.mkdtemp(prefix="bspcsg-lang-")
     extra = [a.replace("{tmp}", tmp) for a in case_args(script)]

@@ -1,0 +1,2 @@
+include <this/file/does/not/exist.scad>
+echo("after");

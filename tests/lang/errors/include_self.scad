@@ -1,0 +1,3 @@
+// A file that includes itself.
+include <include_self.scad>
+echo("x");

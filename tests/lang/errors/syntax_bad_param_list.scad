@@ -1,0 +1,2 @@
+function f(a b) = a;
+echo(f(1));

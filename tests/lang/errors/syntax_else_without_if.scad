@@ -1,0 +1,2 @@
+cube();
+else sphere();

@@ -1,0 +1,3 @@
+module m() {
+  cube();
+m();

@@ -1,0 +1,3 @@
+a = 1;
+s = "never closed;
+echo(s);

@@ -1,0 +1,3 @@
+module m() {
+  use <x.scad>
+}

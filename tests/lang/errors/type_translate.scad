@@ -1,0 +1,5 @@
+// bspcsg-args: -o {tmp}/out.stl
+translate("x") cube();
+rotate(a = "q") cube();
+scale(undef) cube();
+multmatrix("m") cube();

@@ -1,0 +1,2 @@
+use <missing_library.scad>
+missing_module();
