@@ -1,0 +1,88 @@
+// backend.h — the one public header of bspcsg_backend: output formats by name/extension, and the
+// writers this library owns: glTF 2.0 (.gltf + .bin, .glb, optionally KHR_draco_mesh_compression),
+// Draco (.drc) and a headless PNG render. STL/OFF/OBJ/PLY are io's (compiler/io/mesh_io.h).
+// Every writer is deterministic (same mesh and options: same bytes) and replaces the output file
+// atomically (temp + rename), so a failed run never leaves a half-written file.
+#pragma once
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "bspcsg/mesh.h"
+
+namespace bspcsg::backend {
+
+enum class Format { kStl, kOff, kObj, kPly, kGltf, kGlb, kDrc, kPng, kCsg, kEcho };
+
+// By extension, case-insensitive (".glb", ".GLTF", ...). nullopt for unknown or missing.
+std::optional<Format> FormatFromPath(std::string_view path);
+// By --export-format name, case-insensitive: "stl" (also "asciistl", "binstl"), "off", "obj",
+// "ply", "gltf", "glb", "drc" (also "draco"), "png", "csg", "echo". nullopt for unknown.
+std::optional<Format> FormatFromName(std::string_view name);
+// Canonical lower-case name ("glb") and extension without dot ("glb").
+std::string_view FormatName(Format format);
+
+// ---- Draco ----------------------------------------------------------------------------------
+struct DracoOptions {
+  int positionBits = 14;      // --draco-bits N; 1..30 (Draco's quantization limit)
+  int normalBits = 10;        // 1..30
+  bool normals = false;       // store flat NORMALs (vertices split per face plane)
+  int compressionLevel = 7;   // 0 (fastest) .. 10 (smallest); Draco speed = 10 - level
+};
+
+// Writes a .drc file: one Draco mesh of all triangles (materials are not stored).
+bool WriteDraco(const TriMesh& mesh, const DracoOptions& options, const std::string& path,
+                std::string* error);
+
+// ---- glTF -----------------------------------------------------------------------------------
+struct GltfOptions {
+  // nullopt: from the path (".gltf" → JSON + separate ".bin", anything else → GLB).
+  std::optional<bool> binary;
+  bool normals = true;  // flat NORMALs; without them viewers must shade flat (glTF 2.0 §3.7.2.1)
+  bool draco = false;   // KHR_draco_mesh_compression (extensionsRequired)
+  DracoOptions dracoOptions;  // used when draco is set; .normals is taken from `normals`
+  std::string generator;      // empty: "bspcsg <version>"
+};
+
+// One mesh, one primitive per material (first-use order). For "x.gltf" also writes "x.bin"
+// (uri "x.bin", relative). An empty mesh gives a scene with one node and no mesh.
+bool WriteGltf(const TriMesh& mesh, const GltfOptions& options, const std::string& path,
+               std::string* error);
+
+// ---- PNG ------------------------------------------------------------------------------------
+// OpenSCAD's cameras. Gimbal: --camera=tx,ty,tz,rx,ry,rz,dist ($vpt, $vpr, $vpd).
+// Vector: --camera=eye_x,eye_y,eye_z,center_x,center_y,center_z.
+struct Camera {
+  enum class Kind { kGimbal, kVector } kind = Kind::kGimbal;
+  std::array<double, 3> translate{0, 0, 0};  // gimbal: the point looked at ($vpt)
+  std::array<double, 3> rotate{55, 0, 25};   // gimbal: degrees ($vpr)
+  double distance = 140;                     // gimbal ($vpd)
+  std::array<double, 3> eye{0, 0, 0};        // vector
+  std::array<double, 3> center{0, 0, 0};     // vector
+};
+
+// Parses the value of --camera (6 or 7 comma-separated numbers).
+bool ParseCamera(std::string_view text, Camera* camera, std::string* error);
+// Parses the value of --imgsize ("W,H", each 1..kMaxImageSide).
+bool ParseImageSize(std::string_view text, int* width, int* height, std::string* error);
+
+struct RenderOptions {
+  int width = 800;   // --imgsize=W,H
+  int height = 600;
+  // nullopt: OpenSCAD's default view (rotate 55,0,25, centered on and fitted to the bounding
+  // box). With a camera, viewAll/autoCenter behave as OpenSCAD's --viewall/--autocenter.
+  std::optional<Camera> camera;
+  bool viewAll = false;
+  bool autoCenter = false;
+  bool orthographic = false;  // --projection=o (default perspective, fov 22.5°)
+  bool edges = false;         // draw polygon edges (between non-coplanar triangles)
+  Color background{1.0f, 1.0f, 229 / 255.0f, 1.0f};  // OpenSCAD "Cornfield" #ffffe5
+  Color edgeColor{1.0f, 236 / 255.0f, 94 / 255.0f, 1.0f};  // Cornfield edge #ffec5e
+  int supersample = 2;  // samples per pixel side (anti-aliasing), 1..4
+};
+
+bool RenderPng(const TriMesh& mesh, const RenderOptions& options, const std::string& path,
+               std::string* error);
+
+}  // namespace bspcsg::backend
