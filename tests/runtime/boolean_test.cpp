@@ -1,0 +1,105 @@
+// Booleans of boxes: exact analytic volumes, closed manifold output, membership.
+#include <gtest/gtest.h>
+
+#include "bspcsg/kernel.h"
+#include "shapes.h"
+
+using namespace bspcsg;
+using namespace bspcsg::testing;
+
+namespace {
+struct Pair {
+  std::unique_ptr<Kernel> k;
+  Solid a, b;
+};
+Pair MakePair(const PolyMesh& ma, const PolyMesh& mb) {
+  Box box = BoundsOf({&ma, &mb});
+  Pair p{std::make_unique<Kernel>(box), {}, {}};
+  std::string msg;
+  EXPECT_EQ(p.k->FromMesh(ma, 0, &p.a, &msg), Status::kOk) << msg;
+  EXPECT_EQ(p.k->FromMesh(mb, 1, &p.b, &msg), Status::kOk) << msg;
+  return p;
+}
+}  // namespace
+
+TEST(Boolean, SingleBoxRoundTrip) {
+  PolyMesh m = BoxMesh({0, 0, 0}, {1, 2, 3});
+  Kernel k(BoundsOf({&m}));
+  Solid s;
+  std::string msg;
+  ASSERT_EQ(k.FromMesh(m, 0, &s, &msg), Status::kOk) << msg;
+  TriMesh t = k.ToMesh(s);
+  ExpectClosedManifold(t);
+  EXPECT_DOUBLE_EQ(SignedVolume(t), 6.0);
+  EXPECT_EQ(k.Classify(s, {0.5, 0.5, 0.5}), Membership::kInside);
+  EXPECT_EQ(k.Classify(s, {1.5, 0.5, 0.5}), Membership::kOutside);
+  EXPECT_EQ(k.Classify(s, {1.0, 0.5, 0.5}), Membership::kOnBoundary);
+}
+
+TEST(Boolean, OverlappingBoxesAllOps) {
+  Vec3 alo{0, 0, 0}, ahi{2, 2, 2}, blo{1, 1, 1}, bhi{3, 3, 3};
+  Pair p = MakePair(BoxMesh(alo, ahi), BoxMesh(blo, bhi));
+  const double va = 8, vb = 8, vi = 1;
+  struct Case {
+    Op op;
+    double volume;
+  } cases[] = {{Op::kUnion, va + vb - vi}, {Op::kIntersection, vi}, {Op::kDifference, va - vi},
+               {Op::kXor, va + vb - 2 * vi}};
+  for (const Case& c : cases) {
+    Solid r = p.k->Boolean(c.op, p.a, p.b);
+    TriMesh t = p.k->ToMesh(r);
+    SCOPED_TRACE(int(c.op));
+    if (c.op != Op::kXor) ExpectClosedManifold(t);
+    EXPECT_DOUBLE_EQ(SignedVolume(t), c.volume);
+  }
+}
+
+TEST(Boolean, CoplanarSameOrientationFacesUnion) {
+  // Two boxes side by side sharing the face x = 1, and coplanar top/bottom faces.
+  Pair p = MakePair(BoxMesh({0, 0, 0}, {1, 1, 1}), BoxMesh({1, 0, 0}, {2, 1, 1}));
+  Solid r = p.k->Boolean(Op::kUnion, p.a, p.b);
+  TriMesh t = p.k->ToMesh(r);
+  ExpectClosedManifold(t);
+  EXPECT_DOUBLE_EQ(SignedVolume(t), 2.0);
+  EXPECT_EQ(p.k->Classify(r, {1.0, 0.5, 0.5}), Membership::kInside);
+}
+
+TEST(Boolean, IdenticalSolidsAllOps) {
+  PolyMesh m = BoxMesh({0, 0, 0}, {1, 1, 1});
+  Pair p = MakePair(m, m);
+  EXPECT_DOUBLE_EQ(SignedVolume(p.k->ToMesh(p.k->Boolean(Op::kUnion, p.a, p.b))), 1.0);
+  EXPECT_DOUBLE_EQ(SignedVolume(p.k->ToMesh(p.k->Boolean(Op::kIntersection, p.a, p.b))), 1.0);
+  TriMesh d = p.k->ToMesh(p.k->Boolean(Op::kDifference, p.a, p.b));
+  EXPECT_EQ(d.triangles.size(), 0u);
+  Solid self = p.k->Boolean(Op::kDifference, p.a, p.a);
+  EXPECT_TRUE(self.IsEmpty());
+  EXPECT_EQ(p.k->ToMesh(p.k->Boolean(Op::kXor, p.a, p.b)).triangles.size(), 0u);
+}
+
+TEST(Boolean, SubtractFlushFaceLeavesNoSliver) {
+  // B's face coincides with A's face (x = 2): difference must not leave a zero-thick skin.
+  Pair p = MakePair(BoxMesh({0, 0, 0}, {2, 2, 2}), BoxMesh({1, -1, -1}, {2, 3, 3}));
+  TriMesh t = p.k->ToMesh(p.k->Boolean(Op::kDifference, p.a, p.b));
+  ExpectClosedManifold(t);
+  EXPECT_DOUBLE_EQ(SignedVolume(t), 4.0);
+}
+
+TEST(Boolean, TJunctionsAreRemoved) {
+  // A small box on top of a big one: the big top face meets the small box's edges.
+  Pair p = MakePair(BoxMesh({0, 0, 0}, {4, 4, 1}), BoxMesh({1, 1, 1}, {2, 2, 2}));
+  TriMesh t = p.k->ToMesh(p.k->Boolean(Op::kUnion, p.a, p.b));
+  ExpectClosedManifold(t);
+  EXPECT_DOUBLE_EQ(SignedVolume(t), 17.0);
+}
+
+TEST(Boolean, OctahedronMinusBoxMaterials) {
+  Pair p = MakePair(OctaMesh({0, 0, 0}, {2, 2, 2}), BoxMesh({0, 0, 0}, {3, 3, 3}));
+  Solid r = p.k->Boolean(Op::kDifference, p.a, p.b);
+  TriMesh t = p.k->ToMesh(r);
+  ExpectClosedManifold(t);
+  // Octahedron volume 4/3 r^3 = 32/3; one octant removed.
+  EXPECT_NEAR(SignedVolume(t), 32.0 / 3.0 * 7.0 / 8.0, 1e-12);
+  bool sawA = false, sawB = false;
+  for (uint32_t m : t.triangleMaterial) (m == 0 ? sawA : sawB) = true;
+  EXPECT_TRUE(sawA && sawB);
+}
