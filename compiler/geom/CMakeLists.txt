@@ -1,0 +1,21 @@
+# compiler/geom: primitive geometry and OpenSCAD-2021.01-identical tessellation (bspcsg_geom).
+# 2D geometry goes through Clipper 1 (Debian libpolyclipping-dev), the library OpenSCAD 2021.01 uses.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+find_package(Boost REQUIRED)
+add_library(bspcsg_geom
+  fragments.cpp
+  predicates.cpp
+  soup.cpp
+  primitives.cpp
+  polygon2d.cpp
+  ops2d.cpp
+  triangulate.cpp
+  extrude.cpp
+  hull3d.cpp
+  minkowski.cpp
+  resize.cpp
+)
+target_include_directories(bspcsg_geom
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
+target_link_libraries(bspcsg_geom PUBLIC bspcsg_runtime PRIVATE PkgConfig::POLYCLIPPING Boost::headers)

@@ -1,0 +1,22 @@
+// geom/minkowski.h — 3D Minkowski sum as convex pieces whose union is the result.
+#pragma once
+#include <vector>
+
+#include "bspcsg/mesh.h"
+#include "geom/result.h"
+
+namespace bspcsg::geom {
+
+// Is the closed mesh convex? (every edge locally convex, checked exactly; open meshes: false)
+bool IsConvex(const PolyMesh& mesh);
+
+// Supported cases:
+//  * a and b convex: one piece, Hull3D of all pairwise vertex sums;
+//  * exactly one of them non-convex (say a; the sum is commutative): for every triangle t of a,
+//    Hull3D(t ⊕ b), plus a translated by b's first vertex (fills a's interior); the caller
+//    unions the pieces with the exact kernel;
+//  * both non-convex: error (decompose one of them into convex parts first).
+// Empty operands give an empty list. Degenerate triangles of a (zero area) are skipped.
+Result<std::vector<PolyMesh>> Minkowski(const PolyMesh& a, const PolyMesh& b);
+
+}  // namespace bspcsg::geom

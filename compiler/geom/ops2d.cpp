@@ -1,0 +1,188 @@
+// geom/ops2d.cpp — 2D booleans, offset, hull and projection (OpenSCAD 2021.01 GeometryEvaluator
+// + ClipperUtils semantics, on the same Clipper 1 library).
+#include "geom/ops2d.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "geom/clipper_bridge.h"
+#include "geom/predicates.h"
+
+namespace bspcsg::geom {
+namespace {
+constexpr double kMiterLimit = 1000000.0;  // OpenSCAD's offset(delta=) miter limit
+const char* kRangeError = "2D coordinates out of range (limit kMaxClipperCoord)";
+}  // namespace
+
+Result<Polygon2d> Boolean2d(Op2d op, const std::vector<Polygon2d>& shapes) {
+  if (shapes.empty()) return Success(Polygon2d{});
+  if (shapes.size() == 1) return Success(shapes[0]);  // OpenSCAD passes a lone child through
+  std::vector<ClipperLib::Paths> all(shapes.size());
+  for (size_t i = 0; i < shapes.size(); ++i)
+    if (!clip::SanitizedPaths(shapes[i], &all[i])) return Result<Polygon2d>::Fail(kRangeError);
+  ClipperLib::Clipper clipper;
+  ClipperLib::PolyTree result;
+  if (op == Op2d::kIntersection) {
+    ClipperLib::Paths source = all[0];
+    for (size_t i = 1; i < all.size(); ++i) {
+      clipper.AddPaths(source, ClipperLib::ptSubject, true);
+      clipper.AddPaths(all[i], ClipperLib::ptClip, true);
+      clipper.Execute(ClipperLib::ctIntersection, result, ClipperLib::pftNonZero,
+                      ClipperLib::pftNonZero);
+      if (i + 1 != all.size()) {
+        ClipperLib::PolyTreeToPaths(result, source);
+        clipper.Clear();
+      }
+    }
+    return Success(clip::FromTree(result));
+  }
+  for (size_t i = 0; i < all.size(); ++i)
+    clipper.AddPaths(all[i], i == 0 ? ClipperLib::ptSubject : ClipperLib::ptClip, true);
+  clipper.Execute(op == Op2d::kUnion ? ClipperLib::ctUnion : ClipperLib::ctDifference, result,
+                  ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  return Success(clip::FromTree(result));
+}
+
+Result<Polygon2d> Offset(const Polygon2d& shape, const OffsetParams& p) {
+  if (!std::isfinite(p.amount)) return Result<Polygon2d>::Fail("offset(): amount must be finite");
+  if (shape.Empty()) return Success(Polygon2d{});
+  ClipperLib::JoinType join = p.round     ? ClipperLib::jtRound
+                              : p.chamfer ? ClipperLib::jtSquare
+                                          : ClipperLib::jtMiter;
+  double arcTolerance = 0;
+  if (p.round) {
+    Result<int> n = Fragments(std::fabs(p.amount), p.fp);
+    if (!n.Ok()) return Result<Polygon2d>::Fail("offset(): " + n.error);
+    arcTolerance = std::fabs(p.amount) * (1 - CosDeg(180.0 / n.value));
+  }
+  ClipperLib::Paths paths;
+  if (!clip::ToPaths(shape, &paths)) return Result<Polygon2d>::Fail(kRangeError);
+  ClipperLib::ClipperOffset co(join == ClipperLib::jtMiter ? kMiterLimit : 2.0,
+                               p.round ? arcTolerance * kClipperScale : 0.25);
+  co.AddPaths(paths, join, ClipperLib::etClosedPolygon);
+  ClipperLib::PolyTree tree;
+  co.Execute(tree, p.amount * kClipperScale);
+  return Success(clip::FromTree(tree));
+}
+
+Result<Polygon2d> Hull2d(const std::vector<Polygon2d>& shapes) {
+  std::vector<Vec2> pts;
+  for (const Polygon2d& s : shapes)
+    for (const Outline2d& o : s.outlines)
+      for (const Vec2& v : o.vertices) {
+        if (!std::isfinite(v[0]) || !std::isfinite(v[1]))
+          return Result<Polygon2d>::Fail("hull(): non-finite 2D point");
+        pts.push_back(v);
+      }
+  std::sort(pts.begin(), pts.end());
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  Polygon2d out;
+  if (pts.size() < 3) return Success(out);
+  // Andrew's monotone chain, exact turns; collinear points dropped. Starts at the
+  // lexicographically smallest point, counter-clockwise (CGAL's convex_hull_2 order).
+  std::vector<Vec2> h(2 * pts.size());
+  size_t k = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && pred::Orient2d(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && pred::Orient2d(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  h.resize(k - 1);
+  if (h.size() < 3) return Success(out);
+  out.outlines.push_back({h, true});
+  return Success(out);
+}
+
+namespace {
+// Section loops of a closed triangle mesh with the plane z = 0, vertices at z = 0 classified as
+// `zeroAbove` (above) or below: the cross-section just below (resp. above) the plane.
+void SectionPaths(const TriMesh& tm, bool zeroAbove, ClipperLib::Paths* out) {
+  auto above = [&](const Vec3& p) { return zeroAbove ? p[2] >= 0 : p[2] > 0; };
+  // Each triangle crossing the plane gives a directed segment; with outward normals, walking
+  // the segment from "in" to "out" keeps the solid's section on the left (CCW outer loops).
+  for (const auto& t : tm.triangles) {
+    const Vec3* v[3] = {&tm.vertices[t[0]], &tm.vertices[t[1]], &tm.vertices[t[2]]};
+    bool up[3] = {above(*v[0]), above(*v[1]), above(*v[2])};
+    if (up[0] == up[1] && up[1] == up[2]) continue;
+    // Edge i→i+1 going down gives the segment's start, going up its end; reversing every
+    // segment would do as well (non-zero fill only needs consistency).
+    Vec2 start{}, end{};
+    for (int i = 0; i < 3; ++i) {
+      const Vec3& a = *v[i];
+      const Vec3& b = *v[(i + 1) % 3];
+      if (up[i] == up[(i + 1) % 3]) continue;
+      // The same edge in the neighbouring triangle must give the same bits: canonical order.
+      const Vec3& p = a < b ? a : b;
+      const Vec3& q = a < b ? b : a;
+      double s = p[2] / (p[2] - q[2]);
+      Vec2 x{p[0] + (q[0] - p[0]) * s, p[1] + (q[1] - p[1]) * s};
+      if (up[i]) start = x; else end = x;
+    }
+    ClipperLib::Path seg;
+    for (const Vec2& q : {start, end})
+      seg.emplace_back(static_cast<ClipperLib::cInt>(q[0] * kClipperScale),
+                       static_cast<ClipperLib::cInt>(q[1] * kClipperScale));
+    out->push_back(seg);
+  }
+}
+
+// Chains directed segments (exact integer endpoints) into closed loops.
+ClipperLib::Paths ChainSegments(const ClipperLib::Paths& segs) {
+  std::multimap<std::pair<ClipperLib::cInt, ClipperLib::cInt>, size_t> byStart;
+  for (size_t i = 0; i < segs.size(); ++i) byStart.insert({{segs[i][0].X, segs[i][0].Y}, i});
+  std::vector<bool> used(segs.size(), false);
+  ClipperLib::Paths loops;
+  for (size_t i = 0; i < segs.size(); ++i) {
+    if (used[i]) continue;
+    ClipperLib::Path loop;
+    size_t cur = i;
+    while (!used[cur]) {
+      used[cur] = true;
+      loop.push_back(segs[cur][0]);
+      auto range = byStart.equal_range({segs[cur][1].X, segs[cur][1].Y});
+      size_t next = cur;
+      for (auto it = range.first; it != range.second; ++it)
+        if (!used[it->second]) { next = it->second; break; }
+      if (next == cur) break;
+      cur = next;
+    }
+    if (loop.size() >= 3) loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+}  // namespace
+
+Result<Polygon2d> Projection(const PolyMesh& mesh, bool cut) {
+  for (const Vec3& v : mesh.vertices)
+    for (double c : v)
+      if (!std::isfinite(c) || std::fabs(c) * kClipperScale > kMaxClipperCoord)
+        return Result<Polygon2d>::Fail(std::string("projection(): ") + kRangeError);
+  ClipperLib::PolyTree tree;
+  if (!cut) {
+    ClipperLib::Clipper sum;
+    for (const auto& f : mesh.faces) {
+      Outline2d o;
+      for (uint32_t i : f) o.vertices.push_back({mesh.vertices[i][0], mesh.vertices[i][1]});
+      ClipperLib::Path p;
+      clip::ToPath(o, false, &p);  // oriented up, as OpenSCAD's project()
+      sum.AddPath(p, ClipperLib::ptSubject, true);
+    }
+    sum.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    return Success(clip::FromTree(tree));
+  }
+  TriMesh tm = Triangulate(mesh);
+  ClipperLib::Paths below, above;
+  SectionPaths(tm, true, &below);
+  SectionPaths(tm, false, &above);
+  ClipperLib::Clipper c;
+  c.AddPaths(ChainSegments(below), ClipperLib::ptSubject, true);
+  c.AddPaths(ChainSegments(above), ClipperLib::ptClip, true);
+  c.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  return Success(clip::FromTree(tree));
+}
+
+}  // namespace bspcsg::geom

@@ -1,0 +1,113 @@
+// geom/polygon2d.cpp — Polygon2d basics (area, affine transform) and the Clipper bridge.
+#include "geom/polygon2d.h"
+
+#include <cmath>
+
+#include "geom/clipper_bridge.h"
+
+namespace bspcsg::geom {
+namespace clip {
+
+bool ToPath(const Outline2d& outline, bool keepOrientation, ClipperLib::Path* out) {
+  out->clear();
+  out->reserve(outline.vertices.size());
+  for (const Vec2& v : outline.vertices) {
+    double x = v[0] * kClipperScale, y = v[1] * kClipperScale;
+    if (!std::isfinite(x) || !std::isfinite(y) || std::fabs(x) > kMaxClipperCoord ||
+        std::fabs(y) > kMaxClipperCoord)
+      return false;
+    // OpenSCAD: IntPoint(v * CLIPPER_SCALE) — the double → cInt conversion truncates.
+    out->emplace_back(static_cast<ClipperLib::cInt>(x), static_cast<ClipperLib::cInt>(y));
+  }
+  // "Make sure all polygons point up" (OpenSCAD), unless the shape is already sanitised.
+  if (!keepOrientation && !ClipperLib::Orientation(*out)) std::reverse(out->begin(), out->end());
+  return true;
+}
+
+bool ToPaths(const Polygon2d& poly, ClipperLib::Paths* out) {
+  out->clear();
+  for (const Outline2d& o : poly.outlines) {
+    ClipperLib::Path p;
+    if (!ToPath(o, poly.sanitized, &p)) return false;
+    out->push_back(std::move(p));
+  }
+  return true;
+}
+
+Polygon2d FromTree(const ClipperLib::PolyTree& tree) {
+  Polygon2d result;
+  for (const ClipperLib::PolyNode* node = tree.GetFirst(); node; node = node->GetNext()) {
+    Outline2d outline;
+    outline.positive = ClipperLib::Orientation(node->Contour);
+    ClipperLib::Path cleaned;
+    ClipperLib::CleanPolygon(node->Contour, cleaned);
+    if (cleaned.size() < 3) continue;
+    for (const ClipperLib::IntPoint& ip : cleaned)
+      outline.vertices.push_back({1.0 * ip.X / kClipperScale, 1.0 * ip.Y / kClipperScale});
+    result.outlines.push_back(std::move(outline));
+  }
+  result.sanitized = true;
+  return result;
+}
+
+void SanitizeTree(const ClipperLib::Paths& paths, ClipperLib::PolyTree* out) {
+  ClipperLib::Clipper clipper;
+  clipper.AddPaths(paths, ClipperLib::ptSubject, true);
+  clipper.Execute(ClipperLib::ctUnion, *out, ClipperLib::pftEvenOdd);
+}
+
+bool SanitizedPaths(const Polygon2d& poly, ClipperLib::Paths* out) {
+  if (!ToPaths(poly, out)) return false;
+  if (!poly.sanitized) {
+    ClipperLib::PolyTree tree;
+    SanitizeTree(*out, &tree);
+    ClipperLib::PolyTreeToPaths(tree, *out);
+  }
+  return true;
+}
+
+}  // namespace clip
+
+double SignedArea(const Outline2d& o) {
+  double a = 0;
+  size_t n = o.vertices.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2& p = o.vertices[i];
+    const Vec2& q = o.vertices[(i + 1) % n];
+    a += p[0] * q[1] - q[0] * p[1];
+  }
+  return a / 2;
+}
+
+double SignedArea(const Polygon2d& poly) {
+  double a = 0;
+  for (const Outline2d& o : poly.outlines) a += SignedArea(o);
+  return a;
+}
+
+Result<Polygon2d> Transform(const Polygon2d& poly, const Affine2& m) {
+  double det = m.a * m.d - m.b * m.c;
+  for (double v : {m.a, m.b, m.c, m.d, m.tx, m.ty})
+    if (!std::isfinite(v)) return Result<Polygon2d>::Fail("non-finite 2D transform");
+  Polygon2d out;
+  if (det == 0) return Success(out);
+  out = poly;
+  for (Outline2d& o : out.outlines)
+    for (Vec2& v : o.vertices) {
+      Vec2 p = v;
+      v = {m.a * p[0] + m.b * p[1] + m.tx, m.c * p[0] + m.d * p[1] + m.ty};
+    }
+  if (det < 0) {
+    // Mirroring flips orientation; OpenSCAD re-sanitises (quantises) the result.
+    ClipperLib::Paths paths;
+    out.sanitized = false;
+    if (!clip::ToPaths(out, &paths))
+      return Result<Polygon2d>::Fail("2D coordinates out of range (limit kMaxClipperCoord)");
+    ClipperLib::PolyTree tree;
+    clip::SanitizeTree(paths, &tree);
+    return Success(clip::FromTree(tree));
+  }
+  return Success(out);
+}
+
+}  // namespace bspcsg::geom

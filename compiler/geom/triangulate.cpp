@@ -1,0 +1,270 @@
+// geom/triangulate.cpp — hole bridging + ear clipping over a doubly linked vertex ring.
+//
+// Notation: a ring is a circular list of nodes, each naming a vertex index; the region lies on
+// the left of every ring edge (outer CCW, holes CW). Bridging a hole splices it into the ring
+// through two coincident copies of the bridge end points, giving one weakly simple ring.
+#include "geom/triangulate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "geom/predicates.h"
+
+namespace bspcsg::geom {
+namespace {
+
+struct Ring {
+  const std::vector<Vec2>* pts;
+  std::vector<uint32_t> vert;  // node → vertex index
+  std::vector<int> prev, next;
+
+  const Vec2& P(int n) const { return (*pts)[vert[n]]; }
+  int Add(uint32_t v) {
+    vert.push_back(v);
+    prev.push_back(-1);
+    next.push_back(-1);
+    return static_cast<int>(vert.size()) - 1;
+  }
+  // Builds a closed loop of new nodes over `ids` and returns its first node.
+  int Loop(const std::vector<uint32_t>& ids) {
+    int first = -1, last = -1;
+    for (uint32_t v : ids) {
+      int n = Add(v);
+      if (first < 0) first = n;
+      else next[last] = n, prev[n] = last;
+      last = n;
+    }
+    next[last] = first;
+    prev[first] = last;
+    return first;
+  }
+};
+
+bool Same(const Vec2& a, const Vec2& b) { return a[0] == b[0] && a[1] == b[1]; }
+
+// Point strictly inside (+1), on the boundary (0) or outside (−1) of a closed outline.
+int PointInOutline(const Vec2& p, const std::vector<Vec2>& poly) {
+  bool inside = false;
+  size_t n = poly.size();
+  for (size_t i = 0, j = n - 1; i < n; j = i++) {
+    const Vec2& a = poly[j];
+    const Vec2& b = poly[i];
+    if ((a[1] > p[1]) != (b[1] > p[1])) {
+      int o = pred::Orient2d(a, b, p);
+      if (o == 0) return 0;
+      // crossing to the right of p iff p is left of the upward edge
+      if ((o > 0) == (b[1] > a[1])) inside = !inside;
+    } else if (a[1] == p[1] && b[1] == p[1] &&
+               std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0])) {
+      return 0;
+    } else if (Same(a, p)) {
+      return 0;
+    }
+  }
+  return inside ? 1 : -1;
+}
+
+// Do the closed segments ab and cd intersect (touching counts)?
+bool SegmentsMeet(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  int o1 = pred::Orient2d(a, b, c), o2 = pred::Orient2d(a, b, d);
+  int o3 = pred::Orient2d(c, d, a), o4 = pred::Orient2d(c, d, b);
+  if (o1 != o2 && o3 != o4 && o1 * o2 <= 0 && o3 * o4 <= 0) {
+    if (o1 != 0 || o2 != 0) return true;
+  }
+  auto onSeg = [](const Vec2& p, const Vec2& q, const Vec2& r) {  // r on segment pq, collinear
+    return std::min(p[0], q[0]) <= r[0] && r[0] <= std::max(p[0], q[0]) &&
+           std::min(p[1], q[1]) <= r[1] && r[1] <= std::max(p[1], q[1]);
+  };
+  if (o1 == 0 && onSeg(a, b, c)) return true;
+  if (o2 == 0 && onSeg(a, b, d)) return true;
+  if (o3 == 0 && onSeg(c, d, a)) return true;
+  if (o4 == 0 && onSeg(c, d, b)) return true;
+  return false;
+}
+
+// Does the direction b→q leave node b into the region (inside b's interior wedge)?
+bool InWedge(const Ring& r, int b, const Vec2& q) {
+  const Vec2& pa = r.P(r.prev[b]);
+  const Vec2& pb = r.P(b);
+  const Vec2& pc = r.P(r.next[b]);
+  int convex = pred::Orient2d(pa, pb, pc);
+  int l1 = pred::Orient2d(pa, pb, q), l2 = pred::Orient2d(pb, pc, q);
+  if (convex > 0) return l1 > 0 && l2 > 0;
+  return l1 > 0 || l2 > 0;
+}
+
+// Splices the hole ring starting at node `h` into the ring containing node `o` via the bridge
+// o → h: ... o, h, ..., h', o', ...
+void Splice(Ring& r, int o, int h) {
+  int o2 = r.Add(r.vert[o]);
+  int h2 = r.Add(r.vert[h]);
+  int on = r.next[o], hp = r.prev[h];
+  r.next[o] = h; r.prev[h] = o;
+  r.next[hp] = h2; r.prev[h2] = hp;
+  r.next[h2] = o2; r.prev[o2] = h2;
+  r.next[o2] = on; r.prev[on] = o2;
+}
+
+// Bridges the hole whose nodes are `holeNodes` (starting with its leftmost) into the ring that
+// contains `outerStart`: the nearest ring vertex visible from the hole vertex.
+void Bridge(Ring& r, int outerStart, int holeNode) {
+  std::vector<int> ringNodes;
+  int n = outerStart;
+  do { ringNodes.push_back(n); n = r.next[n]; } while (n != outerStart);
+  const Vec2 m = r.P(holeNode);
+  std::vector<int> cand = ringNodes;
+  auto d2 = [&](int k) {
+    double dx = r.P(k)[0] - m[0], dy = r.P(k)[1] - m[1];
+    return dx * dx + dy * dy;
+  };
+  std::stable_sort(cand.begin(), cand.end(), [&](int a, int b) { return d2(a) < d2(b); });
+  // Every edge that could block: the ring's and the hole's.
+  std::vector<std::pair<int, int>> edges;
+  for (int k : ringNodes) edges.push_back({k, r.next[k]});
+  n = holeNode;
+  do { edges.push_back({n, r.next[n]}); n = r.next[n]; } while (n != holeNode);
+  for (int c : cand) {
+    const Vec2& v = r.P(c);
+    if (Same(v, m)) {  // the hole touches the ring here: bridge at zero length
+      if (InWedge(r, c, r.P(r.next[holeNode]))) { Splice(r, c, holeNode); return; }
+      continue;
+    }
+    if (!InWedge(r, c, m) || !InWedge(r, holeNode, v)) continue;
+    bool blocked = false;
+    for (auto [a, b] : edges) {
+      const Vec2& pa = r.P(a);
+      const Vec2& pb = r.P(b);
+      bool touchesV = Same(pa, v) || Same(pb, v), touchesM = Same(pa, m) || Same(pb, m);
+      if (touchesV || touchesM) {
+        // Edges at an end point block only if they run along the bridge.
+        const Vec2& other = touchesV ? (Same(pa, v) ? pb : pa) : (Same(pa, m) ? pb : pa);
+        if (touchesV && touchesM) continue;  // an edge from v to m: the bridge runs along it
+        if (pred::Orient2d(v, m, other) == 0 &&
+            (other[0] - v[0]) * (m[0] - v[0]) + (other[1] - v[1]) * (m[1] - v[1]) > 0 &&
+            (other[0] - m[0]) * (v[0] - m[0]) + (other[1] - m[1]) * (v[1] - m[1]) > 0) {
+          blocked = true;
+          break;
+        }
+        continue;
+      }
+      if (SegmentsMeet(v, m, pa, pb)) { blocked = true; break; }
+    }
+    if (!blocked) { Splice(r, c, holeNode); return; }
+  }
+  // No visible vertex (should not happen for valid input): bridge to the nearest anyway.
+  Splice(r, cand.front(), holeNode);
+}
+
+bool InTriangle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& p) {
+  return pred::Orient2d(a, b, p) >= 0 && pred::Orient2d(b, c, p) >= 0 &&
+         pred::Orient2d(c, a, p) >= 0;
+}
+
+void ClipEars(Ring& r, int start, std::vector<Tri>* out) {
+  int count = 0;
+  std::vector<int> reflex;  // candidates that may lie inside an ear (reflex or flat nodes)
+  std::vector<char> removed(r.vert.size(), 0);
+  auto turn = [&](int b) { return pred::Orient2d(r.P(r.prev[b]), r.P(b), r.P(r.next[b])); };
+  int n = start;
+  do {
+    ++count;
+    if (turn(n) <= 0) reflex.push_back(n);
+    n = r.next[n];
+  } while (n != start);
+  auto isEar = [&](int b) {
+    int a = r.prev[b], c = r.next[b];
+    const Vec2 &pa = r.P(a), &pb = r.P(b), &pc = r.P(c);
+    if (pred::Orient2d(pa, pb, pc) <= 0) return false;
+    for (int p : reflex) {
+      if (removed[p] || p == a || p == b || p == c) continue;
+      const Vec2& pp = r.P(p);
+      if (Same(pp, pa) || Same(pp, pb) || Same(pp, pc)) continue;
+      if (InTriangle(pa, pb, pc, pp)) return false;
+    }
+    return true;
+  };
+  auto clip = [&](int b) {
+    int a = r.prev[b], c = r.next[b];
+    out->push_back({r.vert[a], r.vert[b], r.vert[c]});
+    r.next[a] = c;
+    r.prev[c] = a;
+    removed[b] = 1;
+    --count;
+    return a;
+  };
+  int cur = start, stall = 0;
+  while (count > 3) {
+    if (isEar(cur)) {
+      cur = clip(cur);  // the neighbours may have become ears
+      stall = 0;
+      continue;
+    }
+    cur = r.next[cur];
+    if (++stall > count) {
+      // No ear (degenerate input): clip the first non-reflex vertex to make progress.
+      int b = cur;
+      for (int k = 0; k < count; ++k, b = r.next[b])
+        if (turn(b) >= 0) break;
+      cur = clip(b);
+      stall = 0;
+    }
+  }
+  if (count == 3) out->push_back({r.vert[r.prev[cur]], r.vert[cur], r.vert[r.next[cur]]});
+}
+
+}  // namespace
+
+std::vector<Tri> TriangulateShape(const Polygon2d& shape) {
+  std::vector<Vec2> pts;
+  std::vector<std::vector<uint32_t>> ids(shape.outlines.size());
+  std::vector<double> area(shape.outlines.size());
+  for (size_t o = 0; o < shape.outlines.size(); ++o) {
+    for (const Vec2& v : shape.outlines[o].vertices) {
+      ids[o].push_back(static_cast<uint32_t>(pts.size()));
+      pts.push_back(v);
+    }
+    area[o] = SignedArea(shape.outlines[o]);
+  }
+  std::vector<size_t> outers, holes;
+  for (size_t o = 0; o < ids.size(); ++o) {
+    if (ids[o].size() < 3 || area[o] == 0) continue;
+    (area[o] > 0 ? outers : holes).push_back(o);
+  }
+  // Each hole belongs to the smallest outer that no hole vertex lies strictly outside of.
+  std::vector<std::vector<size_t>> holesOf(ids.size());
+  for (size_t h : holes) {
+    size_t best = SIZE_MAX;
+    for (size_t o : outers) {
+      if (area[o] < -area[h]) continue;
+      const auto& poly = shape.outlines[o].vertices;
+      bool inside = true;
+      for (const Vec2& v : shape.outlines[h].vertices)
+        if (PointInOutline(v, poly) < 0) { inside = false; break; }
+      if (inside && (best == SIZE_MAX || area[o] < area[best])) best = o;
+    }
+    if (best != SIZE_MAX) holesOf[best].push_back(h);
+  }
+  std::vector<Tri> out;
+  for (size_t o : outers) {
+    Ring r;
+    r.pts = &pts;
+    int start = r.Loop(ids[o]);
+    // Bridge holes in order of their leftmost vertex (leftmost first keeps bridges short).
+    std::vector<std::pair<int, Vec2>> hs;
+    for (size_t h : holesOf[o]) {
+      int first = r.Loop(ids[h]);
+      int best = first;
+      for (int n = r.next[first]; n != first; n = r.next[n])
+        if (r.P(n) < r.P(best)) best = n;
+      hs.push_back({best, r.P(best)});
+    }
+    std::stable_sort(hs.begin(), hs.end(),
+                     [](const auto& a, const auto& b) { return a.second < b.second; });
+    for (const auto& [node, p] : hs) Bridge(r, start, node);
+    ClipEars(r, start, &out);
+  }
+  return out;
+}
+
+}  // namespace bspcsg::geom
