@@ -9,6 +9,7 @@ add_library(bspcsg_runtime
   src/merge.cpp
   src/boundary.cpp
   src/assemble.cpp
+  src/cells.cpp
   src/kernel.cpp
 )
 target_include_directories(bspcsg_runtime

@@ -50,6 +50,8 @@ NodeId ComplementTree(Core& core, NodeId a);
 void ClipBoundary(Core& core, const std::vector<Poly>& faces, NodeId other, OpTable op,
                   bool facesAreA, std::vector<Poly>* out);
 
+double CellVolume(const Core& core, NodeId root, const int64_t lo[3], const int64_t hi[3]);
+
 TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep);
 
 }  // namespace bspcsg::kernel

@@ -402,7 +402,8 @@ SolidSizes Kernel::Sizes(const Solid& s) const {
 }
 
 double Kernel::CellVolume(const Solid& s) {
-  return 0;  // implemented in cells.cpp
+  double v = kernel::CellVolume(impl_->core, s.root_, impl_->lo, impl_->hi);
+  return v * impl_->step * impl_->step * impl_->step;
 }
 
 }  // namespace bspcsg

@@ -103,3 +103,14 @@ TEST(Boolean, OctahedronMinusBoxMaterials) {
   for (uint32_t m : t.triangleMaterial) (m == 0 ? sawA : sawB) = true;
   EXPECT_TRUE(sawA && sawB);
 }
+
+TEST(CellVolume, MatchesMeshVolumeForBoxesAndOctahedra) {
+  Pair p = MakePair(OctaMesh({1, 1, 1}, {1.5, 1.0, 2.0}), BoxMesh({0.5, 0.5, 0.5}, {3, 3, 3}));
+  for (Op op : {Op::kUnion, Op::kIntersection, Op::kDifference, Op::kXor}) {
+    Solid r = p.k->Boolean(op, p.a, p.b);
+    double mesh = SignedVolume(p.k->ToMesh(r));
+    double cells = p.k->CellVolume(r);
+    EXPECT_NEAR(mesh, cells, 1e-9 * std::max(1.0, std::fabs(mesh))) << int(op);
+  }
+  EXPECT_NEAR(p.k->CellVolume(p.a), 4.0 / 3.0 * 1.5 * 1.0 * 2.0, 1e-9);
+}

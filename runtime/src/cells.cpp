@@ -1,0 +1,108 @@
+// cells.cpp — volume of a BSP's IN cells: each cell is the box clipped by the half-spaces on
+// its path (convex polytope clipping in doubles), its volume by the divergence theorem.
+// An independent check of the boundary mesh (tests compare the two).
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "internal.h"
+
+namespace bspcsg::kernel {
+
+namespace {
+using P3 = std::array<double, 3>;
+using Face = std::vector<P3>;
+using Polytope = std::vector<Face>;
+
+double FaceVolume(const Face& f) {
+  double v = 0;
+  for (size_t i = 2; i < f.size(); ++i) {
+    const P3 &a = f[0], &b = f[i - 1], &c = f[i];
+    v += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+         a[2] * (b[0] * c[1] - b[1] * c[0]);
+  }
+  return v / 6;
+}
+
+// Keeps the part of `poly` with n·x + d <= 0; the new cap faces outward along +n.
+Polytope Clip(const Polytope& poly, const double n[3], double d) {
+  Polytope out;
+  std::vector<P3> cap;
+  for (const Face& f : poly) {
+    Face g;
+    const size_t m = f.size();
+    for (size_t i = 0; i < m; ++i) {
+      const P3& a = f[i];
+      const P3& b = f[(i + 1) % m];
+      double va = n[0] * a[0] + n[1] * a[1] + n[2] * a[2] + d;
+      double vb = n[0] * b[0] + n[1] * b[1] + n[2] * b[2] + d;
+      if (va <= 0) g.push_back(a);
+      if ((va < 0 && vb > 0) || (va > 0 && vb < 0)) {
+        double t = va / (va - vb);
+        P3 x = {a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2])};
+        g.push_back(x);
+        cap.push_back(x);
+      } else if (va == 0) {
+        cap.push_back(a);
+      }
+    }
+    if (g.size() >= 3) out.push_back(std::move(g));
+  }
+  if (cap.size() >= 3) {
+    P3 c = {0, 0, 0};
+    for (auto& p : cap)
+      for (int k = 0; k < 3; ++k) c[k] += p[k] / double(cap.size());
+    // Basis (u, w) of the plane with u × w = n.
+    double u[3] = {1, 0, 0};
+    if (std::fabs(n[0]) > 0.9) u[0] = 0, u[1] = 1;
+    double dot = u[0] * n[0] + u[1] * n[1] + u[2] * n[2];
+    for (int k = 0; k < 3; ++k) u[k] -= dot * n[k];
+    double l = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    for (double& x : u) x /= l;
+    double w[3] = {n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2], n[0] * u[1] - n[1] * u[0]};
+    std::sort(cap.begin(), cap.end(), [&](const P3& a, const P3& b) {
+      double aa = std::atan2((a[0] - c[0]) * w[0] + (a[1] - c[1]) * w[1] + (a[2] - c[2]) * w[2],
+                             (a[0] - c[0]) * u[0] + (a[1] - c[1]) * u[1] + (a[2] - c[2]) * u[2]);
+      double bb = std::atan2((b[0] - c[0]) * w[0] + (b[1] - c[1]) * w[1] + (b[2] - c[2]) * w[2],
+                             (b[0] - c[0]) * u[0] + (b[1] - c[1]) * u[1] + (b[2] - c[2]) * u[2]);
+      return aa < bb;
+    });
+    out.push_back(std::move(cap));
+  }
+  return out;
+}
+
+struct CellWalker {
+  const Core& core;
+  double volume = 0;
+  void Walk(NodeId n, const Polytope& cell) {
+    if (cell.size() < 4) return;
+    if (n == kIn) {
+      for (const Face& f : cell) volume += FaceVolume(f);
+      return;
+    }
+    if (n == kOut) return;
+    const Node& N = core.nodes.Get(n);
+    const Plane& P = core.planes.Get(N.plane);
+    double neg[3] = {-P.un[0], -P.un[1], -P.un[2]};
+    NodeId below = N.below, above = N.above;
+    Walk(below, Clip(cell, P.un, P.ud));
+    Walk(above, Clip(cell, neg, -P.ud));
+  }
+};
+}  // namespace
+
+double CellVolume(const Core& core, NodeId root, const int64_t lo[3], const int64_t hi[3]) {
+  Polytope box;
+  auto V = [&](int i) {
+    return P3{double((i & 1) ? hi[0] : lo[0]), double((i & 2) ? hi[1] : lo[1]),
+              double((i & 4) ? hi[2] : lo[2])};
+  };
+  int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (auto& f : faces) box.push_back({V(f[0]), V(f[1]), V(f[2]), V(f[3])});
+  CellWalker w{core};
+  w.Walk(root, box);
+  return w.volume;
+}
+
+}  // namespace bspcsg::kernel
