@@ -65,6 +65,12 @@ int DecodeUtf8(const unsigned char* p, uint32_t n, uint32_t* cp, bool* valid) {
   return len;
 }
 
+int DecodeUtf8Length(const char* p, uint32_t n) {
+  uint32_t cp;
+  bool valid;
+  return DecodeUtf8(reinterpret_cast<const unsigned char*>(p), n, &cp, &valid);
+}
+
 double ParseDouble(const char* begin, const char* end) {
   double v = 0;
   auto r = std::from_chars(begin, end, v);
@@ -312,24 +318,73 @@ Token Lexer::Next() {
       case '"': return LexString(start, loc);
       default: break;
     }
-    // Not a token: report and skip the whole (UTF-8) character.
+    // Not a token: report and skip the character (a non-ASCII one with the rest of its word).
     --f.pos;
-    uint32_t cp;
-    bool valid;
-    int len = DecodeUtf8(reinterpret_cast<const unsigned char*>(f.text + f.pos), f.size - f.pos,
-                         &cp, &valid);
-    f.pos += len;
+    if (static_cast<unsigned char>(c) >= 0x80) return LexInvalidWord(start, f.pos);
     char buf[64];
-    if (!valid) {
-      std::snprintf(buf, sizeof buf, "invalid byte 0x%02X (not UTF-8)", cp);
-    } else if (cp >= 0x21 && cp < 0x7F) {
-      std::snprintf(buf, sizeof buf, "invalid character '%c'", static_cast<char>(cp));
+    if (c >= 0x21 && c < 0x7F) {
+      std::snprintf(buf, sizeof buf, "invalid character '%c'", c);
     } else {
-      std::snprintf(buf, sizeof buf, "invalid character U+%04X", cp);
+      std::snprintf(buf, sizeof buf, "invalid character U+%04X", static_cast<unsigned>(c));
     }
+    ++f.pos;
     Error(loc, buf);
     return Make(Tok::kError, start, loc);
   }
+}
+
+bool Lexer::AtNonAsciiWordByte() const {
+  const Frame& f = stack_.back();
+  if (f.pos >= f.size) return false;
+  auto b = [&](uint32_t i) {
+    return f.pos + i < f.size ? static_cast<unsigned char>(f.text[f.pos + i]) : 0u;
+  };
+  if (b(0) < 0x80) return false;
+  // Non-ASCII whitespace ends a word.
+  if (b(0) == 0xA0 || (b(0) == 0xC2 && b(1) == 0xA0) ||
+      (b(0) == 0xEF && b(1) == 0xBB && b(2) == 0xBF)) {
+    return false;
+  }
+  return true;
+}
+
+// A word made of identifier characters and at least one non-ASCII character (`größe`): one
+// error, at the first invalid character, for the whole word.
+Token Lexer::LexInvalidWord(uint32_t start, uint32_t badPos) {
+  Frame& f = stack_.back();
+  SourceLoc startLoc{f.file, f.line, start - f.lineStart + 1};
+  SourceLoc badLoc{f.file, f.line, badPos - f.lineStart + 1};
+  uint32_t cp = 0;
+  bool valid = true;
+  DecodeUtf8(reinterpret_cast<const unsigned char*>(f.text + badPos), f.size - badPos, &cp,
+             &valid);
+  f.pos = start;
+  while (f.pos < f.size) {
+    if (IsIdentChar(f.text[f.pos]) || f.text[f.pos] == '$') {
+      ++f.pos;
+    } else if (AtNonAsciiWordByte()) {
+      uint32_t c2;
+      bool v2;
+      f.pos += DecodeUtf8(reinterpret_cast<const unsigned char*>(f.text + f.pos), f.size - f.pos,
+                          &c2, &v2);
+    } else {
+      break;
+    }
+  }
+  char buf[64];
+  if (!valid) {
+    std::snprintf(buf, sizeof buf, "invalid byte 0x%02X (not UTF-8)", cp);
+  } else {
+    std::snprintf(buf, sizeof buf, "invalid character U+%04X", cp);
+  }
+  std::string message = buf;
+  std::string_view word(f.text + start, f.pos - start);
+  if (word.size() > static_cast<size_t>(DecodeUtf8Length(f.text + badPos, f.size - badPos)) &&
+      valid) {
+    message += " in identifier '" + std::string(word) + "'";
+  }
+  Error(badLoc, message);
+  return Make(Tok::kError, start, startLoc);
 }
 
 // number = digits [ "." { digit } ] [ exponent ] | "." digits [ exponent ] ;
@@ -371,6 +426,7 @@ Token Lexer::LexIdentOrKeyword(uint32_t start, SourceLoc loc) {
   if (f.text[p] == '$') ++p;
   while (p < f.size && IsIdentChar(f.text[p])) ++p;
   f.pos = p;
+  if (AtNonAsciiWordByte()) return LexInvalidWord(start, p);
   std::string_view word(f.text + start, p - start);
   if (word.size() >= 2 && word.size() <= 8 && word[0] != '$') {
     for (const Keyword& k : kKeywords) {
@@ -378,8 +434,36 @@ Token Lexer::LexIdentOrKeyword(uint32_t start, SourceLoc loc) {
     }
   }
   Token tok = Make(Tok::kIdent, start, loc);
-  tok.sym = Symbol::Intern(word);
+  tok.sym = InternCached(word);
   return tok;
+}
+
+Symbol Lexer::InternCached(std::string_view word) {
+  uint32_t h = 2166136261u;  // FNV-1a
+  for (char c : word) h = (h ^ static_cast<unsigned char>(c)) * 16777619u;
+  size_t mask = symbolCache_.size() - 1;
+  for (size_t i = h & mask;; i = (i + 1) & mask) {
+    SymbolSlot& slot = symbolCache_[i];
+    if (slot.word.data() == nullptr) {
+      slot.word = word;
+      slot.hash = h;
+      slot.sym = Symbol::Intern(word);
+      Symbol sym = slot.sym;
+      if (++symbolCount_ * 2 > symbolCache_.size()) {  // keep the load factor below 1/2
+        std::vector<SymbolSlot> old(symbolCache_.size() * 2);
+        old.swap(symbolCache_);
+        size_t newMask = symbolCache_.size() - 1;
+        for (const SymbolSlot& s : old) {
+          if (s.word.data() == nullptr) continue;
+          size_t j = s.hash & newMask;
+          while (symbolCache_[j].word.data() != nullptr) j = (j + 1) & newMask;
+          symbolCache_[j] = s;
+        }
+      }
+      return sym;
+    }
+    if (slot.hash == h && slot.word == word) return slot.sym;
+  }
 }
 
 // string = '"' { char | escape } '"' ;

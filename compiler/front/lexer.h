@@ -76,10 +76,23 @@ class Lexer {
   Token LexNumberOrIdent(uint32_t start, SourceLoc loc);
   Token LexIdentOrKeyword(uint32_t start, SourceLoc loc);
   Token LexString(uint32_t start, SourceLoc loc);
+  bool AtNonAsciiWordByte() const;
+  Token LexInvalidWord(uint32_t start, uint32_t badPos);
   // After `include`/`use`: optional whitespace then `<path>`; returns false if no '<' follows
   // (then the word is an ordinary identifier).
   bool LexPath(std::string* path, SourceLoc* pathEnd);
   bool EnterInclude(const std::string& path, SourceLoc loc);
+  // Symbol::Intern through a lexer-local open-addressing cache (no lock, cheap hash): names
+  // repeat a lot in models.
+  Symbol InternCached(std::string_view word);
+
+  struct SymbolSlot {
+    std::string_view word;  // points into a source text owned by the SourceManager
+    uint32_t hash = 0;
+    Symbol sym;
+  };
+  std::vector<SymbolSlot> symbolCache_ = std::vector<SymbolSlot>(1024);
+  size_t symbolCount_ = 0;
 
   SourceManager& sources_;
   Diagnostics& diags_;

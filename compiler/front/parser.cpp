@@ -158,16 +158,28 @@ class Parser {
       ErrorExpected("';'");
     }
   }
-  // Panic-mode recovery: skip to just after a ';', or to a '}' / definition keyword.
+  // Panic-mode recovery: skip to just after a ';' or after a whole '{ ... }' block, or to a '}'
+  // that closes an enclosing block, or to a definition keyword.
   void Synchronize() {
     panic_ = false;
     while (Kind() != Tok::kEof) {
       if (prevKind_ == Tok::kSemicolon) return;
       switch (Kind()) {
         case Tok::kRBrace: case Tok::kModule: case Tok::kFunction: return;
+        case Tok::kLBrace: {
+          for (int open = 0; Kind() != Tok::kEof;) {
+            if (Kind() == Tok::kLBrace) ++open;
+            if (Kind() == Tok::kRBrace && --open == 0) break;
+            Advance();
+          }
+          Advance();  // the matching '}'
+          panic_ = false;  // lexical errors inside the skipped block need no recovery
+          return;
+        }
         default: Advance();
       }
     }
+    panic_ = false;
   }
 
   // Nesting guard: one per recursive construct, see kMaxNesting.
@@ -469,11 +481,13 @@ void Parser::ParseInstantiation(StmtList& out, bool statementLevel) {
       break;
     case Tok::kIdent: case Tok::kFor: case Tok::kLet: case Tok::kAssert: case Tok::kEcho:
     case Tok::kEach: {
-      Symbol name = Kind() == Tok::kIdent ? Cur().sym : Symbol::Intern(lex_.Spelling(Cur()));
+      bool plainName = Kind() == Tok::kIdent;
+      Symbol name = plainName ? Cur().sym : Symbol::Intern(lex_.Spelling(Cur()));
       auto call = std::make_unique<ModuleCallStmt>(Cur().loc, name);
       Advance();
       if (Kind() != Tok::kLParen) {
-        ErrorExpected(statementLevel && Kind() != Tok::kIdent ? "'=' or '('" : "'('");
+        // A plain name at statement level may also have been meant as an assignment.
+        ErrorExpected(statementLevel && plainName && mods == kModNone ? "'=' or '('" : "'('");
         return;
       }
       ParseParenArgs(call->args);

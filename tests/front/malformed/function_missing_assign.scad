@@ -1,0 +1,2 @@
+// expect: 2:15: error: expected '=' before 'x'
+function f(x) x;

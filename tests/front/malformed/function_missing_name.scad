@@ -1,0 +1,2 @@
+// expect: 2:10: error: expected function name before '('
+function (x) = 1;

@@ -1,0 +1,3 @@
+// expect: 2:1: error: include cycle: include_cycle.scad -> include_cycle.scad
+include <include_cycle.scad>
+cube();

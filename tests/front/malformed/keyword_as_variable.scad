@@ -1,0 +1,2 @@
+// expect: 2:4: error: expected '(' before '='
+if = 3;

@@ -1,0 +1,2 @@
+// expect: 2:9: error: expected '(' before 'x'
+a = [if x 1];

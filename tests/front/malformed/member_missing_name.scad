@@ -1,0 +1,2 @@
+// expect: 2:7: error: expected member name before ';'
+a = v.;

@@ -1,0 +1,2 @@
+// expect: 2:8: error: expected module name before '{'
+module { cube(); }

@@ -1,0 +1,3 @@
+// expect: 2:1: error: unexpected token '42'
+42;
+cube();

@@ -1,0 +1,2 @@
+// expect: 2:10: error: expected ':' before ';'
+a = b ? 1;
