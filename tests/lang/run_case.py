@@ -17,6 +17,7 @@ import argparse
 import difflib
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -141,7 +142,13 @@ def check_error(binary, script, reference_path):
     want, want_exit = read_expected(reference_path)
     tmp = tempfile.mkdtemp(prefix="bspcsg-lang-")
     extra = [a.replace("{tmp}", tmp) for a in case_args(script)]
-    code, _, err = run(binary, script, extra)
+    try:
+        return judge_error(script, want, want_exit, *run(binary, script, extra), tmp)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def judge_error(script, want, want_exit, code, out, err, tmp):
     ok = True
     if code is None:
         print("FAIL: no result within %d s" % CASE_TIME_LIMIT)
@@ -149,12 +156,12 @@ def check_error(binary, script, reference_path):
     if code < 0 or code >= 128:
         ok = False
         print("FAIL: bspcsg crashed (exit %d)" % code)
-    with open(script, encoding="utf-8", errors="replace") as f:
-        forced = "// expect: error" in f.read()
-    if expects_failure(want, want_exit) or forced:
-        if code == 0:
-            ok = False
-            print("FAIL: exit 0, but OpenSCAD 2021.01 fails on this script")
+    must_fail = expects_failure(want, want_exit)
+    if must_fail and code == 0:
+        ok = False
+        print("FAIL: exit 0, but OpenSCAD 2021.01 fails on this script")
+    # Every failure, expected or not, must be diagnosed as `file:line:col: error: `.
+    if must_fail or code != 0:
         line = None
         for l in want:
             m = re.search(r"line (\d+)", l)
@@ -168,13 +175,22 @@ def check_error(binary, script, reference_path):
             ok = False
             print("FAIL: no `%s:%s:COL: error: ` line" % (os.path.basename(script),
                                                          line if line else "LINE"))
+    if code == 0:
+        # A successful run prints OpenSCAD's echo lines and writes the requested output file.
+        want_echo = [l for l in want if l.startswith("ECHO:")]
+        got_echo = [l for l in normalise(err) if l.startswith("ECHO:")]
+        if got_echo != want_echo:
+            ok = False
+            print("FAIL: ECHO lines differ from OpenSCAD 2021.01: %s" % got_echo)
+        if any("{tmp}" in a for a in case_args(script)):
+            written = [f for f in os.listdir(tmp) if os.path.getsize(os.path.join(tmp, f)) > 0]
+            if not written:
+                ok = False
+                print("FAIL: exit 0 but no output file was written")
     # A failed run must not leave an output file behind.
     if code != 0 and os.listdir(tmp):
         ok = False
         print("FAIL: output left behind after a failure: %s" % os.listdir(tmp))
-    for f in os.listdir(tmp):
-        os.remove(os.path.join(tmp, f))
-    os.rmdir(tmp)
     if not ok:
         print("--- OpenSCAD 2021.01 reference ---")
         print("\n".join(want + ["EXIT: %d" % want_exit]))

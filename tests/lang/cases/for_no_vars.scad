@@ -1,1 +1,2 @@
 for () echo("body");
+echo("after");

@@ -1,1 +1,2 @@
+echo("before");
 module m()

@@ -1,2 +1,3 @@
 use <missing_library.scad>
 missing_module();
+echo("after");
