@@ -801,9 +801,7 @@ ExprPtr Parser::ParsePrimary() {
       Advance();
       return u;
     }
-    case Tok::kLParen: {
-      Nest nest(*this, loc);
-      if (!nest.ok) return Undef();
+    case Tok::kLParen: {  // (nesting is counted by ParseExpr)
       Advance();
       ExprPtr e = ParseExpr();
       ExpectClosing(Tok::kRParen, Tok::kLParen, loc);
@@ -829,9 +827,7 @@ ExprPtr Parser::ParsePrimary() {
 //        | "[" element { "," { "," } element } { "," } "]" ;
 // range  = "[" expr ":" expr [ ":" expr ] "]" ;
 ExprPtr Parser::ParseVectorOrRange() {
-  SourceLoc open = Cur().loc;
-  Nest nest(*this, open);
-  if (!nest.ok) return Undef();
+  SourceLoc open = Cur().loc;  // (nesting is counted by ParseExpr / ParseComprehension)
   Advance();
   auto vec = std::make_unique<VectorExpr>(open);
   if (Kind() == Tok::kComma) {
