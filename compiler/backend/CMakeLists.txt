@@ -20,5 +20,5 @@ target_include_directories(bspcsg_backend
 target_include_directories(bspcsg_backend SYSTEM PRIVATE /usr/include/stb)
 target_link_libraries(bspcsg_backend
   PUBLIC bspcsg_runtime
-  PRIVATE TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json)
+  PRIVATE bspcsg_io TinyGLTF::TinyGLTF draco::draco nlohmann_json::nlohmann_json)
 target_compile_definitions(bspcsg_backend PRIVATE BSPCSG_VERSION="${PROJECT_VERSION}")

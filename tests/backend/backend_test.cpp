@@ -247,7 +247,9 @@ TEST(BackendGltf, BadMeshLeavesNoFile) {
 TEST(BackendGltf, UnwritableFolderReportsError) {
   std::string error;
   EXPECT_FALSE(WriteGltf(Tetra(), GltfOptions{}, "/nonexistent-dir/x.glb", &error));
-  EXPECT_EQ(error, "cannot write '/nonexistent-dir/x.glb': No such file or directory");
+  EXPECT_EQ(error,
+            "cannot write '/nonexistent-dir/x.glb': cannot create temporary file: No such file or "
+            "directory");
 }
 
 // tinygltf 2.7's loader rejects accessors without a bufferView unless built with Draco, so the
