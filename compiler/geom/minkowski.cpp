@@ -37,7 +37,7 @@ Result<std::vector<PolyMesh>> Minkowski(const PolyMesh& a, const PolyMesh& b) {
                    "operand must be convex)");
   const PolyMesh& shape = ca ? b : a;  // the possibly non-convex one
   const PolyMesh& convex = ca ? a : b;
-  auto sums = [&](const std::vector<Vec3>& pts) {
+  auto sums = [&](const std::vector<Vec3>& pts) {  // pts ⊕ convex operand's vertices
     std::vector<Vec3> out;
     out.reserve(pts.size() * convex.vertices.size());
     for (const Vec3& p : pts)
@@ -46,7 +46,7 @@ Result<std::vector<PolyMesh>> Minkowski(const PolyMesh& a, const PolyMesh& b) {
   };
   std::vector<PolyMesh> pieces;
   if (ca && cb) {
-    Result<PolyMesh> h = Hull3D(sums(a.vertices));
+    Result<PolyMesh> h = Hull3D(sums(shape.vertices));  // shape = b, convex = a
     if (!h.Ok()) return R::Fail("minkowski(): " + h.error);
     pieces.push_back(std::move(h.value));
     return Success(std::move(pieces));

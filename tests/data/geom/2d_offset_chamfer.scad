@@ -1,0 +1,1 @@
+offset(delta=0.5, chamfer=true) square(2);

@@ -1,0 +1,1 @@
+offset(r=1, $fn=8) square(2);

@@ -1,0 +1,1 @@
+offset(r=0.5) square([3,1]);

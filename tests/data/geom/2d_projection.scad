@@ -1,0 +1,1 @@
+projection() rotate([30,20,0]) cube([1,2,3]);

@@ -1,0 +1,1 @@
+square([2,3], center=true);

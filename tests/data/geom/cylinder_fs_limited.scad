@@ -1,0 +1,1 @@
+cylinder(h=4, r=4, $fa=1, $fs=1.5);

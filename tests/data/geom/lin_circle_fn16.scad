@@ -1,0 +1,1 @@
+linear_extrude(height=3) circle(5, $fn=16);

@@ -1,0 +1,1 @@
+rotate_extrude($fn=5) square([1,1]);

@@ -1,0 +1,181 @@
+// tests/geom/ops_test.cpp — exact 3D hull, Minkowski pieces, ear clipping, projection.
+#include <cmath>
+#include <random>
+
+#include "geom/hull3d.h"
+#include "geom/minkowski.h"
+#include "geom/ops2d.h"
+#include "geom/primitives.h"
+#include "geom/triangulate.h"
+#include "geom_test_util.h"
+
+using namespace bspcsg;
+using namespace bspcsg::geom;
+using namespace geomtest;
+
+TEST(Hull3D, CubeCornersWithInteriorAndCoplanarPoints) {
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 8; ++i) pts.push_back({double(i & 1), double(i >> 1 & 1), double(i >> 2 & 1)});
+  // face centres, edge midpoints, interior points, duplicates: none may become vertices
+  pts.push_back({0.5, 0.5, 0});
+  pts.push_back({0.5, 0, 0});
+  pts.push_back({1, 0.5, 1});
+  pts.push_back({0.5, 0.5, 0.5});
+  pts.push_back({0, 0, 0});
+  auto h = Hull3D(pts);
+  ASSERT_TRUE(h.Ok()) << h.error;
+  EXPECT_EQ(h.value.vertices.size(), 8u);
+  EXPECT_EQ(h.value.faces.size(), 12u);
+  ExpectClosed(h.value);
+  EXPECT_DOUBLE_EQ(Volume(h.value), 1);
+}
+
+TEST(Hull3D, NearlyCoplanarPointsDecidedExactly) {
+  // A point 1 ulp above the top face must become a vertex; one exactly on it must not.
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 8; ++i) pts.push_back({double(i & 1), double(i >> 1 & 1), double(i >> 2 & 1)});
+  pts.push_back({0.3, 0.6, 1.0});
+  auto on = Hull3D(pts);
+  EXPECT_EQ(on.value.vertices.size(), 8u);
+  pts.back()[2] = std::nextafter(1.0, 2.0);
+  auto above = Hull3D(pts);
+  EXPECT_EQ(above.value.vertices.size(), 9u);
+  ExpectClosed(above.value);
+}
+
+TEST(Hull3D, RandomSphereCloud) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g;
+  std::vector<Vec3> pts;
+  for (int i = 0; i < 2000; ++i) {
+    Vec3 p{g(rng), g(rng), g(rng)};
+    double n = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    double r = i % 2 ? 1.0 : 0.5;
+    pts.push_back({p[0] / n * r, p[1] / n * r, p[2] / n * r});
+  }
+  auto h = Hull3D(pts);
+  ASSERT_TRUE(h.Ok());
+  ExpectClosed(h.value);
+  EXPECT_EQ(h.value.vertices.size(), 1000u);  // exactly the points on the unit sphere
+  EXPECT_LT(Volume(h.value), 4.0 / 3 * M_PI);
+  EXPECT_GT(Volume(h.value), 4.0);
+  EXPECT_TRUE(IsConvex(h.value));
+}
+
+TEST(Hull3D, DegenerateInputsAreErrors) {
+  EXPECT_FALSE(Hull3D({}).Ok());
+  EXPECT_FALSE(Hull3D({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}).Ok());  // coplanar
+  EXPECT_FALSE(Hull3D({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}}).Ok());  // collinear
+  EXPECT_FALSE(Hull3D({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, NAN}}).Ok());
+}
+
+TEST(Minkowski, ConvexCubePlusCubeIsOneHull) {
+  auto a = Cube({1, 1, 1}, false).value, b = Cube({2, 2, 2}, true).value;
+  EXPECT_TRUE(IsConvex(a));
+  auto r = Minkowski(a, b);
+  ASSERT_TRUE(r.Ok()) << r.error;
+  ASSERT_EQ(r.value.size(), 1u);
+  ExpectClosed(r.value[0]);
+  EXPECT_DOUBLE_EQ(Volume(r.value[0]), 27);
+}
+
+TEST(Minkowski, NonConvexGivesConvexPieces) {
+  // L-shaped prism (non-convex) ⊕ small cube: pieces = one hull per triangle + translated copy.
+  auto l = Polygon({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}}, std::nullopt).value;
+  PolyMesh prism;
+  {
+    // extrude by hand through Polyhedron-free route: reuse Hull-free LinearExtrude
+  }
+  auto cube = Cube({1, 1, 1}, false).value;
+  std::vector<Vec3> pts;
+  PolyMesh lmesh;
+  lmesh.vertices = {{0, 0, 0}, {3, 0, 0}, {3, 1, 0}, {1, 1, 0}, {1, 3, 0}, {0, 3, 0},
+                    {0, 0, 1}, {3, 0, 1}, {3, 1, 1}, {1, 1, 1}, {1, 3, 1}, {0, 3, 1}};
+  lmesh.faces = {{5, 4, 3, 0}, {3, 2, 1, 0}, {6, 7, 8, 9}, {6, 9, 10, 11}};
+  for (uint32_t i = 0; i < 6; ++i) lmesh.faces.push_back({i, (i + 1) % 6, (i + 1) % 6 + 6, i + 6});
+  ExpectClosed(lmesh);
+  EXPECT_FALSE(IsConvex(lmesh));
+  EXPECT_DOUBLE_EQ(Volume(lmesh), 5);
+  auto r = Minkowski(lmesh, cube);
+  ASSERT_TRUE(r.Ok()) << r.error;
+  EXPECT_EQ(r.value.size(), Triangulate(lmesh).triangles.size() + 1);
+  for (const auto& piece : r.value) ExpectClosed(piece);
+  // Both orders give the same pieces count (commutative).
+  EXPECT_EQ(Minkowski(cube, lmesh).value.size(), r.value.size());
+  EXPECT_FALSE(Minkowski(lmesh, lmesh).Ok());
+  (void)l;
+  (void)prism;
+  (void)pts;
+}
+
+TEST(Triangulate, SquareWithHoleUsesEveryVertex) {
+  auto s = Boolean2d(Op2d::kDifference,
+                     {Square({4, 4}, true).value, Square({2, 2}, true).value}).value;
+  ASSERT_EQ(s.outlines.size(), 2u);
+  auto tris = TriangulateShape(s);
+  EXPECT_EQ(tris.size(), 8u);  // n + 2h - 2 = 8 + 2 - 2
+  double area = 0;
+  std::vector<Vec2> flat;
+  for (const auto& o : s.outlines) flat.insert(flat.end(), o.vertices.begin(), o.vertices.end());
+  for (const auto& t : tris) {
+    const Vec2 &a = flat[t[0]], &b = flat[t[1]], &c = flat[t[2]];
+    double ar = ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2;
+    EXPECT_GT(ar, 0);
+    area += ar;
+  }
+  EXPECT_DOUBLE_EQ(area, 12);
+}
+
+TEST(Triangulate, ManyHolesAndNonConvexOuter) {
+  // Comb-shaped outer with 3 holes in its body.
+  std::vector<Vec2> pts = {{0, 0}, {10, 0}, {10, 6}, {8, 6}, {8, 3}, {6, 3}, {6, 6}, {4, 6}, {4, 3}, {2, 3}, {2, 6}, {0, 6}};
+  std::vector<std::vector<int64_t>> paths = {{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11}};
+  for (int h = 0; h < 3; ++h) {
+    int64_t b = pts.size();
+    double x = 1 + 3 * h;
+    pts.insert(pts.end(), {{x, 1}, {x + 1, 1}, {x + 1, 2}, {x, 2}});
+    paths.push_back({b, b + 1, b + 2, b + 3});
+  }
+  auto s = Polygon(pts, paths).value;
+  auto tris = TriangulateShape(s);
+  size_t n = 0;
+  for (const auto& o : s.outlines) n += o.vertices.size();
+  EXPECT_EQ(tris.size(), n + 2 * 3 - 2);
+  std::vector<Vec2> flat;
+  for (const auto& o : s.outlines) flat.insert(flat.end(), o.vertices.begin(), o.vertices.end());
+  double area = 0;
+  for (const auto& t : tris) {
+    const Vec2 &a = flat[t[0]], &b = flat[t[1]], &c = flat[t[2]];
+    area += ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2;
+  }
+  EXPECT_DOUBLE_EQ(area, 60 - 2 * 6 - 3);  // two notches of 2×3, three unit×1 holes
+}
+
+TEST(Projection, ShadowAndCutMatchOpenScad) {
+  // OpenSCAD: projection(cut=true) translate([0,0,-1]) cylinder(h=2, r1=2, r2=1, $fn=8).
+  auto cyl = Cylinder(2, 2, 1, false, {8, 2, 12}).value;
+  for (auto& v : cyl.vertices) v[2] -= 1;
+  auto cut = Projection(cyl, true);
+  ASSERT_TRUE(cut.Ok());
+  auto want = ReadSvg(DataPath("2d_projection_cut.svg"));
+  ASSERT_EQ(cut.value.outlines.size(), want.size());
+  ASSERT_EQ(cut.value.outlines[0].vertices.size(), want[0].vertices.size());
+  EXPECT_NEAR(SignedArea(cut.value), SignedArea(want[0]), 1e-4);
+  // Shadow of a cube rotated by [30,20,0]: compare the area with OpenSCAD's outline.
+  auto cube = Cube({1, 2, 3}, false).value;
+  double ax = 30 * M_PI / 180, ay = 20 * M_PI / 180;
+  for (auto& v : cube.vertices) {
+    double y = v[1] * std::cos(ax) - v[2] * std::sin(ax), z = v[1] * std::sin(ax) + v[2] * std::cos(ax);
+    double x = v[0] * std::cos(ay) + z * std::sin(ay);
+    v = {x, y, -v[0] * std::sin(ay) + z * std::cos(ay)};
+  }
+  auto shadow = Projection(cube, false);
+  ASSERT_TRUE(shadow.Ok());
+  auto want2 = ReadSvg(DataPath("2d_projection.svg"));
+  ASSERT_EQ(shadow.value.outlines.size(), want2.size());
+  EXPECT_EQ(shadow.value.outlines[0].vertices.size(), want2[0].vertices.size());
+  EXPECT_NEAR(SignedArea(shadow.value), SignedArea(want2[0]), 1e-4);
+  // A cube lying on z = 0 is cut at its bottom face.
+  auto onFloor = Projection(Cube({1, 1, 1}, false).value, true);
+  EXPECT_NEAR(SignedArea(onFloor.value), 1, 1e-9);
+}
