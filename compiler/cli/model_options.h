@@ -1,0 +1,28 @@
+// cli/model_options.h — the options of `bspcsg MODEL ...` and their parsing.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace bspcsg::cli {
+
+struct ModelOptions {
+  std::string input;                     // the script (.scad / .bspcsg)
+  std::string output;                    // -o FILE ("" = none: only run the script)
+  std::string depfile;                   // -d FILE: make-style dependency list of `output`
+  std::vector<std::string> defines;      // -D name=value (repeatable; value is an expression)
+  std::vector<std::string> includeDirs;  // -I dir (repeatable)
+  bool dumpCsg = false;                  // --dump-csg: the CSG tree (OpenSCAD .csg) to stdout
+  bool dumpDag = false;                  // --dump-dag: each distinct DAG node once, to stdout
+  bool quiet = false;                    // -q: no ECHO/warnings, errors only
+};
+
+// Parses the arguments of RunModel. On a usage error returns false with *error set.
+bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* options,
+                       std::string* error);
+
+// Lower-case extension of a path including the dot ("" if none).
+std::string OutputExtension(const std::string& path);
+// True for the mesh formats ExportGeometry writes (.stl .off .obj .ply .glb .gltf .drc .png).
+bool IsMeshFormat(const std::string& extension);
+
+}  // namespace bspcsg::cli

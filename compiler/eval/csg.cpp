@@ -1,0 +1,320 @@
+// eval/csg.cpp — hash-consed CSG DAG construction and its text forms (OpenSCAD .csg, DAG list).
+#include "csg.h"
+
+#include <cstdio>
+#include <unordered_set>
+
+#include "value.h"
+
+namespace bspcsg::eval {
+
+const char* NodeKindName(NodeKind k) {
+  switch (k) {
+    case NodeKind::kRoot: return "root";
+    case NodeKind::kGroup: return "group";
+    case NodeKind::kUnion: return "union";
+    case NodeKind::kDifference: return "difference";
+    case NodeKind::kIntersection: return "intersection";
+    case NodeKind::kHull: return "hull";
+    case NodeKind::kMinkowski: return "minkowski";
+    case NodeKind::kRender: return "render";
+    case NodeKind::kCube: return "cube";
+    case NodeKind::kSphere: return "sphere";
+    case NodeKind::kCylinder: return "cylinder";
+    case NodeKind::kPolyhedron: return "polyhedron";
+    case NodeKind::kSquare: return "square";
+    case NodeKind::kCircle: return "circle";
+    case NodeKind::kPolygon: return "polygon";
+    case NodeKind::kLinearExtrude: return "linear_extrude";
+    case NodeKind::kRotateExtrude: return "rotate_extrude";
+    case NodeKind::kMultmatrix: return "multmatrix";
+    case NodeKind::kColor: return "color";
+    case NodeKind::kResize: return "resize";
+    case NodeKind::kOffset: return "offset";
+    case NodeKind::kProjection: return "projection";
+    case NodeKind::kImport: return "import";
+  }
+  return "?";
+}
+
+Mat4 Identity4() {
+  Mat4 m{};
+  for (int i = 0; i < 4; ++i) m[i][i] = 1;
+  return m;
+}
+
+namespace {
+
+// Exact (hex float) text of a double for the unique-table key; -0 and 0 are one key.
+void KeyNum(std::string& k, double d) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%a,", d == 0 ? 0.0 : d);
+  k += buf;
+}
+
+std::string MakeKey(NodeKind kind, const NodeParams& p, const std::vector<const Node*>& children,
+                    uint8_t flags, uint8_t dim) {
+  std::string k;
+  k.reserve(256);
+  k += std::to_string(static_cast<int>(kind)) + ":" + std::to_string(flags) + ":" +
+       std::to_string(dim) + ":";
+  KeyNum(k, p.frag.fn);
+  KeyNum(k, p.frag.fa);
+  KeyNum(k, p.frag.fs);
+  for (double d : p.size) KeyNum(k, d);
+  k += p.center ? "c" : "-";
+  for (double d : {p.r, p.r1, p.r2, p.h, p.height, p.twist, p.angle, p.importScale}) KeyNum(k, d);
+  k += "|";
+  for (const auto& pt : p.points)
+    for (double d : pt) KeyNum(k, d);
+  k += "|";
+  for (const auto& f : p.faces) {
+    for (int64_t i : f) k += std::to_string(i) + ",";
+    k += ";";
+  }
+  k += p.hasPaths ? "P" : "-";
+  k += p.hasTwist ? "T" : "-";
+  k += p.hasSlices ? "S" : "-";
+  k += std::to_string(p.convexity) + "," + std::to_string(p.slices) + ",";
+  for (double d : p.scale2) KeyNum(k, d);
+  for (const auto& row : p.matrix)
+    for (double d : row) KeyNum(k, d);
+  for (double d : p.rgba) KeyNum(k, d);
+  for (double d : p.newsize) KeyNum(k, d);
+  for (bool b : p.autosize) k += b ? "1" : "0";
+  k += p.offsetDelta ? "D" : "-";
+  k += p.chamfer ? "C" : "-";
+  k += p.cut ? "X" : "-";
+  k += "|" + p.file + "|" + p.fileAsWritten + "|" + p.layer + "|";
+  for (double d : p.origin) KeyNum(k, d);
+  k += "#";
+  for (const Node* c : children) k += std::to_string(c->id) + ",";
+  return k;
+}
+
+uint8_t KindDim(NodeKind kind) {
+  switch (kind) {
+    case NodeKind::kCube:
+    case NodeKind::kSphere:
+    case NodeKind::kCylinder:
+    case NodeKind::kPolyhedron:
+    case NodeKind::kLinearExtrude:
+    case NodeKind::kRotateExtrude:
+    case NodeKind::kImport: return 3;
+    case NodeKind::kSquare:
+    case NodeKind::kCircle:
+    case NodeKind::kPolygon:
+    case NodeKind::kOffset:
+    case NodeKind::kProjection: return 2;
+    default: return 0;
+  }
+}
+
+}  // namespace
+
+const Node* Dag::Make(NodeKind kind, NodeParams params, std::vector<const Node*> children,
+                      uint8_t flags, uint8_t dim) {
+  if (dim == 0) dim = KindDim(kind);
+  if (dim == 0) {
+    // Operations take the dimension of their first non-empty, non-background child.
+    for (const Node* c : children)
+      if (c->dim != 0 && !c->Background()) {
+        dim = c->dim;
+        break;
+      }
+  }
+  std::string key = MakeKey(kind, params, children, flags, dim);
+  auto it = unique_.find(key);
+  if (it != unique_.end()) return it->second;
+  auto node = std::make_unique<Node>();
+  node->id = static_cast<uint32_t>(nodes_.size());
+  node->kind = kind;
+  node->dim = dim;
+  node->flags = flags;
+  node->params = std::move(params);
+  node->children = std::move(children);
+  const Node* raw = node.get();
+  nodes_.push_back(std::move(node));
+  unique_.emplace(std::move(key), raw);
+  return raw;
+}
+
+// --- text forms ----------------------------------------------------------------------------
+
+namespace {
+
+std::string N(double d) { return FormatNumber(d); }
+const char* B(bool b) { return b ? "true" : "false"; }
+std::string Frag(const Fragments& f) {
+  return "$fn = " + N(f.fn) + ", $fa = " + N(f.fa) + ", $fs = " + N(f.fs);
+}
+std::string Quote(const std::string& s) { return "\"" + s + "\""; }
+
+}  // namespace
+
+std::string NodeText(const Node& n) {
+  const NodeParams& p = n.params;
+  std::string s = NodeKindName(n.kind);
+  s += "(";
+  switch (n.kind) {
+    case NodeKind::kRoot:
+    case NodeKind::kGroup:
+    case NodeKind::kUnion:
+    case NodeKind::kDifference:
+    case NodeKind::kIntersection:
+    case NodeKind::kHull: break;
+    case NodeKind::kMinkowski: s += "convexity = " + std::to_string(p.convexity); break;
+    case NodeKind::kRender: s += "convexity = " + std::to_string(p.convexity); break;
+    case NodeKind::kCube:
+      s += "size = [" + N(p.size[0]) + ", " + N(p.size[1]) + ", " + N(p.size[2]) +
+           "], center = " + B(p.center);
+      break;
+    case NodeKind::kSphere:
+    case NodeKind::kCircle: s += Frag(p.frag) + ", r = " + N(p.r); break;
+    case NodeKind::kCylinder:
+      s += Frag(p.frag) + ", h = " + N(p.h) + ", r1 = " + N(p.r1) + ", r2 = " + N(p.r2) +
+           ", center = " + B(p.center);
+      break;
+    case NodeKind::kSquare:
+      s += "size = [" + N(p.size[0]) + ", " + N(p.size[1]) + "], center = " + B(p.center);
+      break;
+    case NodeKind::kPolyhedron:
+    case NodeKind::kPolygon: {
+      bool is3 = n.kind == NodeKind::kPolyhedron;
+      s += "points = [";
+      for (size_t i = 0; i < p.points.size(); ++i) {
+        if (i) s += ", ";
+        s += "[" + N(p.points[i][0]) + ", " + N(p.points[i][1]);
+        if (is3) s += ", " + N(p.points[i][2]);
+        s += "]";
+      }
+      s += is3 ? "], faces = " : "], paths = ";
+      if (!is3 && !p.hasPaths) {
+        s += "undef";
+      } else {
+        s += "[";
+        for (size_t i = 0; i < p.faces.size(); ++i) {
+          if (i) s += ", ";
+          s += "[";
+          for (size_t j = 0; j < p.faces[i].size(); ++j) {
+            if (j) s += ", ";
+            s += std::to_string(p.faces[i][j]);
+          }
+          s += "]";
+        }
+        s += "]";
+      }
+      s += ", convexity = " + std::to_string(p.convexity);
+      break;
+    }
+    case NodeKind::kLinearExtrude:
+      s += "height = " + N(p.height) + ", center = " + B(p.center) +
+           ", convexity = " + std::to_string(p.convexity);
+      if (p.hasTwist) s += ", twist = " + N(p.twist);
+      if (p.hasSlices) s += ", slices = " + std::to_string(p.slices);
+      s += ", scale = [" + N(p.scale2[0]) + ", " + N(p.scale2[1]) + "], " + Frag(p.frag);
+      break;
+    case NodeKind::kRotateExtrude:
+      s += "angle = " + N(p.angle) + ", convexity = " + std::to_string(p.convexity) + ", " +
+           Frag(p.frag);
+      break;
+    case NodeKind::kMultmatrix:
+      s += "[";
+      for (int i = 0; i < 4; ++i) {
+        if (i) s += ", ";
+        s += "[";
+        for (int j = 0; j < 4; ++j) {
+          if (j) s += ", ";
+          s += N(p.matrix[i][j]);
+        }
+        s += "]";
+      }
+      s += "]";
+      break;
+    case NodeKind::kColor:
+      s += "[" + N(p.rgba[0]) + ", " + N(p.rgba[1]) + ", " + N(p.rgba[2]) + ", " + N(p.rgba[3]) +
+           "]";
+      break;
+    case NodeKind::kResize:
+      // OpenSCAD prints these two vectors without spaces.
+      s += "newsize = [" + N(p.newsize[0]) + "," + N(p.newsize[1]) + "," + N(p.newsize[2]) +
+           "], auto = [" + std::to_string(p.autosize[0]) + "," + std::to_string(p.autosize[1]) +
+           "," + std::to_string(p.autosize[2]) + "], convexity = " + std::to_string(p.convexity);
+      break;
+    case NodeKind::kOffset:
+      if (p.offsetDelta)
+        s += "delta = " + N(p.r) + ", chamfer = " + B(p.chamfer) + ", ";
+      else
+        s += "r = " + N(p.r) + ", ";
+      s += Frag(p.frag);
+      break;
+    case NodeKind::kProjection:
+      s += std::string("cut = ") + B(p.cut) + ", convexity = " + std::to_string(p.convexity);
+      break;
+    case NodeKind::kImport:
+      s += "file = " + Quote(p.fileAsWritten) + ", layer = " + Quote(p.layer) + ", origin = [" +
+           N(p.origin[0]) + ", " + N(p.origin[1]) + "], scale = " + N(p.importScale) +
+           ", convexity = " + std::to_string(p.convexity) + ", " + Frag(p.frag) +
+           ", timestamp = 0";
+      break;
+  }
+  s += ")";
+  return s;
+}
+
+namespace {
+
+void DumpTree(std::string& out, const Node& n, int depth) {
+  if (n.Background()) out += '%';
+  if (n.Highlight()) out += '#';
+  out.append(depth, '\t');
+  out += NodeText(n);
+  if (n.children.empty()) {
+    out += ";\n";
+    return;
+  }
+  out += " {\n";
+  for (const Node* c : n.children) DumpTree(out, *c, depth + 1);
+  out.append(depth, '\t');
+  out += "}\n";
+}
+
+void DumpDagNode(std::string& out, const Node& n, std::unordered_set<uint32_t>& seen) {
+  if (!seen.insert(n.id).second) return;
+  for (const Node* c : n.children) DumpDagNode(out, *c, seen);
+  out += "n" + std::to_string(n.id) + " = ";
+  if (n.Background()) out += '%';
+  if (n.Highlight()) out += '#';
+  out += NodeText(n);
+  out += " dim=" + std::to_string(n.dim);
+  if (!n.children.empty()) {
+    out += " {";
+    for (size_t i = 0; i < n.children.size(); ++i) {
+      if (i) out += ", ";
+      out += "n" + std::to_string(n.children[i]->id);
+    }
+    out += "}";
+  }
+  out += "\n";
+}
+
+}  // namespace
+
+std::string DumpCsg(const Node& root) {
+  std::string out;
+  if (root.kind == NodeKind::kRoot) {
+    for (const Node* c : root.children) DumpTree(out, *c, 0);
+  } else {
+    DumpTree(out, root, 0);
+  }
+  return out;
+}
+
+std::string DumpDag(const Node& root) {
+  std::string out;
+  std::unordered_set<uint32_t> seen;
+  DumpDagNode(out, root, seen);
+  return out;
+}
+
+}  // namespace bspcsg::eval

@@ -1,0 +1,1092 @@
+// eval/evaluator.cpp — the interpreter: expressions (with the tail-call loop), scoping,
+// statements, user functions/modules, children(), include/use, -D, echo/assert. Builtin
+// geometry modules are in modules.cpp, builtin functions in builtins.cpp.
+#include <pthread.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "expr_text.h"
+#include "interp.h"
+
+namespace bspcsg::eval {
+
+using namespace front;
+
+std::string ClosureText(const Closure& c) {
+  return "function(" + ParamsText(c.lit->params) + ") " + ExprText(*c.lit->body);
+}
+
+Interpreter::Interpreter(SourceManager& sources, Diagnostics& diags, const EvalOptions& opts,
+                         EvalResult& result)
+    : sources_(sources), diags_(diags), opts_(opts), result_(result), cache_(sources, diags) {
+  echo_ = opts.echo ? opts.echo : &std::cerr;
+  sChildren_ = Symbol::Intern("$children");
+  sFn_ = Symbol::Intern("$fn");
+  sFa_ = Symbol::Intern("$fa");
+  sFs_ = Symbol::Intern("$fs");
+  sIsUndef_ = Symbol::Intern("is_undef");
+  sParentModules_ = Symbol::Intern("$parent_modules");
+  root_ = std::make_shared<Scope>();
+  auto num = [](double d) { return Value::Number(d); };
+  auto vec3 = [&](double a, double b, double c) {
+    return Value::Vector(ValueList{num(a), num(b), num(c)});
+  };
+  root_->Set(Symbol::Intern("PI"), num(M_PI));
+  root_->Set(sFn_, num(0));
+  root_->Set(sFa_, num(12));
+  root_->Set(sFs_, num(2));
+  root_->Set(Symbol::Intern("$t"), num(0));
+  root_->Set(Symbol::Intern("$preview"), Value::Bool(opts.preview));
+  root_->Set(Symbol::Intern("$vpt"), vec3(0, 0, 0));
+  root_->Set(Symbol::Intern("$vpr"), vec3(0, 0, 0));
+  root_->Set(Symbol::Intern("$vpd"), num(500));
+  root_->Set(Symbol::Intern("$vpf"), num(22.5));
+  root_->Set(sChildren_, num(0));
+  root_->Set(sParentModules_, num(0));
+}
+
+void Interpreter::Warning(SourceLoc loc, const std::string& message) {
+  diags_.Warning(loc, message);
+}
+
+void Interpreter::Fail(SourceLoc loc, const std::string& message) {
+  diags_.Error(loc, message);
+  throw EvalAbort{};
+}
+
+const std::string* Interpreter::ParentModuleName(size_t n) const {
+  if (n >= moduleStack_.size()) return nullptr;
+  return &moduleStack_[moduleStack_.size() - 1 - n];
+}
+
+void Interpreter::NoteFileRead(const std::string& path) {
+  for (const std::string& p : result_.filesRead)
+    if (p == path) return;
+  result_.filesRead.push_back(path);
+}
+
+// --- lookup --------------------------------------------------------------------------------
+
+Value Interpreter::LookupDynamic(const Scope& scope, Symbol name) const {
+  for (const Scope* s = &scope; s; s = s->Dynamic())
+    if (const Value* v = s->FindVar(name)) return *v;
+  return Value();
+}
+
+Value Interpreter::EvalIdent(const IdentExpr& e, const Scope& scope, bool silent) {
+  Symbol name = e.name;
+  if (name.IsSpecial() && name != sChildren_) {
+    for (const Scope* s = &scope; s; s = s->Dynamic())
+      if (const Value* v = s->FindVar(name)) return *v;
+  } else {
+    for (const Scope* s = &scope; s; s = s->parent.get())
+      if (const Value* v = s->FindVar(name)) return *v;
+  }
+  if (!silent) Warning(e.loc, "Ignoring unknown variable '" + name.Str() + "'");
+  return Value();
+}
+
+const FunctionDefStmt* Interpreter::FindFunction(const Scope& scope, Symbol name,
+                                                 ScopePtr* where) {
+  for (const Scope* s = &scope; s; s = s->parent.get()) {
+    for (auto it = s->functions.rbegin(); it != s->functions.rend(); ++it)
+      if (it->first == name) {
+        // The defining scope is s: find its owning pointer through the child that links it.
+        *where = nullptr;
+        return it->second;
+      }
+    for (auto lit = s->libraries.rbegin(); lit != s->libraries.rend(); ++lit) {
+      Library* lib = *lit;
+      for (auto it = lib->scope->functions.rbegin(); it != lib->scope->functions.rend(); ++it)
+        if (it->first == name) {
+          *where = lib->scope;
+          return it->second;
+        }
+    }
+  }
+  return nullptr;
+}
+
+const ModuleDefStmt* Interpreter::FindModule(const Scope& scope, Symbol name, ScopePtr* where) {
+  for (const Scope* s = &scope; s; s = s->parent.get()) {
+    for (auto it = s->modules.rbegin(); it != s->modules.rend(); ++it)
+      if (it->first == name) {
+        *where = nullptr;
+        return it->second;
+      }
+    for (auto lit = s->libraries.rbegin(); lit != s->libraries.rend(); ++lit) {
+      Library* lib = *lit;
+      for (auto it = lib->scope->modules.rbegin(); it != lib->scope->modules.rend(); ++it)
+        if (it->first == name) {
+          *where = lib->scope;
+          return it->second;
+        }
+    }
+  }
+  return nullptr;
+}
+
+// Finds the owning pointer of the scope that defines `name` as a function/module, walking from
+// `scope` (whose owning pointer is `self`).
+static ScopePtr OwnerOf(const ScopePtr& self, Symbol name, bool module) {
+  ScopePtr s = self;
+  while (s) {
+    if (module) {
+      for (auto& p : s->modules)
+        if (p.first == name) return s;
+    } else {
+      for (auto& p : s->functions)
+        if (p.first == name) return s;
+    }
+    s = s->parent;
+  }
+  return self;
+}
+
+// --- expressions ---------------------------------------------------------------------------
+
+ArgValues Interpreter::EvalArgs(const std::vector<Argument>& args, const ScopePtr& scope) {
+  ArgValues out;
+  out.reserve(args.size());
+  for (const Argument& a : args) out.push_back({a.name, Eval(*a.value, scope), a.loc});
+  return out;
+}
+
+ScopePtr Interpreter::BindLet(const std::vector<Argument>& bindings, const ScopePtr& scope) {
+  auto s = std::make_shared<Scope>();
+  s->parent = scope;
+  for (const Argument& b : bindings) {
+    // Sequential: each binding sees the previous ones.
+    Value v = Eval(*b.value, s);
+    if (b.name.Empty()) continue;
+    s->Set(b.name, std::move(v));
+  }
+  return s;
+}
+
+void Interpreter::DoEcho(const std::vector<Argument>& args, const ScopePtr& scope, SourceLoc loc) {
+  std::string line = "ECHO: ";
+  bool first = true;
+  for (const Argument& a : args) {
+    Value v = Eval(*a.value, scope);
+    if (!first) line += ", ";
+    first = false;
+    if (!a.name.Empty()) line += a.name.Str() + " = ";
+    AppendValue(line, v, true);
+  }
+  line += '\n';
+  if (!opts_.quiet) {
+    *echo_ << line;
+    echo_->flush();
+  }
+}
+
+void Interpreter::DoAssert(const std::vector<Argument>& args, const ScopePtr& scope,
+                           SourceLoc loc) {
+  const Expr* cond = nullptr;
+  const Expr* message = nullptr;
+  size_t positional = 0;
+  for (const Argument& a : args) {
+    std::string n = a.name.Str();
+    if (n == "condition" || (n.empty() && positional == 0)) {
+      cond = a.value.get();
+    } else if (n == "message" || (n.empty() && positional == 1)) {
+      message = a.value.get();
+    }
+    if (n.empty()) ++positional;
+  }
+  Value c = cond ? Eval(*cond, scope) : Value();
+  if (c.Truthy()) return;
+  std::string text = "Assertion '" + (cond ? ExprText(*cond) : std::string()) + "' failed";
+  if (message) {
+    Value m = Eval(*message, scope);
+    text += ": " + m.ToEcho();
+  }
+  Fail(loc, text);
+}
+
+Value Interpreter::EvalRange(const RangeExpr& e, const ScopePtr& scope) {
+  Value b = Eval(*e.begin, scope);
+  Value s = e.step ? Eval(*e.step, scope) : Value::Number(1);
+  Value en = Eval(*e.end, scope);
+  if (!b.IsNumber() || !s.IsNumber() || !en.IsNumber()) return Value();
+  Range r{b.AsNumber(), s.AsNumber(), en.AsNumber()};
+  if (!e.step && r.end < r.begin) {
+    Warning(e.loc,
+            "DEPRECATED: Using ranges of the form [begin:end] with begin value greater than the "
+            "end value is deprecated");
+    std::swap(r.begin, r.end);
+  } else if (e.step) {
+    if (r.begin < r.end && r.step < 0)
+      Warning(e.loc, "begin is smaller than the end, but step is negative");
+    else if (r.begin > r.end && r.step > 0)
+      Warning(e.loc, "begin is greater than the end, but step is positive");
+  }
+  return Value::RangeOf(r);
+}
+
+template <typename F>
+void Interpreter::Iterate(const Value& v, uint32_t maxRange, SourceLoc loc, F f) {
+  switch (v.type()) {
+    case Type::kUndef: return;
+    case Type::kRange: {
+      const Range& r = v.AsRange();
+      uint32_t n = r.Count();
+      if (n >= maxRange) {
+        Warning(loc, "Bad range parameter in for statement: too many elements (" +
+                         std::to_string(n) + ")");
+        return;
+      }
+      if (r.step == 0) return;
+      for (uint32_t k = 0; k < n; ++k) f(Value::Number(r.At(k)));
+      return;
+    }
+    case Type::kVector: {
+      VectorPtr keep = v.VectorShared();
+      for (const Value& e : *keep) f(e);
+      return;
+    }
+    case Type::kString: {
+      for (std::string_view c : SplitUtf8(v.AsString())) f(Value::String(std::string(c)));
+      return;
+    }
+    default: f(v); return;
+  }
+}
+
+void Interpreter::EvalElement(const Expr& e, const ScopePtr& scope, ValueList& out) {
+  switch (e.kind) {
+    case ExprKind::kLcFor: {
+      const auto& f = e.As<LcForExpr>();
+      // Nested loops over the bindings, the first outermost; one reusable scope per level.
+      std::function<void(size_t, const ScopePtr&)> loop = [&](size_t i, const ScopePtr& outer) {
+        if (i == f.bindings.size()) {
+          EvalElement(*f.body, outer, out);
+          return;
+        }
+        const Argument& b = f.bindings[i];
+        Value it = Eval(*b.value, outer);
+        ScopePtr s;
+        Iterate(it, kMaxListForRange, b.value->loc, [&](const Value& v) {
+          if (!s || s.use_count() > 1) {
+            s = std::make_shared<Scope>();
+            s->parent = outer;
+            s->vars.emplace_back(b.name, v);
+          } else {
+            s->vars.resize(1);
+            s->vars[0].second = v;
+          }
+          loop(i + 1, s);
+        });
+      };
+      loop(0, scope);
+      return;
+    }
+    case ExprKind::kLcForC: {
+      const auto& f = e.As<LcForCExpr>();
+      ScopePtr s = BindLet(f.init, scope);
+      int iterations = 0;
+      while (Eval(*f.cond, s).Truthy()) {
+        if (++iterations > kMaxForCIterations)
+          Fail(e.loc, "for loop counter exceeded limit (kMaxForCIterations = " +
+                          std::to_string(kMaxForCIterations) + ")");
+        EvalElement(*f.body, s, out);
+        // Updates are computed from the previous iteration's values, then bound together.
+        auto next = std::make_shared<Scope>();
+        next->parent = scope;
+        next->vars = s->vars;
+        std::vector<std::pair<Symbol, Value>> updated;
+        for (const Argument& u : f.update) updated.emplace_back(u.name, Eval(*u.value, s));
+        for (auto& p : updated) next->Set(p.first, std::move(p.second));
+        s = std::move(next);
+      }
+      return;
+    }
+    case ExprKind::kLcIf: {
+      const auto& i = e.As<LcIfExpr>();
+      if (Eval(*i.cond, scope).Truthy())
+        EvalElement(*i.then, scope, out);
+      else if (i.otherwise)
+        EvalElement(*i.otherwise, scope, out);
+      return;
+    }
+    case ExprKind::kLcEach: {
+      const auto& each = e.As<LcEachExpr>();
+      if (each.operand->IsComprehension()) {
+        ValueList inner;
+        EvalElement(*each.operand, scope, inner);
+        for (Value& v : inner) {
+          if (v.IsVector() || v.IsRange() || v.IsString())
+            Iterate(v, kMaxListForRange, e.loc, [&](const Value& x) { out.push_back(x); });
+          else if (!v.IsUndef())
+            out.push_back(std::move(v));
+        }
+        return;
+      }
+      Value v = Eval(*each.operand, scope);
+      if (v.IsUndef()) return;
+      if (v.IsVector() || v.IsRange() || v.IsString())
+        Iterate(v, kMaxListForRange, e.loc, [&](const Value& x) { out.push_back(x); });
+      else
+        out.push_back(std::move(v));
+      return;
+    }
+    case ExprKind::kLcLet: {
+      const auto& l = e.As<LcLetExpr>();
+      EvalElement(*l.body, BindLet(l.bindings, scope), out);
+      return;
+    }
+    default: out.push_back(Eval(e, scope)); return;
+  }
+}
+
+Value Interpreter::EvalVector(const VectorExpr& e, const ScopePtr& scope) {
+  ValueList out;
+  out.reserve(e.elements.size());
+  for (const ExprPtr& el : e.elements) EvalElement(*el, scope, out);
+  return Value::Vector(std::move(out));
+}
+
+static BinOp ToBinOp(BinaryOp op) {
+  switch (op) {
+    case BinaryOp::kEq: return BinOp::kEq;
+    case BinaryOp::kNe: return BinOp::kNe;
+    case BinaryOp::kLt: return BinOp::kLt;
+    case BinaryOp::kLe: return BinOp::kLe;
+    case BinaryOp::kGt: return BinOp::kGt;
+    case BinaryOp::kGe: return BinOp::kGe;
+    case BinaryOp::kAdd: return BinOp::kAdd;
+    case BinaryOp::kSub: return BinOp::kSub;
+    case BinaryOp::kMul: return BinOp::kMul;
+    case BinaryOp::kDiv: return BinOp::kDiv;
+    case BinaryOp::kMod: return BinOp::kMod;
+    default: return BinOp::kPow;
+  }
+}
+
+Value Interpreter::EvalBinary(const BinaryExpr& e, const ScopePtr& scope) {
+  switch (e.op) {
+    case BinaryOp::kOr:
+      return Value::Bool(Eval(*e.lhs, scope).Truthy() || Eval(*e.rhs, scope).Truthy());
+    case BinaryOp::kAnd:
+      return Value::Bool(Eval(*e.lhs, scope).Truthy() && Eval(*e.rhs, scope).Truthy());
+    case BinaryOp::kBitOr:
+    case BinaryOp::kBitAnd:
+    case BinaryOp::kShl:
+    case BinaryOp::kShr: {
+      // Development-version operators: numbers truncated to int64.
+      Value a = Eval(*e.lhs, scope), b = Eval(*e.rhs, scope);
+      if (!a.IsNumber() || !b.IsNumber()) {
+        Warning(e.loc, std::string("undefined operation (") + TypeName(a.type()) + " " +
+                           BinaryOpText(e.op) + " " + TypeName(b.type()) + ")");
+        return Value();
+      }
+      int64_t x = static_cast<int64_t>(a.AsNumber()), y = static_cast<int64_t>(b.AsNumber());
+      if (e.op == BinaryOp::kBitOr) return Value::Number(static_cast<double>(x | y));
+      if (e.op == BinaryOp::kBitAnd) return Value::Number(static_cast<double>(x & y));
+      if (y < 0 || y >= 64) return Value();
+      return Value::Number(static_cast<double>(e.op == BinaryOp::kShl ? x << y : x >> y));
+    }
+    default: break;
+  }
+  Value a = Eval(*e.lhs, scope);
+  Value b = Eval(*e.rhs, scope);
+  std::string warning;
+  Value r = Binary(ToBinOp(e.op), a, b, &warning);
+  if (!warning.empty()) Warning(e.loc, warning);
+  return r;
+}
+
+Value Interpreter::Eval(const Expr& e, const ScopePtr& scope) {
+  switch (e.kind) {
+    case ExprKind::kNumber: return Value::Number(e.As<NumberExpr>().value);
+    case ExprKind::kString: return Value::String(e.As<StringExpr>().value);
+    case ExprKind::kBool: return Value::Bool(e.As<BoolExpr>().value);
+    case ExprKind::kUndef: return Value();
+    case ExprKind::kIdent: return EvalIdent(e.As<IdentExpr>(), *scope, false);
+    case ExprKind::kVector: return EvalVector(e.As<VectorExpr>(), scope);
+    case ExprKind::kRange: return EvalRange(e.As<RangeExpr>(), scope);
+    case ExprKind::kUnary: {
+      const auto& u = e.As<UnaryExpr>();
+      Value v = Eval(*u.operand, scope);
+      switch (u.op) {
+        case UnaryOp::kNot: return Not(v);
+        case UnaryOp::kPlus:
+          if (v.IsNumber() || v.IsVector()) return v;
+          Warning(e.loc, std::string("undefined operation (+") + TypeName(v.type()) + ")");
+          return Value();
+        case UnaryOp::kBitNot:
+          if (v.IsNumber()) return Value::Number(static_cast<double>(~static_cast<int64_t>(v.AsNumber())));
+          Warning(e.loc, std::string("undefined operation (~") + TypeName(v.type()) + ")");
+          return Value();
+        case UnaryOp::kNeg: {
+          std::string w;
+          Value r = Negate(v, &w);
+          if (!w.empty()) Warning(e.loc, w);
+          return r;
+        }
+      }
+      return Value();
+    }
+    case ExprKind::kBinary: return EvalBinary(e.As<BinaryExpr>(), scope);
+    case ExprKind::kTernary: {
+      const auto& t = e.As<TernaryExpr>();
+      return Eval(Eval(*t.cond, scope).Truthy() ? *t.then : *t.otherwise, scope);
+    }
+    case ExprKind::kIndex: {
+      const auto& i = e.As<IndexExpr>();
+      Value o = Eval(*i.object, scope);
+      Value k = Eval(*i.index, scope);
+      return Index(o, k);
+    }
+    case ExprKind::kMember: {
+      const auto& m = e.As<MemberExpr>();
+      Value o = Eval(*m.object, scope);
+      const std::string& n = m.member.Str();
+      if (o.IsVector()) {
+        if (n == "x") return Index(o, Value::Number(0));
+        if (n == "y") return Index(o, Value::Number(1));
+        if (n == "z") return Index(o, Value::Number(2));
+      }
+      if (o.IsRange()) {
+        if (n == "begin") return Value::Number(o.AsRange().begin);
+        if (n == "step") return Value::Number(o.AsRange().step);
+        if (n == "end") return Value::Number(o.AsRange().end);
+      }
+      return Value();
+    }
+    case ExprKind::kCall: return EvalCall(e.As<CallExpr>(), scope);
+    case ExprKind::kFunctionLit: {
+      auto c = std::make_shared<Closure>();
+      c->lit = &e.As<FunctionLitExpr>();
+      c->scope = scope;
+      return Value::Function(std::move(c));
+    }
+    case ExprKind::kLet: {
+      const auto& l = e.As<LetExpr>();
+      return Eval(*l.body, BindLet(l.bindings, scope));
+    }
+    case ExprKind::kAssert: {
+      const auto& a = e.As<AssertExpr>();
+      DoAssert(a.args, scope, e.loc);
+      return a.body ? Eval(*a.body, scope) : Value();
+    }
+    case ExprKind::kEcho: {
+      const auto& a = e.As<EchoExpr>();
+      DoEcho(a.args, scope, e.loc);
+      return a.body ? Eval(*a.body, scope) : Value();
+    }
+    default: {
+      // A comprehension element outside a list (the parser should not produce it).
+      ValueList out;
+      EvalElement(e, scope, out);
+      return Value::Vector(std::move(out));
+    }
+  }
+}
+
+Value Interpreter::EvalCall(const CallExpr& e, const ScopePtr& scope) {
+  if (e.callee->kind == ExprKind::kIdent) {
+    Symbol name = e.callee->As<IdentExpr>().name;
+    ScopePtr where;
+    if (const FunctionDefStmt* def = FindFunction(*scope, name, &where)) {
+      if (!where) where = OwnerOf(scope, name, false);
+      ArgValues args = EvalArgs(e.args, scope);
+      return CallUser(def, nullptr, where, std::move(args), scope, e.loc);
+    }
+    // A variable holding a function literal.
+    const Value* held = nullptr;
+    for (const Scope* s = scope.get(); s && !held; s = s->parent.get()) held = s->FindVar(name);
+    if (held && held->IsFunction()) {
+      ClosurePtr c = held->AsFunction();
+      ArgValues args = EvalArgs(e.args, scope);
+      return CallUser(nullptr, c.get(), c->scope, std::move(args), scope, e.loc);
+    }
+    if (BuiltinFunction f = FindBuiltinFunction(name.View())) {
+      std::vector<Value> args;
+      args.reserve(e.args.size());
+      if (name == sIsUndef_ && e.args.size() == 1 && e.args[0].value->kind == ExprKind::kIdent) {
+        args.push_back(EvalIdent(e.args[0].value->As<IdentExpr>(), *scope, true));
+      } else {
+        for (const Argument& a : e.args) args.push_back(Eval(*a.value, scope));
+      }
+      loc_ = e.loc;
+      return f(args, *this);
+    }
+    if (held) {
+      Warning(e.loc, std::string("Can't call function on ") + TypeName(held->type()));
+      return Value();
+    }
+    Warning(e.loc, "Ignoring unknown function '" + name.Str() + "'");
+    return Value();
+  }
+  Value callee = Eval(*e.callee, scope);
+  if (!callee.IsFunction()) {
+    Warning(e.loc, std::string("Can't call function on ") + TypeName(callee.type()));
+    return Value();
+  }
+  ClosurePtr c = callee.AsFunction();
+  ArgValues args = EvalArgs(e.args, scope);
+  return CallUser(nullptr, c.get(), c->scope, std::move(args), scope, e.loc);
+}
+
+void Interpreter::BindParams(const std::vector<Parameter>& params, const ArgValues& args,
+                             const ScopePtr& defScope, Scope& body, SourceLoc loc) {
+  // Positional arguments fill the parameters in order, then named ones override.
+  std::vector<const Value*> bound(params.size(), nullptr);
+  size_t positional = 0;
+  bool tooMany = false;
+  for (const ArgValue& a : args) {
+    if (a.name.Empty()) {
+      if (positional < params.size())
+        bound[positional] = &a.value;
+      else
+        tooMany = true;
+      ++positional;
+    }
+  }
+  if (tooMany) Warning(loc, "Too many unnamed arguments supplied");
+  for (const ArgValue& a : args) {
+    if (a.name.Empty()) continue;
+    bool found = false;
+    for (size_t i = 0; i < params.size(); ++i)
+      if (params[i].name == a.name) {
+        bound[i] = &a.value;
+        found = true;
+      }
+    if (!found) {
+      if (a.name.IsSpecial())
+        body.Set(a.name, a.value);
+      else
+        Warning(a.loc, "variable " + a.name.Str() + " not specified as parameter");
+    }
+  }
+  for (size_t i = 0; i < params.size(); ++i) {
+    if (bound[i]) {
+      body.Set(params[i].name, *bound[i]);
+    } else if (params[i].defaultValue) {
+      body.Set(params[i].name, Eval(*params[i].defaultValue, defScope));
+    } else {
+      body.Set(params[i].name, Value());
+    }
+  }
+}
+
+Value Interpreter::CallUser(const FunctionDefStmt* def, const Closure* closure, ScopePtr defScope,
+                            ArgValues args, const ScopePtr& caller, SourceLoc loc) {
+  if (++depth_ > kMaxCallDepth) {
+    --depth_;
+    std::string name = def ? def->name.Str() : "function literal";
+    Fail(loc, "Recursion detected calling function '" + name + "' (call depth exceeds " +
+                  "kMaxCallDepth = " + std::to_string(kMaxCallDepth) + ")");
+  }
+  struct DepthGuard {
+    int& d;
+    ~DepthGuard() { --d; }
+  } guard{depth_};
+  // Keeps closures alive while their body runs (a tail call may replace the callee).
+  ClosurePtr keepClosure;
+  int tailCalls = 0;
+  for (;;) {
+    const std::vector<Parameter>& params = def ? def->params : closure->lit->params;
+    const Expr* body = def ? def->body.get() : closure->lit->body.get();
+    auto scope = std::make_shared<Scope>();
+    scope->parent = defScope;
+    scope->caller = caller.get();
+    BindParams(params, args, defScope, *scope, loc);
+    ScopePtr cur = scope;
+    // Walk the body while it is a tail position form; a final user call loops.
+    for (;;) {
+      switch (body->kind) {
+        case ExprKind::kTernary: {
+          const auto& t = body->As<TernaryExpr>();
+          body = Eval(*t.cond, cur).Truthy() ? t.then.get() : t.otherwise.get();
+          continue;
+        }
+        case ExprKind::kLet: {
+          const auto& l = body->As<LetExpr>();
+          cur = BindLet(l.bindings, cur);
+          body = l.body.get();
+          continue;
+        }
+        case ExprKind::kAssert: {
+          const auto& a = body->As<AssertExpr>();
+          DoAssert(a.args, cur, body->loc);
+          if (!a.body) return Value();
+          body = a.body.get();
+          continue;
+        }
+        case ExprKind::kEcho: {
+          const auto& a = body->As<EchoExpr>();
+          DoEcho(a.args, cur, body->loc);
+          if (!a.body) return Value();
+          body = a.body.get();
+          continue;
+        }
+        default: break;
+      }
+      break;
+    }
+    if (body->kind != ExprKind::kCall) return Eval(*body, cur);
+    // Tail call: resolve the callee; a user function loops here instead of nesting.
+    const auto& call = body->As<CallExpr>();
+    const FunctionDefStmt* nextDef = nullptr;
+    ClosurePtr nextClosure;
+    ScopePtr nextScope;
+    if (call.callee->kind == ExprKind::kIdent) {
+      Symbol name = call.callee->As<IdentExpr>().name;
+      ScopePtr where;
+      nextDef = FindFunction(*cur, name, &where);
+      if (nextDef) {
+        nextScope = where ? where : OwnerOf(cur, name, false);
+      } else {
+        const Value* held = nullptr;
+        for (const Scope* s = cur.get(); s && !held; s = s->parent.get()) held = s->FindVar(name);
+        if (held && held->IsFunction()) nextClosure = held->AsFunction();
+      }
+    } else if (call.callee->kind == ExprKind::kFunctionLit ||
+               call.callee->kind == ExprKind::kIdent) {
+      // handled above
+    }
+    if (!nextDef && !nextClosure) return Eval(*body, cur);
+    if (++tailCalls > kMaxTailCalls) {
+      std::string name = nextDef ? nextDef->name.Str() : "function literal";
+      Fail(call.loc, "Recursion detected calling function '" + name +
+                         "' (tail calls exceed kMaxTailCalls = " +
+                         std::to_string(kMaxTailCalls) + ")");
+    }
+    args = EvalArgs(call.args, cur);
+    loc = call.loc;
+    def = nextDef;
+    if (nextClosure) {
+      keepClosure = nextClosure;
+      closure = keepClosure.get();
+      defScope = closure->scope;
+    } else {
+      closure = nullptr;
+      defScope = nextScope;
+    }
+  }
+}
+
+// --- statements ----------------------------------------------------------------------------
+
+const BodyPlan& Interpreter::Plan(const StmtList& body) {
+  auto it = plans_.find(&body);
+  if (it != plans_.end()) return it->second;
+  BodyPlan plan;
+  std::unordered_map<Symbol, size_t, SymbolHash> index;
+  for (const StmtPtr& sp : body) {
+    const Stmt& s = *sp;
+    switch (s.kind) {
+      case StmtKind::kAssignment: {
+        const auto& a = s.As<AssignmentStmt>();
+        auto found = index.find(a.name);
+        if (found == index.end()) {
+          index.emplace(a.name, plan.assigns.size());
+          plan.assigns.push_back({a.name, a.value.get(), a.loc});
+        } else {
+          BodyPlan::Assign& first = plan.assigns[found->second];
+          std::string where = "line " + std::to_string(first.loc.line);
+          if (first.loc.file != a.loc.file && first.loc.file != kNoFile)
+            where += " of \"" + sources_.Name(first.loc.file) + "\"";
+          Warning(a.loc, a.name.Str() + " was assigned on " + where + " but was overwritten");
+          first.value = a.value.get();
+        }
+        break;
+      }
+      case StmtKind::kFunctionDef: plan.functions.push_back(&s.As<FunctionDefStmt>()); break;
+      case StmtKind::kModuleDef: plan.modules.push_back(&s.As<ModuleDefStmt>()); break;
+      default: plan.instantiations.push_back(&s); break;
+    }
+  }
+  return plans_.emplace(&body, std::move(plan)).first->second;
+}
+
+void Interpreter::PrebuildPlans(const StmtList& body) {
+  Plan(body);
+  for (const StmtPtr& sp : body) {
+    switch (sp->kind) {
+      case StmtKind::kModuleDef: PrebuildPlans(sp->As<ModuleDefStmt>().body); break;
+      case StmtKind::kModuleCall: PrebuildPlans(sp->As<ModuleCallStmt>().children); break;
+      case StmtKind::kIf:
+        PrebuildPlans(sp->As<IfStmt>().thenBody);
+        PrebuildPlans(sp->As<IfStmt>().elseBody);
+        break;
+      default: break;
+    }
+  }
+}
+
+void Interpreter::Hoist(const BodyPlan& plan, Scope& scope) {
+  for (const FunctionDefStmt* f : plan.functions) scope.functions.emplace_back(f->name, f);
+  for (const ModuleDefStmt* m : plan.modules) scope.modules.emplace_back(m->name, m);
+}
+
+void Interpreter::ExecBody(const StmtList& body, const ScopePtr& scope,
+                           std::vector<const Node*>& out, const BodyPlan* plan) {
+  if (!plan) plan = &Plan(body);
+  Hoist(*plan, *scope);
+  for (const BodyPlan::Assign& a : plan->assigns) {
+    Value v = Eval(*a.value, scope);
+    scope->Set(a.name, std::move(v));
+  }
+  for (const Stmt* s : plan->instantiations) Instantiate(*s, scope, out);
+}
+
+const Node* Interpreter::Group(std::vector<const Node*> nodes) {
+  return result_.dag.Make(NodeKind::kGroup, NodeParams{}, std::move(nodes));
+}
+
+std::vector<const Node*> Interpreter::Children(const StmtList& children, const ScopePtr& scope) {
+  std::vector<const Node*> out;
+  if (children.empty()) return out;
+  auto s = std::make_shared<Scope>();
+  s->parent = scope;
+  ExecBody(children, s, out);
+  return out;
+}
+
+static const Node* WithFlags(Dag& dag, const Node* n, uint8_t flags) {
+  if (!n || (n->flags & flags) == flags) return n;
+  return dag.Make(n->kind, n->params, n->children, n->flags | flags, n->dim);
+}
+
+void Interpreter::Instantiate(const Stmt& s, const ScopePtr& scope,
+                              std::vector<const Node*>& out) {
+  uint8_t mods = 0;
+  SourceLoc modLoc;
+  const Node* node = nullptr;
+  if (s.kind == StmtKind::kIf) {
+    const auto& i = s.As<IfStmt>();
+    mods = i.modifiers;
+    modLoc = i.modifierLoc;
+    bool c = Eval(*i.cond, scope).Truthy();
+    std::vector<const Node*> nodes = Children(c ? i.thenBody : i.elseBody, scope);
+    if (!nodes.empty()) node = Group(std::move(nodes));
+  } else if (s.kind == StmtKind::kModuleCall) {
+    const auto& call = s.As<ModuleCallStmt>();
+    mods = call.modifiers;
+    modLoc = call.modifierLoc;
+    node = ModuleCall(call, scope);
+  }
+  if (!node) return;
+  uint8_t flags = 0;
+  if (mods & kModHighlight) flags |= kFlagHighlight;
+  if (mods & kModBackground) flags |= kFlagBackground;
+  node = WithFlags(result_.dag, node, flags);
+  if (mods & kModRoot) {
+    if (!rootModifierNode_)
+      rootModifierNode_ = node;
+    else
+      Warning(modLoc.Valid() ? modLoc : s.loc, "More than one Root Modifier (!)");
+  }
+  out.push_back(node);
+}
+
+const Node* Interpreter::ModuleCall(const ModuleCallStmt& call, const ScopePtr& scope) {
+  bool known = false;
+  const Node* n = ControlModule(call, scope, &known);
+  if (known) return n;
+  ScopePtr where;
+  if (const ModuleDefStmt* def = FindModule(*scope, call.name, &where)) {
+    if (!where) where = OwnerOf(scope, call.name, true);
+    ArgValues args = EvalArgs(call.args, scope);
+    return UserModule(*def, where, call, args, scope);
+  }
+  ArgValues args = EvalArgs(call.args, scope);
+  // The child block sees the call's $-arguments ($fn = 8 on the call applies to children).
+  auto child = std::make_shared<Scope>();
+  child->parent = scope;
+  for (const ArgValue& a : args)
+    if (a.name.IsSpecial()) child->Set(a.name, a.value);
+  std::vector<const Node*> kids;
+  if (!call.children.empty()) ExecBody(call.children, child, kids);
+  loc_ = call.loc;
+  n = BuiltinModule(call, args, *child, std::move(kids), &known);
+  if (known) return n;
+  Warning(call.loc, "Ignoring unknown module '" + call.name.Str() + "'");
+  return nullptr;
+}
+
+const Node* Interpreter::UserModule(const ModuleDefStmt& def, const ScopePtr& defScope,
+                                    const ModuleCallStmt& call, const ArgValues& args,
+                                    const ScopePtr& scope) {
+  if (++depth_ > kMaxCallDepth) {
+    --depth_;
+    Fail(call.loc, "Recursion detected calling module '" + def.name.Str() +
+                       "' (call depth exceeds kMaxCallDepth = " + std::to_string(kMaxCallDepth) +
+                       ")");
+  }
+  struct Guard {
+    Interpreter& in;
+    ~Guard() {
+      --in.depth_;
+      in.moduleStack_.pop_back();
+    }
+  } guard{*this};
+  moduleStack_.push_back(def.name.Str());
+  ModuleFrame frame;
+  frame.children = &call.children;
+  frame.callSite = scope;
+  for (const StmtPtr& c : call.children)
+    if (c->kind == StmtKind::kModuleCall || c->kind == StmtKind::kIf) ++frame.childCount;
+  auto body = std::make_shared<Scope>();
+  body->parent = defScope;
+  body->caller = scope.get();
+  body->frame = &frame;
+  body->Set(sChildren_, Value::Number(static_cast<double>(frame.childCount)));
+  body->Set(sParentModules_, Value::Number(static_cast<double>(moduleStack_.size())));
+  BindParams(def.params, args, defScope, *body, call.loc);
+  std::vector<const Node*> nodes;
+  ExecBody(def.body, body, nodes);
+  return Group(std::move(nodes));
+}
+
+const Node* Interpreter::ControlModule(const ModuleCallStmt& call, const ScopePtr& scope,
+                                       bool* known) {
+  const std::string& name = call.name.Str();
+  *known = true;
+  if (name == "for" || name == "intersection_for") {
+    bool inter = name == "intersection_for";
+    std::vector<const Node*> nodes;
+    std::function<void(size_t, const ScopePtr&)> loop = [&](size_t i, const ScopePtr& outer) {
+      if (i == call.args.size()) {
+        std::vector<const Node*> iter;
+        ExecBody(call.children, outer, iter);
+        if (inter) {
+          if (iter.size() == 1)
+            nodes.push_back(iter[0]);
+          else if (!iter.empty())
+            nodes.push_back(Group(std::move(iter)));
+        } else {
+          nodes.insert(nodes.end(), iter.begin(), iter.end());
+        }
+        return;
+      }
+      const Argument& b = call.args[i];
+      Value it = Eval(*b.value, outer);
+      Iterate(it, kMaxModuleForRange, call.loc, [&](const Value& v) {
+        auto s = std::make_shared<Scope>();
+        s->parent = outer;
+        if (!b.name.Empty()) s->Set(b.name, v);
+        loop(i + 1, s);
+      });
+    };
+    if (call.args.empty()) {
+      // for() without bindings instantiates its children once.
+      auto s = std::make_shared<Scope>();
+      s->parent = scope;
+      loop(0, s);
+    } else {
+      loop(0, scope);
+    }
+    return result_.dag.Make(inter ? NodeKind::kIntersection : NodeKind::kGroup, NodeParams{},
+                            std::move(nodes));
+  }
+  if (name == "let") {
+    ScopePtr s = BindLet(call.args, scope);
+    std::vector<const Node*> nodes;
+    ExecBody(call.children, s, nodes);
+    return nodes.empty() ? nullptr : Group(std::move(nodes));
+  }
+  if (name == "echo" || name == "assert") {
+    if (name == "echo")
+      DoEcho(call.args, scope, call.loc);
+    else
+      DoAssert(call.args, scope, call.loc);
+    std::vector<const Node*> nodes = Children(call.children, scope);
+    return nodes.empty() ? nullptr : Group(std::move(nodes));
+  }
+  if (name == "children") {
+    // Nearest enclosing user-module body (lexically).
+    const Scope* s = scope.get();
+    while (s && !s->frame) s = s->parent.get();
+    if (!s) return nullptr;
+    const ModuleFrame& f = *s->frame;
+    ArgValues args = EvalArgs(call.args, scope);
+    // Instantiable children in order; child assignments still run in the block's scope.
+    std::vector<const Stmt*> insts;
+    for (const StmtPtr& c : *f.children)
+      if (c->kind == StmtKind::kModuleCall || c->kind == StmtKind::kIf) insts.push_back(c.get());
+    std::vector<size_t> pick;
+    if (args.empty()) {
+      for (size_t i = 0; i < insts.size(); ++i) pick.push_back(i);
+    } else {
+      auto add = [&](const Value& v) {
+        if (!v.IsNumber()) {
+          Warning(call.loc, "Bad parameter type (" + v.ToEcho() + ") for children, only accept: "
+                            "empty, number, vector, range.");
+          return;
+        }
+        double d = v.AsNumber();
+        if (d < 0 || d >= static_cast<double>(insts.size())) {
+          Warning(call.loc, "Children index (" + FormatNumber(d) + ") out of bounds (" +
+                                std::to_string(insts.size()) + " children)");
+          return;
+        }
+        pick.push_back(static_cast<size_t>(d));
+      };
+      const Value& a = args[0].value;
+      if (a.IsNumber()) {
+        add(a);
+      } else if (a.IsVector()) {
+        for (const Value& v : a.AsVector()) add(v);
+      } else if (a.IsRange()) {
+        Iterate(a, kMaxModuleForRange, call.loc, add);
+      } else {
+        add(a);
+      }
+    }
+    // The child block is one scope per children() call: its assignments, then the picks.
+    auto block = std::make_shared<Scope>();
+    block->parent = f.callSite;
+    block->caller = scope.get();
+    const BodyPlan& plan = Plan(*f.children);
+    Hoist(plan, *block);
+    for (const BodyPlan::Assign& a : plan.assigns) block->Set(a.name, Eval(*a.value, block));
+    std::vector<const Node*> nodes;
+    // Evaluate children() bodies outside the module's own frame accounting.
+    std::vector<std::string> saved;
+    if (!moduleStack_.empty()) {
+      saved.push_back(moduleStack_.back());
+      moduleStack_.pop_back();
+    }
+    for (size_t i : pick) Instantiate(*insts[i], block, nodes);
+    for (auto& n : saved) moduleStack_.push_back(n);
+    if (nodes.empty() && pick.empty()) return nullptr;
+    return Group(std::move(nodes));
+  }
+  *known = false;
+  return nullptr;
+}
+
+// --- files ---------------------------------------------------------------------------------
+
+Library* Interpreter::GetLibrary(uint32_t fileId) {
+  auto it = libraries_.find(fileId);
+  if (it != libraries_.end()) return it->second.get();
+  auto lib = std::make_unique<Library>();
+  Library* raw = lib.get();
+  libraries_.emplace(fileId, std::move(lib));
+  raw->file = &cache_.Get(fileId);
+  NoteFileRead(sources_.Path(fileId).empty() ? sources_.Name(fileId) : sources_.Path(fileId));
+  for (uint32_t inc : raw->file->includes)
+    NoteFileRead(sources_.Path(inc).empty() ? sources_.Name(inc) : sources_.Path(inc));
+  if (!raw->file->Ok()) throw EvalAbort{};
+  raw->scope = std::make_shared<Scope>();
+  raw->scope->parent = root_;
+  PrebuildPlans(raw->file->statements);
+  const BodyPlan& plan = Plan(raw->file->statements);
+  Hoist(plan, *raw->scope);
+  AddUses(raw->file->uses, *raw->scope);
+  // A used file runs no statements, but its top-level variables are visible to its functions.
+  for (const BodyPlan::Assign& a : plan.assigns)
+    raw->scope->Set(a.name, Eval(*a.value, raw->scope));
+  return raw;
+}
+
+void Interpreter::AddUses(const std::vector<UseDecl>& uses, Scope& scope) {
+  for (const UseDecl& u : uses) {
+    if (u.fileId == kNoFile) continue;  // the parser has warned
+    Library* lib = GetLibrary(u.fileId);
+    bool have = false;
+    for (Library* l : scope.libraries) have = have || l == lib;
+    if (!have) scope.libraries.push_back(lib);
+  }
+}
+
+void Interpreter::Run(uint32_t mainFile) {
+  const ParsedFile& file = cache_.Get(mainFile);
+  NoteFileRead(sources_.Path(mainFile).empty() ? sources_.Name(mainFile)
+                                               : sources_.Path(mainFile));
+  for (uint32_t inc : file.includes)
+    NoteFileRead(sources_.Path(inc).empty() ? sources_.Name(inc) : sources_.Path(inc));
+  if (!file.Ok() || diags_.HasErrors()) throw EvalAbort{};
+  // -D name=value: parsed as expressions; they replace the file's assignment of that name at
+  // its position, silently, or are appended.
+  std::vector<std::pair<Symbol, const Expr*>> defines;
+  for (const std::string& d : opts_.defines) {
+    size_t eq = d.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      diags_.Error(SourceLoc{}, "-D expects name=value, got '" + d + "'");
+      throw EvalAbort{};
+    }
+    std::string name = d.substr(0, eq);
+    while (!name.empty() && name.back() == ' ') name.pop_back();
+    uint32_t id = sources_.AddString("-D " + name, d.substr(eq + 1));
+    ExprPtr e = ParseExpression(sources_, id, diags_);
+    if (!e) throw EvalAbort{};
+    defines.emplace_back(Symbol::Intern(name), e.get());
+    defineExprs_.push_back(std::move(e));
+  }
+  PrebuildPlans(file.statements);
+  BodyPlan plan = Plan(file.statements);
+  for (auto& [name, expr] : defines) {
+    bool replaced = false;
+    for (auto& a : plan.assigns)
+      if (a.name == name) {
+        a.value = expr;
+        replaced = true;
+      }
+    if (!replaced) plan.assigns.push_back({name, expr, expr->loc});
+  }
+  auto top = std::make_shared<Scope>();
+  top->parent = root_;
+  AddUses(file.uses, *top);
+  std::vector<const Node*> nodes;
+  ExecBody(file.statements, top, nodes, &plan);
+  const Node* rootNode;
+  if (rootModifierNode_)
+    rootNode = result_.dag.Make(NodeKind::kRoot, NodeParams{}, {rootModifierNode_});
+  else
+    rootNode = result_.dag.Make(NodeKind::kRoot, NodeParams{}, std::move(nodes));
+  result_.dag.SetRoot(rootNode);
+}
+
+// --- entry ---------------------------------------------------------------------------------
+
+namespace {
+
+struct RunArgs {
+  Interpreter* in;
+  uint32_t file;
+  bool ok = false;
+};
+
+void* RunThread(void* p) {
+  auto* a = static_cast<RunArgs*>(p);
+  try {
+    a->in->Run(a->file);
+    a->ok = true;
+  } catch (const EvalAbort&) {
+    a->ok = false;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+EvalResult Evaluate(SourceManager& sources, Diagnostics& diags, uint32_t mainFile,
+                    const EvalOptions& options) {
+  EvalResult result;
+  Interpreter in(sources, diags, options, result);
+  RunArgs args{&in, mainFile};
+  // A thread with a big stack, so deep (non-tail) recursion reaches kMaxCallDepth instead of
+  // overflowing the C++ stack.
+  pthread_attr_t attr;
+  pthread_attr_init(&attr);
+  pthread_attr_setstacksize(&attr, kEvalStackBytes);
+  pthread_t thread;
+  if (pthread_create(&thread, &attr, RunThread, &args) == 0) {
+    pthread_join(thread, nullptr);
+  } else {
+    RunThread(&args);
+  }
+  pthread_attr_destroy(&attr);
+  result.ok = args.ok && !diags.HasErrors();
+  return result;
+}
+
+}  // namespace bspcsg::eval

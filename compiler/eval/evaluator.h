@@ -1,0 +1,51 @@
+// eval/evaluator.h — the public entry of the evaluator: runs a parsed OpenSCAD-language file
+// (echo, assert, warnings through the Diagnostics sink) and builds its CSG DAG.
+#pragma once
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "csg.h"
+#include "front/diagnostics.h"
+#include "front/source.h"
+
+namespace bspcsg::eval {
+
+// Named limits; each error message names its limit.
+// Nested (non-tail) user function and module calls. OpenSCAD 2021.01 stops with "Recursion
+// detected" somewhere between 3,000 and 10,000 nested calls (it measures its C++ stack); this
+// keeps bspcsg at least as permissive, and the evaluator runs on a stack of kEvalStackBytes.
+inline constexpr int kMaxCallDepth = 10000;
+// Tail calls of a function (through ?: let assert echo) loop instead of nesting; OpenSCAD
+// 2021.01 allows 1,000,000 such iterations.
+inline constexpr int kMaxTailCalls = 1000000;
+// A module-level for() over a range of at least this many values warns and does nothing
+// (OpenSCAD 2021.01's limit).
+inline constexpr uint32_t kMaxModuleForRange = 10000;
+// A list-comprehension for() over a range of at least this many values warns and adds nothing
+// (OpenSCAD 2021.01's limit).
+inline constexpr uint32_t kMaxListForRange = 1000000;
+// C-style list-comprehension for(;;) iterations before the evaluator gives up (as OpenSCAD).
+inline constexpr int kMaxForCIterations = 1000000;
+// Stack of the evaluation thread: room for kMaxCallDepth calls of deeply nested expressions.
+inline constexpr size_t kEvalStackBytes = size_t{1} << 30;
+
+struct EvalOptions {
+  std::vector<std::string> defines;  // "-D name=value" payloads, value is an expression
+  bool preview = false;              // value of $preview
+  std::ostream* echo = nullptr;      // ECHO lines; null: std::cerr
+  bool quiet = false;                // no ECHO output (diagnostics' own quiet flag is separate)
+};
+
+struct EvalResult {
+  Dag dag;                             // dag.Root(): a kRoot node (null if parsing failed)
+  bool ok = false;                     // false after any error (syntax or evaluation)
+  std::vector<std::string> filesRead;  // scripts, includes, uses, imports (for a depfile)
+};
+
+// Parses file `mainFile` (already loaded in `sources`) and evaluates it.
+EvalResult Evaluate(front::SourceManager& sources, front::Diagnostics& diags, uint32_t mainFile,
+                    const EvalOptions& options = {});
+
+}  // namespace bspcsg::eval

@@ -1,0 +1,185 @@
+// eval/interp.h — private: the interpreter's scopes, closures and the Interpreter class shared
+// by evaluator.cpp (expressions, statements, scoping) and modules.cpp (builtin modules → DAG).
+//
+// Scopes: `parent` is the lexical chain (plain variables, functions, modules); `caller` is the
+// dynamic link set on function/module bodies and children() blocks, followed (instead of
+// parent) by $-variable lookups. A scope is shared (closures capture it).
+#pragma once
+#include <map>
+#include <memory>
+#include <random>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "builtins.h"
+#include "csg.h"
+#include "evaluator.h"
+#include "front/ast.h"
+#include "front/parser.h"
+#include "ops.h"
+#include "value.h"
+
+namespace bspcsg::eval {
+
+using front::Symbol;
+struct Scope;
+using ScopePtr = std::shared_ptr<Scope>;
+struct Library;
+
+// A user-module call in progress: what children() in its body refers to.
+struct ModuleFrame {
+  const front::StmtList* children = nullptr;
+  ScopePtr callSite;  // scope the child statements are evaluated in (lexically)
+  size_t childCount = 0;
+};
+
+struct Scope {
+  ScopePtr parent;
+  Scope* caller = nullptr;
+  std::vector<std::pair<Symbol, Value>> vars;
+  std::vector<std::pair<Symbol, const front::FunctionDefStmt*>> functions;
+  std::vector<std::pair<Symbol, const front::ModuleDefStmt*>> modules;
+  std::vector<Library*> libraries;  // file scopes: the used files, in order
+  const ModuleFrame* frame = nullptr;
+
+  const Value* FindVar(Symbol name) const {
+    for (auto it = vars.rbegin(); it != vars.rend(); ++it)
+      if (it->first == name) return &it->second;
+    return nullptr;
+  }
+  void Set(Symbol name, Value v) {
+    for (auto& p : vars)
+      if (p.first == name) {
+        p.second = std::move(v);
+        return;
+      }
+    vars.emplace_back(name, std::move(v));
+  }
+  Scope* Dynamic() const { return caller ? caller : parent.get(); }
+};
+
+struct Library {
+  const front::ParsedFile* file = nullptr;
+  ScopePtr scope;
+};
+
+struct Closure {
+  const front::FunctionLitExpr* lit = nullptr;
+  ScopePtr scope;
+};
+
+// An argument after evaluation.
+struct ArgValue {
+  Symbol name;  // empty: positional
+  Value value;
+  front::SourceLoc loc;
+};
+using ArgValues = std::vector<ArgValue>;
+
+// Statement order of one scope: OpenSCAD runs every assignment first (the last expression of a
+// name at its first position), then the instantiations.
+struct BodyPlan {
+  struct Assign {
+    Symbol name;
+    const front::Expr* value;
+    front::SourceLoc loc;
+  };
+  std::vector<Assign> assigns;
+  std::vector<const front::FunctionDefStmt*> functions;
+  std::vector<const front::ModuleDefStmt*> modules;
+  std::vector<const front::Stmt*> instantiations;
+};
+
+struct EvalAbort {};  // thrown after an error has been reported: evaluation stops
+
+class Interpreter : public BuiltinHost {
+ public:
+  Interpreter(front::SourceManager& sources, front::Diagnostics& diags, const EvalOptions& opts,
+              EvalResult& result);
+  void Run(uint32_t mainFile);
+
+  // BuiltinHost
+  void Warn(const std::string& message) override { Warning(loc_, message); }
+  const std::string* ParentModuleName(size_t n) const override;
+  size_t ModuleDepth() const override { return moduleStack_.size(); }
+  std::mt19937& Random() override { return rng_; }
+
+  void Warning(front::SourceLoc loc, const std::string& message);
+  [[noreturn]] void Fail(front::SourceLoc loc, const std::string& message);
+
+  // --- used by modules.cpp ---
+  Value LookupDynamic(const Scope& scope, Symbol name) const;
+  Fragments FragmentsAt(const Scope& scope);
+  Dag& dag() { return result_.dag; }
+  front::SourceManager& sources() { return sources_; }
+  void NoteFileRead(const std::string& path);
+  // Builtin geometry module `name`; nullptr result with *known=false if there is none.
+  const Node* BuiltinModule(const front::ModuleCallStmt& call, const ArgValues& args,
+                            Scope& scope, std::vector<const Node*> children, bool* known);
+
+ private:
+  friend struct ModuleCalls;
+  // Expressions
+  Value Eval(const front::Expr& e, const ScopePtr& scope);
+  Value EvalIdent(const front::IdentExpr& e, const Scope& scope, bool silent);
+  Value EvalCall(const front::CallExpr& e, const ScopePtr& scope);
+  Value EvalRange(const front::RangeExpr& e, const ScopePtr& scope);
+  Value EvalVector(const front::VectorExpr& e, const ScopePtr& scope);
+  void EvalElement(const front::Expr& e, const ScopePtr& scope, ValueList& out);
+  Value EvalBinary(const front::BinaryExpr& e, const ScopePtr& scope);
+  ScopePtr BindLet(const std::vector<front::Argument>& bindings, const ScopePtr& scope);
+  void DoEcho(const std::vector<front::Argument>& args, const ScopePtr& scope,
+              front::SourceLoc loc);
+  void DoAssert(const std::vector<front::Argument>& args, const ScopePtr& scope,
+                front::SourceLoc loc);
+  ArgValues EvalArgs(const std::vector<front::Argument>& args, const ScopePtr& scope);
+  // Calls user function (def or closure) with the tail-call loop.
+  Value CallUser(const front::FunctionDefStmt* def, const Closure* closure, ScopePtr defScope,
+                 ArgValues args, const ScopePtr& caller, front::SourceLoc loc);
+  void BindParams(const std::vector<front::Parameter>& params, const ArgValues& args,
+                  const ScopePtr& defScope, Scope& body, front::SourceLoc loc);
+  const front::FunctionDefStmt* FindFunction(const Scope& scope, Symbol name, ScopePtr* where);
+  const front::ModuleDefStmt* FindModule(const Scope& scope, Symbol name, ScopePtr* where);
+  // Iteration of for(): calls f(value) for each value; false = stopped (range too long).
+  template <typename F>
+  void Iterate(const Value& v, uint32_t maxRange, front::SourceLoc loc, F f);
+
+  // Statements
+  const BodyPlan& Plan(const front::StmtList& body);
+  void PrebuildPlans(const front::StmtList& body);
+  void ExecBody(const front::StmtList& body, const ScopePtr& scope,
+                std::vector<const Node*>& out, const BodyPlan* plan = nullptr);
+  void Hoist(const BodyPlan& plan, Scope& scope);
+  void Instantiate(const front::Stmt& s, const ScopePtr& scope, std::vector<const Node*>& out);
+  const Node* ModuleCall(const front::ModuleCallStmt& call, const ScopePtr& scope);
+  const Node* UserModule(const front::ModuleDefStmt& def, const ScopePtr& defScope,
+                         const front::ModuleCallStmt& call, const ArgValues& args,
+                         const ScopePtr& scope);
+  const Node* ControlModule(const front::ModuleCallStmt& call, const ScopePtr& scope,
+                            bool* known);
+  std::vector<const Node*> Children(const front::StmtList& children, const ScopePtr& scope);
+  const Node* Group(std::vector<const Node*> nodes);
+  Library* GetLibrary(uint32_t fileId);
+  void AddUses(const std::vector<front::UseDecl>& uses, Scope& scope);
+
+  front::SourceManager& sources_;
+  front::Diagnostics& diags_;
+  const EvalOptions& opts_;
+  EvalResult& result_;
+  front::ParseCache cache_;
+  ScopePtr root_;  // builtin variables ($fn, PI, ...)
+  front::SourceLoc loc_;
+  int depth_ = 0;
+  std::vector<std::string> moduleStack_;
+  std::mt19937 rng_{kDefaultRandomSeed};
+  std::unordered_map<const front::StmtList*, BodyPlan> plans_;
+  std::map<uint32_t, std::unique_ptr<Library>> libraries_;
+  std::vector<front::ExprPtr> defineExprs_;
+  const Node* rootModifierNode_ = nullptr;
+  std::ostream* echo_;
+  // Interned names used on hot paths.
+  Symbol sChildren_, sFn_, sFa_, sFs_, sIsUndef_, sParentModules_;
+};
+
+}  // namespace bspcsg::eval

@@ -1,0 +1,533 @@
+// eval/modules.cpp — the builtin geometry modules of OpenSCAD 2021.01: argument rules and
+// defaults, transforms as 4x4 matrices computed as OpenSCAD does, colours, import resolution.
+// Each call becomes one hash-consed CSG node (csg.h).
+#include <cmath>
+#include <filesystem>
+#include <initializer_list>
+
+#include "colors.h"
+#include "interp.h"
+
+namespace bspcsg::eval {
+
+using namespace front;
+
+namespace {
+
+// Arguments matched to a builtin's parameters: positional ones fill `positional` in order,
+// named ones match any listed name. Unknown names warn (except $-names).
+class Params {
+ public:
+  Params(Interpreter& in, SourceLoc loc, const ArgValues& args,
+         std::initializer_list<const char*> positional,
+         std::initializer_list<const char*> namedOnly = {}) {
+    std::vector<const char*> pos(positional);
+    size_t k = 0;
+    for (const ArgValue& a : args) {
+      if (a.name.Empty()) {
+        if (k < pos.size()) values_.emplace_back(pos[k], a.value);
+        ++k;
+      }
+    }
+    for (const ArgValue& a : args) {
+      if (a.name.Empty() || a.name.IsSpecial()) continue;
+      bool known = false;
+      for (const char* p : positional) known = known || a.name.Str() == p;
+      for (const char* p : namedOnly) known = known || a.name.Str() == p;
+      if (!known) {
+        in.Warning(a.loc, "variable " + a.name.Str() + " not specified as parameter");
+        continue;
+      }
+      Set(a.name.Str(), a.value);
+    }
+  }
+  const Value* Get(const char* name) const {
+    for (const auto& p : values_)
+      if (p.first == name) return &p.second;
+    return nullptr;
+  }
+  Value Or(const char* name) const {
+    const Value* v = Get(name);
+    return v ? *v : Value();
+  }
+  bool Has(const char* name) const { return Get(name) != nullptr; }
+  // Index of the positional argument (for linear_extrude's "first number is the height").
+ private:
+  void Set(const std::string& name, const Value& v) {
+    for (auto& p : values_)
+      if (p.first == name) {
+        p.second = v;
+        return;
+      }
+    values_.emplace_back(name, v);
+  }
+  std::vector<std::pair<std::string, Value>> values_;
+};
+
+bool Num(const Value* v, double* out) {
+  if (!v || !v->IsNumber()) return false;
+  *out = v->AsNumber();
+  return true;
+}
+
+// A vector of exactly n numbers (or, with allowShort, 2 numbers for 3 with z = fill).
+bool VecN(const Value& v, size_t n, double* out) {
+  if (!v.IsVector() || v.AsVector().size() != n) return false;
+  for (size_t i = 0; i < n; ++i) {
+    if (!v.AsVector()[i].IsNumber()) return false;
+    out[i] = v.AsVector()[i].AsNumber();
+  }
+  return true;
+}
+
+bool Finite(const double* v, size_t n) {
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(v[i])) return false;
+  return true;
+}
+
+int64_t Convexity(const Params& p, int64_t dflt) {
+  double c;
+  if (Num(p.Get("convexity"), &c) && std::isfinite(c)) return static_cast<int64_t>(c);
+  return dflt;
+}
+
+Mat4 Mul(const Mat4& a, const Mat4& b) {
+  Mat4 r{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      double s = 0;
+      for (int k = 0; k < 4; ++k) s += a[i][k] * b[k][j];
+      r[i][j] = s;
+    }
+  return r;
+}
+
+}  // namespace
+
+Fragments Interpreter::FragmentsAt(const Scope& scope) {
+  Fragments f;
+  Value fn = LookupDynamic(scope, sFn_);
+  Value fa = LookupDynamic(scope, sFa_);
+  Value fs = LookupDynamic(scope, sFs_);
+  f.fn = fn.IsNumber() ? fn.AsNumber() : 0;
+  f.fa = fa.IsNumber() ? fa.AsNumber() : 12;
+  f.fs = fs.IsNumber() ? fs.AsNumber() : 2;
+  return f;
+}
+
+const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValues& args,
+                                       Scope& scope, std::vector<const Node*> children,
+                                       bool* known) {
+  const std::string& name = call.name.Str();
+  SourceLoc loc = call.loc;
+  Dag& dag = result_.dag;
+  NodeParams np;
+  *known = true;
+  auto make = [&](NodeKind k) { return dag.Make(k, std::move(np), std::move(children)); };
+  auto leaf = [&](NodeKind k) {
+    if (!children.empty())
+      Warning(loc, "module " + name + "() does not support child modules");
+    return dag.Make(k, std::move(np), {});
+  };
+
+  if (name == "group") return make(NodeKind::kGroup);
+  if (name == "union") return make(NodeKind::kUnion);
+  if (name == "difference") return make(NodeKind::kDifference);
+  if (name == "intersection") return make(NodeKind::kIntersection);
+  if (name == "hull") return make(NodeKind::kHull);
+  if (name == "render" || name == "minkowski") {
+    Params p(*this, loc, args, {"convexity"});
+    np.convexity = Convexity(p, name == "render" ? 1 : 0);
+    return make(name == "render" ? NodeKind::kRender : NodeKind::kMinkowski);
+  }
+
+  if (name == "cube") {
+    Params p(*this, loc, args, {"size", "center"});
+    const Value* size = p.Get("size");
+    double s[3] = {1, 1, 1};
+    if (size) {
+      if (size->IsNumber()) {
+        s[0] = s[1] = s[2] = size->AsNumber();
+      } else if (!VecN(*size, 3, s)) {
+        s[0] = s[1] = s[2] = 1;
+        Warning(loc, "Unable to convert cube(size=" + size->ToEcho() +
+                         ", ...) parameter to a number or a vec3 of numbers");
+      }
+    }
+    np.size = {s[0], s[1], s[2]};
+    const Value* c = p.Get("center");
+    np.center = c && c->IsBool() && c->AsBool();
+    return leaf(NodeKind::kCube);
+  }
+  if (name == "sphere" || name == "circle") {
+    Params p(*this, loc, args, {"r"}, {"d"});
+    np.frag = FragmentsAt(scope);
+    double r = 1, d;
+    Num(p.Get("r"), &r);
+    if (Num(p.Get("d"), &d)) {
+      if (p.Has("r")) Warning(loc, "Ignoring radius variable 'r' as diameter 'd' is set.");
+      r = d / 2;
+    }
+    np.r = r;
+    return leaf(name == "sphere" ? NodeKind::kSphere : NodeKind::kCircle);
+  }
+  if (name == "cylinder") {
+    Params p(*this, loc, args, {"h", "r1", "r2", "center"}, {"r", "d", "d1", "d2"});
+    np.frag = FragmentsAt(scope);
+    double h = 1, r1 = 1, r2 = 1, v;
+    Num(p.Get("h"), &h);
+    if (Num(p.Get("r"), &v)) r1 = r2 = v;
+    if (Num(p.Get("d"), &v)) r1 = r2 = v / 2;
+    if (Num(p.Get("r1"), &v)) r1 = v;
+    if (Num(p.Get("d1"), &v)) r1 = v / 2;
+    if (Num(p.Get("r2"), &v)) r2 = v;
+    if (Num(p.Get("d2"), &v)) r2 = v / 2;
+    np.h = h;
+    np.r1 = r1;
+    np.r2 = r2;
+    const Value* c = p.Get("center");
+    np.center = c && c->IsBool() && c->AsBool();
+    return leaf(NodeKind::kCylinder);
+  }
+  if (name == "square") {
+    Params p(*this, loc, args, {"size", "center"});
+    const Value* size = p.Get("size");
+    double s[2] = {1, 1};
+    if (size) {
+      if (size->IsNumber()) {
+        s[0] = s[1] = size->AsNumber();
+      } else if (!VecN(*size, 2, s)) {
+        s[0] = s[1] = 1;
+        Warning(loc, "Unable to convert square(size=" + size->ToEcho() +
+                         ", ...) parameter to a number or a vec2 of numbers");
+      }
+    }
+    np.size = {s[0], s[1], 0};
+    const Value* c = p.Get("center");
+    np.center = c && c->IsBool() && c->AsBool();
+    return leaf(NodeKind::kSquare);
+  }
+  if (name == "polygon" || name == "polyhedron") {
+    bool is3 = name == "polyhedron";
+    Params p = is3 ? Params(*this, loc, args, {"points", "faces", "convexity"}, {"triangles"})
+                   : Params(*this, loc, args, {"points", "paths", "convexity"});
+    const Value pts = p.Or("points");
+    if (!pts.IsVector()) {
+      Fail(loc, std::string(is3 ? "Unable to convert points = " : "Unable to convert points = ") +
+                    pts.ToEcho() + " to a vector of coordinates");
+    }
+    for (const Value& pt : pts.AsVector()) {
+      double c[3] = {0, 0, 0};
+      bool ok = pt.IsVector() && (pt.AsVector().size() == 2 || (is3 && pt.AsVector().size() == 3));
+      if (ok)
+        for (size_t i = 0; i < pt.AsVector().size(); ++i) {
+          if (!pt.AsVector()[i].IsNumber()) ok = false;
+          else c[i] = pt.AsVector()[i].AsNumber();
+        }
+      if (!ok || !Finite(c, 3))
+        Fail(loc, std::string(name) + "(): unable to convert point " + pt.ToEcho() +
+                      (is3 ? " to a vec3 of numbers" : " to a vec2 of finite numbers"));
+      np.points.push_back({c[0], c[1], c[2]});
+    }
+    Value faces = is3 ? (p.Has("faces") ? p.Or("faces") : p.Or("triangles")) : p.Or("paths");
+    if (is3 && !p.Has("faces") && p.Has("triangles"))
+      Warning(loc, "DEPRECATED: polyhedron(triangles=[]) will be removed in future releases. "
+                   "Use polyhedron(faces=[]) instead.");
+    np.hasPaths = faces.IsVector();
+    for (const Value& f : faces.AsVector()) {
+      std::vector<int64_t> idx;
+      for (const Value& i : f.AsVector()) {
+        if (!i.IsNumber()) continue;
+        double d = i.AsNumber();
+        if (d < 0 || d >= static_cast<double>(np.points.size()) || std::isnan(d)) {
+          Warning(loc, std::string(is3 ? "Point index " : "Polygon path index ") +
+                           FormatNumber(d) + " is out of bounds");
+          continue;
+        }
+        idx.push_back(static_cast<int64_t>(d));
+      }
+      np.faces.push_back(std::move(idx));
+    }
+    np.convexity = std::max<int64_t>(1, Convexity(p, 1));
+    return leaf(is3 ? NodeKind::kPolyhedron : NodeKind::kPolygon);
+  }
+  if (name == "translate") {
+    Params p(*this, loc, args, {"v"});
+    double v[3] = {0, 0, 0};
+    Value val = p.Or("v");
+    if (!(VecN(val, 3, v) || VecN(val, 2, v)) || !Finite(v, 3)) {
+      v[0] = v[1] = v[2] = 0;
+      if (p.Has("v"))
+        Warning(loc, "Unable to convert translate(" + val.ToEcho() +
+                         ") parameter to a vec3 or vec2 of numbers");
+    }
+    for (int i = 0; i < 3; ++i) np.matrix[i][3] = v[i];
+    return make(NodeKind::kMultmatrix);
+  }
+  if (name == "scale") {
+    Params p(*this, loc, args, {"v"});
+    double v[3] = {1, 1, 1};
+    Value val = p.Or("v");
+    if (val.IsNumber()) {
+      v[0] = v[1] = v[2] = val.AsNumber();
+    } else if (!(VecN(val, 3, v) || VecN(val, 2, v))) {
+      v[0] = v[1] = v[2] = 1;
+      if (p.Has("v"))
+        Warning(loc, "Unable to convert scale(" + val.ToEcho() +
+                         ") parameter to a number, vec3 or vec2 of numbers");
+    }
+    for (int i = 0; i < 3; ++i) np.matrix[i][i] = v[i];
+    return make(NodeKind::kMultmatrix);
+  }
+  if (name == "mirror") {
+    Params p(*this, loc, args, {"v"});
+    double v[3] = {1, 0, 0};
+    Value val = p.Or("v");
+    if (p.Has("v") && !(VecN(val, 3, v) || VecN(val, 2, v))) {
+      v[0] = 1;
+      v[1] = v[2] = 0;
+      Warning(loc, "Unable to convert mirror(" + val.ToEcho() +
+                       ") parameter to a vec3 or vec2 of numbers");
+    } else if (!p.Has("v")) {
+      Warning(loc, "Unable to convert mirror(undef) parameter to a vec3 or vec2 of numbers");
+    }
+    if (VecN(val, 2, v)) v[2] = 0;
+    double a = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    if (a != 0 && std::isfinite(a)) {
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) np.matrix[i][j] = (i == j ? 1 : 0) - 2 * v[i] * v[j] / a;
+    }
+    return make(NodeKind::kMultmatrix);
+  }
+  if (name == "rotate") {
+    Params p(*this, loc, args, {"a", "v"});
+    Value a = p.Or("a");
+    Mat4& m = np.matrix;
+    if (a.IsVector()) {
+      double ang[3] = {0, 0, 0};
+      const ValueList& av = a.AsVector();
+      if (av.size() > 3)
+        Warning(loc, "Problem converting rotate(a=" + a.ToEcho() + ") parameter");
+      for (size_t i = 0; i < av.size() && i < 3; ++i)
+        if (av[i].IsNumber()) ang[i] = av[i].AsNumber();
+      if (p.Has("v"))
+        Warning(loc, "When parameter a is supplied as vector, v is ignored rotate(a=" +
+                         a.ToEcho() + ", v=" + p.Or("v").ToEcho() + ")");
+      double sx = SinDeg(ang[0]), cx = CosDeg(ang[0]);
+      double sy = SinDeg(ang[1]), cy = CosDeg(ang[1]);
+      double sz = SinDeg(ang[2]), cz = CosDeg(ang[2]);
+      m[0] = {cy * cz, cz * sx * sy - cx * sz, cx * cz * sy + sx * sz, 0};
+      m[1] = {cy * sz, cx * cz + sx * sy * sz, -cz * sx + cx * sy * sz, 0};
+      m[2] = {-sy, cy * sx, cx * cy, 0};
+    } else {
+      double deg = 0;
+      if (a.IsNumber() && std::isfinite(a.AsNumber())) {
+        deg = a.AsNumber();
+      } else if (p.Has("a")) {
+        Warning(loc, "Unable to convert rotate(a=" + a.ToEcho() + ") parameter to a number");
+      }
+      double v[3] = {0, 0, 1};
+      Value vv = p.Or("v");
+      if (p.Has("v") && !(VecN(vv, 3, v) || VecN(vv, 2, v))) {
+        v[0] = v[1] = 0;
+        v[2] = 1;
+      }
+      if (VecN(vv, 2, v)) v[2] = 0;
+      double s = SinDeg(deg), c = CosDeg(deg);
+      double mm = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+      if (mm != 0 && std::isfinite(mm)) {
+        double len = std::sqrt(mm);
+        double C[3], u[3];
+        for (int i = 0; i < 3; ++i) {
+          C[i] = v[i] * (1 - c) / mm;
+          u[i] = v[i] / len * s;
+        }
+        double W[3][3] = {{0, -u[2], u[1]}, {u[2], 0, -u[0]}, {-u[1], u[0], 0}};
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) m[i][j] = C[j] * v[i] + (i == j ? c : 0) + W[i][j];
+      }
+    }
+    return make(NodeKind::kMultmatrix);
+  }
+  if (name == "multmatrix") {
+    Params p(*this, loc, args, {"m"});
+    Value mv = p.Or("m");
+    const ValueList& rows = mv.AsVector();
+    for (size_t i = 0; i < rows.size() && i < 4; ++i) {
+      const ValueList& row = rows[i].AsVector();
+      for (size_t j = 0; j < row.size() && j < 4; ++j)
+        if (row[j].IsNumber()) np.matrix[i][j] = row[j].AsNumber();
+    }
+    if (np.matrix[3][3] != 1 && np.matrix[3][3] != 0) {
+      double w = np.matrix[3][3];
+      for (auto& r : np.matrix)
+        for (double& e : r) e /= w;
+    }
+    return make(NodeKind::kMultmatrix);
+  }
+  if (name == "color") {
+    Params p(*this, loc, args, {"c", "alpha"});
+    Value c = p.Or("c");
+    np.rgba = {-1, -1, -1, 1};
+    if (c.IsVector()) {
+      const ValueList& cv = c.AsVector();
+      np.rgba = {1, 1, 1, 1};
+      for (size_t i = 0; i < cv.size() && i < 4; ++i)
+        if (cv[i].IsNumber()) np.rgba[i] = cv[i].AsNumber();
+    } else if (c.IsString()) {
+      if (!ParseColor(c.AsString(), &np.rgba)) {
+        Warning(loc, "Unable to parse color \"" + c.AsString() + "\"");
+        np.rgba = {-1, -1, -1, 1};
+      }
+    }
+    double alpha;
+    if (Num(p.Get("alpha"), &alpha)) np.rgba[3] = alpha;
+    return make(NodeKind::kColor);
+  }
+  if (name == "resize") {
+    Params p(*this, loc, args, {"newsize", "auto", "convexity"});
+    Value ns = p.Or("newsize");
+    if (ns.IsNumber()) {
+      np.newsize = {ns.AsNumber(), ns.AsNumber(), ns.AsNumber()};
+    } else {
+      const ValueList& v = ns.AsVector();
+      for (size_t i = 0; i < v.size() && i < 3; ++i)
+        if (v[i].IsNumber()) np.newsize[i] = v[i].AsNumber();
+    }
+    Value au = p.Or("auto");
+    if (au.IsBool()) {
+      np.autosize = {au.AsBool(), au.AsBool(), au.AsBool()};
+    } else {
+      const ValueList& v = au.AsVector();
+      for (size_t i = 0; i < v.size() && i < 3; ++i) np.autosize[i] = v[i].IsBool() && v[i].AsBool();
+    }
+    np.convexity = Convexity(p, 0);
+    return make(NodeKind::kResize);
+  }
+  if (name == "linear_extrude") {
+    Params p(*this, loc, args, {"file", "layer", "height", "origin", "scale", "center", "twist",
+                                "slices"},
+             {"convexity", "v", "segments", "h"});
+    np.frag = FragmentsAt(scope);
+    // 2021.01: a numeric first positional argument (the `file` slot) is the height.
+    double h = 100;
+    const Value* hv = p.Get("height");
+    if (hv && hv->IsNumber()) {
+      h = hv->AsNumber();
+    } else if (!args.empty() && args[0].name.Empty() && args[0].value.IsNumber()) {
+      h = args[0].value.AsNumber();
+    }
+    for (const char* n : {"v", "segments", "h"})
+      if (p.Has(n)) Warning(loc, std::string("linear_extrude(): parameter '") + n +
+                                    "' is not supported by OpenSCAD 2021.01, ignored");
+    if (p.Has("file"))
+      Fail(loc, "linear_extrude(file=...) is not supported (DXF import)");
+    np.height = h;
+    const Value* c = p.Get("center");
+    np.center = c && c->IsBool() && c->AsBool();
+    np.convexity = Convexity(p, 1);
+    double t;
+    if (Num(p.Get("twist"), &t)) {
+      np.twist = t;
+      np.hasTwist = t != 0;
+    }
+    double sl;
+    if (Num(p.Get("slices"), &sl) && sl > 0 && std::isfinite(sl)) {
+      np.slices = static_cast<int64_t>(sl);
+      np.hasSlices = true;
+    }
+    Value sc = p.Or("scale");
+    double s2[2] = {1, 1};
+    if (sc.IsNumber()) {
+      s2[0] = s2[1] = sc.AsNumber();
+    } else if (!VecN(sc, 2, s2) || !Finite(s2, 2)) {
+      s2[0] = s2[1] = 1;
+    }
+    np.scale2 = {std::max(0.0, s2[0]), std::max(0.0, s2[1])};
+    return make(NodeKind::kLinearExtrude);
+  }
+  if (name == "rotate_extrude") {
+    Params p(*this, loc, args, {"file", "layer", "origin", "scale"}, {"convexity", "angle"});
+    np.frag = FragmentsAt(scope);
+    if (p.Has("file")) Fail(loc, "rotate_extrude(file=...) is not supported (DXF import)");
+    double a = 360;
+    if (Num(p.Get("angle"), &a) && std::isfinite(a)) {
+      if (a <= -360 || a > 360) a = 360;
+    } else {
+      a = 360;
+    }
+    np.angle = a;
+    int64_t cv = Convexity(p, 0);
+    np.convexity = cv <= 0 ? 2 : cv;
+    return make(NodeKind::kRotateExtrude);
+  }
+  if (name == "offset") {
+    Params p(*this, loc, args, {"r"}, {"delta", "chamfer"});
+    np.frag = FragmentsAt(scope);
+    double r, d;
+    if (Num(p.Get("r"), &r)) {
+      np.r = r;
+    } else if (Num(p.Get("delta"), &d)) {
+      np.r = d;
+      np.offsetDelta = true;
+      const Value* ch = p.Get("chamfer");
+      np.chamfer = ch && ch->IsBool() && ch->AsBool();
+    } else {
+      np.r = 1;
+    }
+    return make(NodeKind::kOffset);
+  }
+  if (name == "projection") {
+    Params p(*this, loc, args, {"cut"}, {"convexity"});
+    const Value* c = p.Get("cut");
+    np.cut = c && c->IsBool() && c->AsBool();
+    np.convexity = Convexity(p, 0);
+    return make(NodeKind::kProjection);
+  }
+  if (name == "import") {
+    Params p(*this, loc, args, {"file", "layer", "convexity", "origin", "scale"},
+             {"width", "height", "filename", "layername", "center", "dpi", "id"});
+    np.frag = FragmentsAt(scope);
+    Value f = p.Has("file") ? p.Or("file") : p.Or("filename");
+    if (!f.IsString() || f.AsString().empty()) Fail(loc, "import() needs a file name");
+    std::string written = f.AsString();
+    std::filesystem::path path(written);
+    if (path.is_relative() && loc.file != kNoFile) {
+      const std::string& dir = sources_.Dir(loc.file);
+      if (!dir.empty()) path = std::filesystem::path(dir) / path;
+    }
+    std::string ext = path.extension().string();
+    for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ext != ".stl" && ext != ".off" && ext != ".obj" && ext != ".ply")
+      Fail(loc, "import(\"" + written + "\"): unsupported file format '" + ext +
+                    "' (bspcsg imports STL, OFF, OBJ and PLY)");
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+      Fail(loc, "import(\"" + written + "\"): cannot open file '" + path.string() + "'");
+    std::filesystem::path canon = std::filesystem::weakly_canonical(path, ec);
+    np.file = ec ? path.string() : canon.string();
+    np.fileAsWritten = written;
+    NoteFileRead(np.file);
+    Value layer = p.Has("layer") ? p.Or("layer") : p.Or("layername");
+    if (layer.IsString()) np.layer = layer.AsString();
+    np.convexity = std::max<int64_t>(1, Convexity(p, 1));
+    double o[2];
+    if (VecN(p.Or("origin"), 2, o)) np.origin = {o[0], o[1]};
+    double s;
+    if (Num(p.Get("scale"), &s) && s > 0) np.importScale = s;
+    return leaf(NodeKind::kImport);
+  }
+  if (name == "text" || name == "surface")
+    Fail(loc, name + "() is not supported by bspcsg");
+  for (const char* removed : {"import_stl", "import_off", "import_dxf", "dxf_linear_extrude",
+                              "dxf_rotate_extrude", "child", "assign"}) {
+    if (name == removed)
+      Fail(loc, name + "() (deprecated in OpenSCAD 2021.01) is not supported by bspcsg");
+  }
+  *known = false;
+  (void)Mul;
+  return nullptr;
+}
+
+}  // namespace bspcsg::eval

@@ -1,0 +1,311 @@
+// eval/value.cpp — construction, comparison, hashing and OpenSCAD-exact printing of values.
+#include "value.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+
+namespace bspcsg::eval {
+
+const char* TypeName(Type t) {
+  switch (t) {
+    case Type::kUndef: return "undefined";
+    case Type::kBool: return "bool";
+    case Type::kNumber: return "number";
+    case Type::kString: return "string";
+    case Type::kVector: return "vector";
+    case Type::kRange: return "range";
+    case Type::kFunction: return "function";
+  }
+  return "?";
+}
+
+uint32_t Range::Count() const {
+  constexpr uint32_t kMax = 0xffffffffu;  // OpenSCAD reports unbounded ranges as 2^32-1
+  if (std::isnan(begin) || std::isnan(step) || std::isnan(end)) return 0;
+  if ((step < 0 && begin < end) || (step >= 0 && begin > end)) return 0;
+  if (begin == end || std::isinf(step)) return 1;
+  if (std::isinf(begin) || std::isinf(end) || step == 0) return kMax;
+  double n = std::nextafter((end - begin) / step, INFINITY);
+  if (!(n < static_cast<double>(kMax) - 1)) return kMax;
+  return static_cast<uint32_t>(std::trunc(n)) + 1;
+}
+
+Value Value::Bool(bool b) {
+  Value v;
+  v.type_ = Type::kBool;
+  v.num_ = b ? 1 : 0;
+  return v;
+}
+Value Value::Number(double d) {
+  Value v;
+  v.type_ = Type::kNumber;
+  v.num_ = d;
+  return v;
+}
+Value Value::String(std::string s) {
+  Value v;
+  v.type_ = Type::kString;
+  v.ptr_ = std::make_shared<const std::string>(std::move(s));
+  return v;
+}
+Value Value::Vector(ValueList items) {
+  Value v;
+  v.type_ = Type::kVector;
+  v.ptr_ = std::make_shared<const ValueList>(std::move(items));
+  return v;
+}
+Value Value::Vector(VectorPtr items) {
+  Value v;
+  v.type_ = Type::kVector;
+  v.ptr_ = items ? std::shared_ptr<const void>(std::move(items))
+                 : std::make_shared<const ValueList>();
+  return v;
+}
+Value Value::RangeOf(const Range& r) {
+  Value v;
+  v.type_ = Type::kRange;
+  v.ptr_ = std::make_shared<const Range>(r);
+  return v;
+}
+Value Value::Function(ClosurePtr f) {
+  Value v;
+  v.type_ = Type::kFunction;
+  v.ptr_ = std::move(f);
+  return v;
+}
+
+const std::string& Value::AsString() const {
+  static const std::string kEmpty;
+  return type_ == Type::kString ? *static_cast<const std::string*>(ptr_.get()) : kEmpty;
+}
+const ValueList& Value::AsVector() const {
+  static const ValueList kEmpty;
+  return type_ == Type::kVector ? *static_cast<const ValueList*>(ptr_.get()) : kEmpty;
+}
+VectorPtr Value::VectorShared() const {
+  if (type_ != Type::kVector) return std::make_shared<const ValueList>();
+  return VectorPtr(ptr_, static_cast<const ValueList*>(ptr_.get()));
+}
+const Range& Value::AsRange() const {
+  static const Range kEmpty;
+  return type_ == Type::kRange ? *static_cast<const Range*>(ptr_.get()) : kEmpty;
+}
+ClosurePtr Value::AsFunction() const {
+  if (type_ != Type::kFunction) return nullptr;
+  return ClosurePtr(ptr_, static_cast<const Closure*>(ptr_.get()));
+}
+
+bool Value::Truthy() const {
+  switch (type_) {
+    case Type::kUndef: return false;
+    case Type::kBool: return num_ != 0;
+    case Type::kNumber: return num_ != 0;  // NaN is true
+    case Type::kString: return !AsString().empty();
+    case Type::kVector: return !AsVector().empty();
+    case Type::kRange: return true;
+    case Type::kFunction: return true;
+  }
+  return false;
+}
+
+size_t Value::StringLength() const {
+  size_t n = 0;
+  for (unsigned char c : AsString())
+    if ((c & 0xC0) != 0x80) ++n;
+  return n;
+}
+
+bool Value::operator==(const Value& o) const {
+  if (type_ != o.type_) return false;
+  switch (type_) {
+    case Type::kUndef: return true;
+    case Type::kBool:
+    case Type::kNumber: return num_ == o.num_;
+    case Type::kString: return ptr_ == o.ptr_ || AsString() == o.AsString();
+    case Type::kVector: {
+      const ValueList& a = AsVector();
+      const ValueList& b = o.AsVector();
+      if (a.size() != b.size()) return false;
+      for (size_t i = 0; i < a.size(); ++i)
+        if (!(a[i] == b[i])) return false;
+      return true;
+    }
+    case Type::kRange: return AsRange() == o.AsRange();
+    case Type::kFunction: return ptr_ == o.ptr_;
+  }
+  return false;
+}
+
+size_t Value::Hash() const {
+  size_t h = static_cast<size_t>(type_) * 0x9e3779b97f4a7c15ull;
+  auto mix = [&h](size_t x) { h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); };
+  switch (type_) {
+    case Type::kUndef: break;
+    case Type::kBool:
+    case Type::kNumber: mix(std::hash<double>()(num_ == 0 ? 0.0 : num_)); break;
+    case Type::kString: mix(std::hash<std::string>()(AsString())); break;
+    case Type::kVector:
+      for (const Value& v : AsVector()) mix(v.Hash());
+      break;
+    case Type::kRange: {
+      const Range& r = AsRange();
+      mix(std::hash<double>()(r.begin));
+      mix(std::hash<double>()(r.step));
+      mix(std::hash<double>()(r.end));
+      break;
+    }
+    case Type::kFunction: mix(std::hash<const void*>()(ptr_.get())); break;
+  }
+  return h;
+}
+
+// --- number formatting ---------------------------------------------------------------------
+
+std::string FormatNumber(double d) {
+  if (std::isnan(d)) return "nan";
+  if (std::isinf(d)) return d < 0 ? "-inf" : "inf";
+  if (d == 0) return "0";
+  // Exact decimal expansion (glibc prints exact digits), then round half away from zero at
+  // six significant digits; 40 digits decide every tie a double can produce in practice.
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "%.40e", std::fabs(d));
+  char digits[8];
+  int ndig = 0;
+  const char* p = buf;
+  for (; *p && *p != 'e' && ndig < 7; ++p)
+    if (*p >= '0' && *p <= '9') digits[ndig++] = *p;
+  while (*p && *p != 'e') ++p;
+  int exp10 = std::atoi(p + 1);
+  bool up = digits[6] >= '5';
+  int mant[6];
+  for (int i = 0; i < 6; ++i) mant[i] = digits[i] - '0';
+  if (up) {
+    int i = 5;
+    while (i >= 0 && mant[i] == 9) mant[i--] = 0;
+    if (i < 0) {
+      mant[0] = 1;
+      for (int k = 1; k < 6; ++k) mant[k] = 0;
+      ++exp10;
+    } else {
+      ++mant[i];
+    }
+  }
+  int last = 5;  // last non-zero significant digit
+  while (last > 0 && mant[last] == 0) --last;
+  std::string out = d < 0 ? "-" : "";
+  if (exp10 > -6 && exp10 < 6) {
+    if (exp10 >= 0) {
+      for (int i = 0; i <= exp10; ++i) out += static_cast<char>('0' + mant[i]);
+      if (last > exp10) {
+        out += '.';
+        for (int i = exp10 + 1; i <= last; ++i) out += static_cast<char>('0' + mant[i]);
+      }
+    } else {
+      out += "0.";
+      for (int i = 0; i < -exp10 - 1; ++i) out += '0';
+      for (int i = 0; i <= last; ++i) out += static_cast<char>('0' + mant[i]);
+    }
+  } else {
+    out += static_cast<char>('0' + mant[0]);
+    if (last > 0) {
+      out += '.';
+      for (int i = 1; i <= last; ++i) out += static_cast<char>('0' + mant[i]);
+    }
+    out += 'e';
+    out += exp10 < 0 ? '-' : '+';
+    out += std::to_string(exp10 < 0 ? -exp10 : exp10);
+  }
+  return out;
+}
+
+static void AppendRange(std::string& out, const Range& r) {
+  out += '[';
+  out += FormatNumber(r.begin);
+  out += " : ";
+  out += FormatNumber(r.step);
+  out += " : ";
+  out += FormatNumber(r.end);
+  out += ']';
+}
+
+void AppendValue(std::string& out, const Value& v, bool quoteStrings) {
+  switch (v.type()) {
+    case Type::kUndef: out += "undef"; break;
+    case Type::kBool: out += v.AsBool() ? "true" : "false"; break;
+    case Type::kNumber: out += FormatNumber(v.AsNumber()); break;
+    case Type::kString:
+      if (quoteStrings) out += '"';
+      out += v.AsString();
+      if (quoteStrings) out += '"';
+      break;
+    case Type::kVector: {
+      out += '[';
+      bool first = true;
+      for (const Value& e : v.AsVector()) {
+        if (!first) out += ", ";
+        first = false;
+        AppendValue(out, e, true);
+      }
+      out += ']';
+      break;
+    }
+    case Type::kRange: AppendRange(out, v.AsRange()); break;
+    case Type::kFunction: out += ClosureText(*v.AsFunction()); break;
+  }
+}
+
+std::string Value::ToEcho() const {
+  std::string s;
+  AppendValue(s, *this, true);
+  return s;
+}
+std::string Value::ToStr() const {
+  std::string s;
+  AppendValue(s, *this, false);
+  return s;
+}
+
+// --- UTF-8 ---------------------------------------------------------------------------------
+
+std::vector<std::string_view> SplitUtf8(std::string_view s) {
+  std::vector<std::string_view> out;
+  size_t i = 0;
+  while (i < s.size()) {
+    unsigned char c = static_cast<unsigned char>(s[i]);
+    size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 1;
+    if (i + n > s.size()) n = 1;
+    for (size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) {
+        n = 1;
+        break;
+      }
+    out.push_back(s.substr(i, n));
+    i += n;
+  }
+  return out;
+}
+
+std::string EncodeUtf8(uint32_t cp) {
+  std::string s;
+  if (cp == 0 || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return s;
+  if (cp < 0x80) {
+    s += static_cast<char>(cp);
+  } else if (cp < 0x800) {
+    s += static_cast<char>(0xC0 | (cp >> 6));
+    s += static_cast<char>(0x80 | (cp & 0x3F));
+  } else if (cp < 0x10000) {
+    s += static_cast<char>(0xE0 | (cp >> 12));
+    s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    s += static_cast<char>(0x80 | (cp & 0x3F));
+  } else {
+    s += static_cast<char>(0xF0 | (cp >> 18));
+    s += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+    s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    s += static_cast<char>(0x80 | (cp & 0x3F));
+  }
+  return s;
+}
+
+}  // namespace bspcsg::eval

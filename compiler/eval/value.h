@@ -1,0 +1,96 @@
+// eval/value.h — the runtime values of the OpenSCAD language: undef, bool, number, string,
+// vector, range and function (closure), with OpenSCAD 2021.01's printing rules (echo, str).
+// Values are immutable; strings and vectors are shared, so copies are cheap.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace bspcsg::eval {
+
+class Value;
+struct Closure;  // a function literal with its captured scope (defined by the evaluator)
+
+using ValueList = std::vector<Value>;
+using VectorPtr = std::shared_ptr<const ValueList>;
+using StringPtr = std::shared_ptr<const std::string>;
+using ClosurePtr = std::shared_ptr<const Closure>;
+
+enum class Type : uint8_t { kUndef, kBool, kNumber, kString, kVector, kRange, kFunction };
+const char* TypeName(Type t);  // OpenSCAD's names in warnings: "undefined", "bool", "number", ...
+
+struct Range {
+  double begin = 0, step = 1, end = 0;
+  // Number of values, OpenSCAD's rule (0 for NaN parts or a step pointing away, 2^32-1 when
+  // unbounded); a step of 0 iterates nothing although it reports 2^32-1.
+  uint32_t Count() const;
+  double At(uint32_t k) const { return begin + step * k; }
+  bool operator==(const Range&) const = default;
+};
+
+class Value {
+ public:
+  Value() = default;  // undef
+  static Value Undef() { return Value(); }
+  static Value Bool(bool b);
+  static Value Number(double d);
+  static Value String(std::string s);
+  static Value Vector(ValueList items);
+  static Value Vector(VectorPtr items);
+  static Value RangeOf(const Range& r);
+  static Value Function(ClosurePtr f);
+
+  Type type() const { return type_; }
+  bool IsUndef() const { return type_ == Type::kUndef; }
+  bool IsBool() const { return type_ == Type::kBool; }
+  bool IsNumber() const { return type_ == Type::kNumber; }
+  bool IsString() const { return type_ == Type::kString; }
+  bool IsVector() const { return type_ == Type::kVector; }
+  bool IsRange() const { return type_ == Type::kRange; }
+  bool IsFunction() const { return type_ == Type::kFunction; }
+
+  bool AsBool() const { return num_ != 0; }  // only for kBool
+  double AsNumber() const { return num_; }   // only for kNumber
+  const std::string& AsString() const;       // only for kString ("" otherwise)
+  const ValueList& AsVector() const;         // only for kVector ([] otherwise)
+  VectorPtr VectorShared() const;
+  const Range& AsRange() const;              // only for kRange
+  ClosurePtr AsFunction() const;             // only for kFunction
+
+  bool Truthy() const;
+  // Number of UTF-8 code points of a string.
+  size_t StringLength() const;
+
+  // echo() form: strings quoted. str() form: top-level strings bare.
+  std::string ToEcho() const;
+  std::string ToStr() const;
+
+  bool operator==(const Value& o) const;
+  bool operator!=(const Value& o) const { return !(*this == o); }
+
+  // Hash consistent with ==, for CSG parameter hashing.
+  size_t Hash() const;
+
+ private:
+  // 32 bytes: the tag, the number/bool, and one shared payload (string, vector, range or
+  // closure) whose type the tag names. Large lists stay compact.
+  Type type_ = Type::kUndef;
+  double num_ = 0;
+  std::shared_ptr<const void> ptr_;
+};
+
+// OpenSCAD's number format: 6 significant digits, ties away from zero, fixed for exponents
+// -6 < e < 6, otherwise "1.5e+7"; trailing zeros removed; nan, inf, -inf; -0 → "0".
+std::string FormatNumber(double d);
+// Appends the echo text of v (strings quoted, unescaped) to out.
+void AppendValue(std::string& out, const Value& v, bool quoteStrings);
+// Text of a function value, "function(x) (x * 2)"; implemented by the evaluator.
+std::string ClosureText(const Closure& c);
+
+// UTF-8 helpers: split into code points (invalid bytes become single characters).
+std::vector<std::string_view> SplitUtf8(std::string_view s);
+std::string EncodeUtf8(uint32_t codePoint);  // "" for invalid code points
+
+}  // namespace bspcsg::eval
