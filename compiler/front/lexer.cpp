@@ -2,6 +2,7 @@
 #include "front/lexer.h"
 
 #include <charconv>
+#include <cmath>
 #include <clocale>
 #include <cstdlib>
 #include <cstring>
@@ -416,6 +417,10 @@ Token Lexer::LexNumberOrIdent(uint32_t start, SourceLoc loc) {
   f.pos = p;
   Token tok = Make(Tok::kNumber, start, loc);
   tok.number = ParseDouble(t + start, t + p);
+  if (std::isinf(tok.number)) {  // OpenSCAD rejects literals beyond the double range
+    Error(loc, "number '" + std::string(t + start, p - start) + "' is out of range");
+    tok.kind = Tok::kError;
+  }
   return tok;
 }
 

@@ -124,17 +124,16 @@ class Parser {
     buf_.assign(1, eof);
     head_ = 0;
   }
-  // Where "expected X" points: the offending token, or just after the previous token when the
-  // offending token is on a later line (the missing ';' belongs at the end of the line).
-  SourceLoc ExpectedLoc() const {
-    SourceLoc loc = Cur().loc;
-    if (prevEnd_.Valid() && (prevEnd_.file != loc.file || prevEnd_.line < loc.line)) {
-      return prevEnd_;
-    }
-    return loc;
-  }
+  // "expected X" points at the offending token, like OpenSCAD's parser (whose line numbers
+  // users and tests compare with), even when the missing token belongs at the end of the line
+  // before.
   void ErrorExpected(const std::string& what, const std::string& suffix = "") {
-    ErrorAt(ExpectedLoc(), "expected " + what + " before " + Describe(Cur()) + suffix);
+    ErrorAt(Cur().loc, "expected " + what + " before " + Describe(Cur()) + suffix);
+  }
+  // True when the current token starts on a later line (or file) than the previous one ended.
+  bool OnNewLine() const {
+    return prevEnd_.Valid() &&
+           (prevEnd_.file != Cur().loc.file || prevEnd_.line < Cur().loc.line);
   }
   bool Expect(Tok t) {
     if (Match(t)) return true;
@@ -151,9 +150,8 @@ class Parser {
   // complete anyway: report without panic so the next line parses normally.
   void ExpectSemicolon() {
     if (Match(Tok::kSemicolon)) return;
-    SourceLoc loc = ExpectedLoc();
-    if (!(loc == Cur().loc)) {
-      SoftError(loc, "expected ';' before " + Describe(Cur()));
+    if (OnNewLine() && Kind() != Tok::kEof) {
+      SoftError(Cur().loc, "expected ';' before " + Describe(Cur()));
     } else {
       ErrorExpected("';'");
     }
@@ -249,7 +247,7 @@ class Parser {
 // ------------------------------------------------------------------------------------------------
 
 // file = { use_decl | statement } ;
-// use_decl = "use" "<" path ">" ;
+// use_decl = "use" path ;
 ParsedFile Parser::ParseFile() {
   ParsedFile file;
   file.fileId = fileId_;
@@ -555,7 +553,7 @@ void Parser::ParseParams(std::vector<Parameter>& out, SourceLoc openLoc) {
   ExpectClosing(Tok::kRParen, Tok::kLParen, openLoc);
 }
 
-// args = [ arg { "," { "," } arg } ] { "," } ;
+// args = [ arg { "," { "," } arg } ] ;
 // arg = [ ID "=" ] expr ;
 void Parser::ParseArgs(std::vector<Argument>& out) {
   while (CanStartExpr(Kind())) {
@@ -570,6 +568,10 @@ void Parser::ParseArgs(std::vector<Argument>& out) {
     out.push_back(std::move(a));
     if (Kind() != Tok::kComma) break;
     while (Match(Tok::kComma)) {
+    }
+    if (Kind() == Tok::kRParen || Kind() == Tok::kSemicolon) {
+      // OpenSCAD 2021.01 allows repeated commas between arguments but not a trailing one.
+      SoftError(Cur().loc, "trailing ',' in an argument list");
     }
   }
 }
@@ -679,10 +681,7 @@ int BinaryLevel(Tok t, BinaryOp* op) {
 // or_expr    = and_expr { "||" and_expr } ;
 // and_expr   = eq_expr { "&&" eq_expr } ;
 // eq_expr    = cmp_expr { ( "==" | "!=" ) cmp_expr } ;
-// cmp_expr   = bor_expr { ( "<" | "<=" | ">" | ">=" ) bor_expr } ;
-// bor_expr   = band_expr { "|" band_expr } ;
-// band_expr  = shift_expr { "&" shift_expr } ;
-// shift_expr = add_expr { ( "<<" | ">>" ) add_expr } ;
+// cmp_expr   = add_expr { ( "<" | "<=" | ">" | ">=" ) add_expr } ;
 // add_expr   = mul_expr { ( "+" | "-" ) mul_expr } ;
 // mul_expr   = unary { ( "*" | "/" | "%" ) unary } ;
 ExprPtr Parser::ParseBinary(int minLevel) {
@@ -693,6 +692,11 @@ ExprPtr Parser::ParseBinary(int minLevel) {
     int level = BinaryLevel(Kind(), &op);
     if (level == 0 || level < minLevel) break;
     SourceLoc loc = Cur().loc;
+    if (level >= 5 && level <= 7) {
+      // | & << >> exist only in newer OpenSCAD: reported, then parsed as if valid.
+      SoftError(loc, std::string("operator ") + TokName(Kind()) +
+                         " is not supported (OpenSCAD 2021.01 has no bitwise operators)");
+    }
     Advance();
     if (!Deepen(loc)) break;
     ExprPtr rhs = ParseBinary(level + 1);
@@ -702,17 +706,20 @@ ExprPtr Parser::ParseBinary(int minLevel) {
   return lhs;
 }
 
-// unary = ( "+" | "-" | "!" | "~" ) unary | power ;
+// unary = ( "+" | "-" | "!" ) unary | power ;
 ExprPtr Parser::ParseUnary() {
   UnaryOp op;
+  SourceLoc loc = Cur().loc;
   switch (Kind()) {
     case Tok::kMinus: op = UnaryOp::kNeg; break;
     case Tok::kPlus: op = UnaryOp::kPlus; break;
     case Tok::kBang: op = UnaryOp::kNot; break;
-    case Tok::kTilde: op = UnaryOp::kBitNot; break;
+    case Tok::kTilde:
+      op = UnaryOp::kBitNot;
+      SoftError(loc, "operator '~' is not supported (OpenSCAD 2021.01 has no bitwise operators)");
+      break;
     default: return ParsePower();
   }
-  SourceLoc loc = Cur().loc;
   Nest nest(*this, loc);
   if (!nest.ok) return Undef();
   Advance();
@@ -901,14 +908,15 @@ ExprPtr Parser::ParseElement() {
 //               | "for" "(" args ";" expr ";" args ")" element
 //               | "if" "(" expr ")" element [ "else" element ]
 //               | "each" element
-//               | "let" "(" args ")" comprehension
-//               | "(" comprehension ")" ;
+//               | "let" "(" args ")" comprehension ;
 ExprPtr Parser::ParseComprehension() {
   SourceLoc loc = Cur().loc;
   Nest nest(*this, loc);
   if (!nest.ok) return Undef();
   switch (Kind()) {
     case Tok::kLParen: {
+      // Accepted by newer OpenSCAD, not by 2021.01: reported, then parsed as if valid.
+      SoftError(loc, "a list comprehension cannot be put in parentheses");
       Advance();
       ExprPtr c = ParseComprehension();
       ExpectClosing(Tok::kRParen, Tok::kLParen, loc);

@@ -16,8 +16,11 @@ TEST(Lexer, Numbers) {
 
 TEST(Lexer, NumberNoSign) { EXPECT_EQ(Lex("-1 +2"), "- num:1 + num:2"); }
 
-TEST(Lexer, NumberOverflowAndUnderflow) {
-  EXPECT_EQ(Lex("1e999 1e-400"), "num:inf num:0");
+TEST(Lexer, NumberOverflowIsAnErrorUnderflowIsZero) {
+  std::string diags;
+  EXPECT_EQ(Lex("1e999 1e-400 4.9e-324 1.7976931348623157e308", &diags),
+            "ERR num:0 num:5e-324 num:1.7976931348623157e+308");
+  EXPECT_EQ(diags, "1:1: error: number '1e999' is out of range\n");
 }
 
 TEST(Lexer, DigitLeadingIdentifiersLongestMatch) {

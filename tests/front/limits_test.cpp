@@ -91,8 +91,9 @@ TEST(Limits, DeepComprehensions) {
 }
 
 TEST(Limits, DeepComprehensionLookaheadOverParens) {
-  // The comprehension lookahead skips '(' iteratively: no recursion, no crash.
-  ParseResult r = ParseText("v = [" + Repeat("(", 100000) + "for (i = x) i];");
+  // The comprehension lookahead skips '(' iteratively (no recursion) before finding that this
+  // element is an expression.
+  ParseResult r = ParseText("v = [" + Repeat("(", 100000) + "1];");
   EXPECT_EQ(r.errors, 1);
   EXPECT_NE(r.diags.find(kNestingError), std::string::npos);
 }

@@ -85,8 +85,15 @@ TEST(ParserInstantiation, ChildBlock) {
 }
 
 TEST(ParserInstantiation, ArgsCommas) {
-  // Repeated commas (2021.01) and a trailing comma (dev) in call arguments.
-  EXPECT_EQ(Dump1("f(1,, 2,);"), "(inst f (1 2))");
+  // Repeated commas are accepted (2021.01); a trailing comma is not (only newer versions).
+  EXPECT_EQ(Dump1("f(1,, 2);"), "(inst f (1 2))");
+  ParseResult r = ParseText("f(1, 2,);\nx = g(a,,);\nfor (i = [0:1],) cube();");
+  EXPECT_EQ(r.diags,
+            "1:8: error: trailing ',' in an argument list\n"
+            "2:10: error: trailing ',' in an argument list\n"
+            "3:16: error: trailing ',' in an argument list\n");
+  // Reported, then accepted: the tree is complete.
+  EXPECT_EQ(r.dump, "(inst f (1 2))\n(= x (call g a))\n(inst for ((= i (range 0 1))) (inst cube ()))\n");
 }
 
 TEST(ParserInstantiation, Modifiers) {
@@ -198,12 +205,17 @@ TEST(ParserExpr, PrecedenceLevels) {
   EXPECT_EQ(DumpE("(a + b) * c"), "(* (+ a b) c)");
 }
 
-TEST(ParserExpr, BitwiseLevelsDevSyntax) {
-  EXPECT_EQ(DumpE("a < b | c"), "(< a (| b c))");
-  EXPECT_EQ(DumpE("a | b & c"), "(| a (& b c))");
-  EXPECT_EQ(DumpE("a & b << c"), "(& a (<< b c))");
-  EXPECT_EQ(DumpE("a >> b + c"), "(>> a (+ b c))");
-  EXPECT_EQ(DumpE("~a"), "(bitnot a)");
+TEST(ParserExpr, BitwiseOperatorsAreReportedButParsed) {
+  // Newer OpenSCAD's | & << >> ~ (between comparison and +/-): an error in 2021.01 syntax;
+  // the tree is still built with their precedence so recovery is exact.
+  ParseResult r = ParseText("x = a < b | c & d << e >> f + g;\ny = ~a;");
+  EXPECT_EQ(r.diags,
+            "1:11: error: operator '|' is not supported (OpenSCAD 2021.01 has no bitwise operators)\n"
+            "1:15: error: operator '&' is not supported (OpenSCAD 2021.01 has no bitwise operators)\n"
+            "1:19: error: operator '<<' is not supported (OpenSCAD 2021.01 has no bitwise operators)\n"
+            "1:24: error: operator '>>' is not supported (OpenSCAD 2021.01 has no bitwise operators)\n"
+            "2:5: error: operator '~' is not supported (OpenSCAD 2021.01 has no bitwise operators)\n");
+  EXPECT_EQ(r.dump, "(= x (< a (| b (& c (>> (<< d e) (+ f g))))))\n(= y (bitnot a))\n");
 }
 
 TEST(ParserExpr, BinaryLevelsAreLeftAssociative) {
@@ -309,8 +321,6 @@ TEST(ParserComprehension, LetIsAComprehensionOnlyBeforeOne) {
             "(vec (lc-let ((= a 1)) (lc-for ((= i v)) (+ i a))))");
   EXPECT_EQ(DumpE("[let (a = 1) let (b = 2) each [a, b]]"),
             "(vec (lc-let ((= a 1)) (lc-let ((= b 2)) (lc-each (vec a b)))))");
-  EXPECT_EQ(DumpE("[let (a = 1) (for (i = v) i)]"),
-            "(vec (lc-let ((= a 1)) (lc-for ((= i v)) i)))");
   // Otherwise it is a let expression.
   EXPECT_EQ(DumpE("[let (a = 1) a, 2]"), "(vec (let ((= a 1)) a) 2)");
   EXPECT_EQ(DumpE("[let (a = f(1)) (a) + 1]"), "(vec (let ((= a (call f 1))) (+ a 1)))");
@@ -318,9 +328,16 @@ TEST(ParserComprehension, LetIsAComprehensionOnlyBeforeOne) {
             "(vec (lc-for ((= i v)) (let ((= t (* i 2))) (vec t t))))");
 }
 
-TEST(ParserComprehension, ParenthesisedComprehension) {
-  EXPECT_EQ(DumpE("[(for (i = v) i), (if (c) 1)]"), "(vec (lc-for ((= i v)) i) (lc-if c 1))");
+TEST(ParserComprehension, ParenthesisedComprehensionIsNot2021Syntax) {
   EXPECT_EQ(DumpE("[(1), (2 + 3)]"), "(vec 1 (+ 2 3))");
+  ParseResult r = ParseText("x = [(for (i = v) i), (if (c) 1)];\ny = [let (a = 1) (each a)];");
+  EXPECT_EQ(r.diags,
+            "1:6: error: a list comprehension cannot be put in parentheses\n"
+            "1:23: error: a list comprehension cannot be put in parentheses\n"
+            "2:18: error: a list comprehension cannot be put in parentheses\n");
+  EXPECT_EQ(r.dump,
+            "(= x (vec (lc-for ((= i v)) i) (lc-if c 1)))\n"
+            "(= y (vec (lc-let ((= a 1)) (lc-each a))))\n");
 }
 
 TEST(ParserComprehension, MixedElements) {

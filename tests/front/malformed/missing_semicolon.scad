@@ -1,3 +1,3 @@
-// expect: 2:6: error: expected ';' before 'b'
+// expect: 3:1: error: expected ';' before 'b'
 a = 1
 b = 2;
