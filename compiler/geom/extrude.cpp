@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "geom/predicates.h"
 #include "geom/soup.h"
 #include "geom/triangulate.h"
 
@@ -90,6 +91,38 @@ void AddCap(const Polygon2d& shape, const std::vector<Tri>& tris, bool reverse, 
   for (const Tri& t : tris) {
     if (reverse) soup->push_back({flat[t[2]], flat[t[1]], flat[t[0]]});
     else soup->push_back({flat[t[0]], flat[t[1]], flat[t[2]]});
+  }
+}
+
+// With exactly one zero top scale the top level is a line (a ridge) and the walls' top edges
+// overlap along it with different end points (T-junctions; OpenSCAD leaves them). Inserting
+// every ridge vertex that lies inside a wall's ridge edge makes the mesh closed by index; the
+// faces stay planar polygons (the inserted vertices are collinear with their edge).
+void SplitRidgeEdges(PolyMesh* mesh, double z) {
+  std::vector<uint32_t> ridge;
+  for (uint32_t i = 0; i < mesh->vertices.size(); ++i)
+    if (mesh->vertices[i][2] == z) ridge.push_back(i);
+  auto xy = [&](uint32_t i) { return Vec2{mesh->vertices[i][0], mesh->vertices[i][1]}; };
+  for (auto& face : mesh->faces) {
+    std::vector<uint32_t> out;
+    for (size_t k = 0; k < face.size(); ++k) {
+      uint32_t u = face[k], v = face[(k + 1) % face.size()];
+      out.push_back(u);
+      if (mesh->vertices[u][2] != z || mesh->vertices[v][2] != z) continue;
+      Vec2 a = xy(u), b = xy(v);
+      std::vector<std::pair<double, uint32_t>> inside;
+      for (uint32_t w : ridge) {
+        if (w == u || w == v) continue;
+        Vec2 c = xy(w);
+        if (pred::Orient2d(a, b, c) != 0) continue;
+        double t = (c[0] - a[0]) * (b[0] - a[0]) + (c[1] - a[1]) * (b[1] - a[1]);
+        double len = (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]);
+        if (t > 0 && t < len && c != a && c != b) inside.push_back({t, w});
+      }
+      std::sort(inside.begin(), inside.end());
+      for (const auto& [t, w] : inside) out.push_back(w);
+    }
+    face = std::move(out);
   }
 }
 
@@ -186,7 +219,9 @@ Result<PolyMesh> LinearExtrude(const Polygon2d& shape, const LinearExtrudeParams
       }
     }
   }
-  return Success(IndexSoup(soup));
+  PolyMesh mesh = IndexSoup(soup);
+  if ((sx == 0) != (sy == 0)) SplitRidgeEdges(&mesh, h2);
+  return Success(std::move(mesh));
 }
 
 Result<PolyMesh> RotateExtrude(const Polygon2d& shape, const RotateExtrudeParams& p) {

@@ -219,3 +219,16 @@ TEST(Resize, ScaleFactors) {
   EXPECT_FALSE(ResizeScale({2, 0, 1}, {1, 1, 1}, {}).Ok());  // zero thickness
   EXPECT_FALSE(ResizeScale({2, 1, 1}, {NAN, 1, 1}, {}).Ok());
 }
+
+TEST(LinearExtrude, ZeroScaleOneAxisRidgeIsClosed) {
+  // scale=[1,0]: the top collapses onto a line; wall edges along it are split at the ridge
+  // vertices so the mesh is closed by index. Cross-section area falls linearly: V = A·h/2.
+  auto circ = Circle(2, {16, 2, 12}).value;
+  double A = 16 / 2.0 * std::sin(2 * M_PI / 16) * 4;
+  LinearExtrudeParams p;
+  p.height = 3, p.scaleX = 1, p.scaleY = 0, p.slices = 4;
+  auto r = LinearExtrude(circ, p);
+  ASSERT_TRUE(r.Ok());
+  ExpectClosed(r.value);
+  EXPECT_NEAR(Volume(r.value), A * 3 / 2, 1e-9);
+}
