@@ -222,7 +222,8 @@ TEST(Resize, ScaleFactors) {
 
 TEST(LinearExtrude, ZeroScaleOneAxisRidgeIsClosed) {
   // scale=[1,0]: the top collapses onto a line; wall edges along it are split at the ridge
-  // vertices so the mesh is closed by index. Cross-section area falls linearly: V = A·h/2.
+  // vertices so the mesh is closed by index. Cross-section area falls about linearly: V ≈ A·h/2
+  // (the walls' quads are not planar, so their triangulation shifts the volume a little).
   auto circ = Circle(2, {16, 2, 12}).value;
   double A = 16 / 2.0 * std::sin(2 * M_PI / 16) * 4;
   LinearExtrudeParams p;
@@ -230,5 +231,5 @@ TEST(LinearExtrude, ZeroScaleOneAxisRidgeIsClosed) {
   auto r = LinearExtrude(circ, p);
   ASSERT_TRUE(r.Ok());
   ExpectClosed(r.value);
-  EXPECT_NEAR(Volume(r.value), A * 3 / 2, 1e-9);
+  EXPECT_NEAR(Volume(r.value), A * 3 / 2, 0.01 * A * 3 / 2);
 }
