@@ -1,0 +1,43 @@
+# tests/cli: runs the `bspcsg` binary for `boolean` and `diff` (target cli_tests).
+# cli_io_test: usage and input errors (no kernel needed). cli_boolean_test: booleans through the
+# kernel, built only once bspcsg_runtime implements it (see compiler/io/CMakeLists.txt).
+get_property(_bspcsg_have_kernel GLOBAL PROPERTY BSPCSG_HAVE_KERNEL)
+set(_cli_sources cli_io_test.cpp)
+if(_bspcsg_have_kernel)
+  list(APPEND _cli_sources cli_boolean_test.cpp)
+endif()
+add_executable(cli_tests ${_cli_sources})
+target_link_libraries(cli_tests PRIVATE bspcsg_io GTest::gtest_main)
+target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_compile_definitions(cli_tests PRIVATE BSPCSG_EXE="$<TARGET_FILE:bspcsg>")
+add_dependencies(cli_tests bspcsg)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
+
+# Real-mesh check against an independent implementation (PyPI manifold3d, installed into a venv
+# under the build dir by setup_python.sh): bunny ∪/−/∩ the bunny shifted by (0.3, 0.1, 0).
+# Needs a working kernel and network access to PyPI, so it is OFF by default.
+option(BSPCSG_REAL_MESH_TESTS "Compare bspcsg booleans of real meshes with manifold3d" OFF)
+if(BSPCSG_REAL_MESH_TESTS)
+  find_package(Python3 COMPONENTS Interpreter)
+  set(_venv ${CMAKE_BINARY_DIR}/pyvenv)
+  if(Python3_Interpreter_FOUND)
+    execute_process(COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup_python.sh ${_venv}
+                    RESULT_VARIABLE _venv_rc OUTPUT_QUIET ERROR_VARIABLE _venv_err)
+  else()
+    set(_venv_rc 1)
+  endif()
+  if(_venv_rc EQUAL 0)
+    foreach(op union difference intersection)
+      add_test(NAME CliRealMesh.Bunny_${op}
+               COMMAND ${_venv}/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/independent_volume.py
+                       --bspcsg $<TARGET_FILE:bspcsg> --op ${op}
+                       --mesh ${BSPCSG_TEST_DATA}/meshes/bunny_closed_26k.obj
+                       --shift 0.3 0.1 0 --tolerance 1e-6
+                       --workdir ${CMAKE_CURRENT_BINARY_DIR}/real_mesh_${op})
+      set_tests_properties(CliRealMesh.Bunny_${op} PROPERTIES TIMEOUT 600)
+    endforeach()
+  else()
+    message(WARNING "BSPCSG_REAL_MESH_TESTS: python venv with manifold3d unavailable; "
+                    "real-mesh tests not registered. ${_venv_err}")
+  endif()
+endif()

@@ -1,0 +1,216 @@
+// tests/cli/cli_boolean_test.cpp — `bspcsg boolean` and `bspcsg diff` through the kernel (built
+// only when bspcsg_runtime implements it): two overlapping cubes, every operation into every
+// format; outputs closed manifold with the analytic volume; diff exit codes and JSON.
+#include <gtest/gtest.h>
+
+#include "cli/cli_test_util.h"
+#include "mesh_check.h"
+#include "mesh_io.h"
+
+namespace bspcsg::testing {
+namespace {
+
+// A = [0,2]^3 and B = [1,3]^3 overlap in [1,2]^3: |A| = |B| = 8, |A∩B| = 1.
+struct CubePair {
+  TempDir dir;
+  std::string a = dir / "a.off", b = dir / "b.obj";
+  CubePair() {
+    WriteText(a, OffText(Cube({0, 0, 0}, {2, 2, 2})));
+    std::string obj;
+    PolyMesh m = Cube({1, 1, 1}, {2, 2, 2});
+    for (const auto& v : m.vertices)
+      obj += "v " + std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]) + "\n";
+    for (const auto& f : m.faces) {
+      obj += "f";
+      for (auto i : f) obj += " " + std::to_string(i + 1) + "/1/1";
+      obj += "\n";
+    }
+    WriteText(b, "vt 0 0\nvn 0 0 1\n" + obj);
+  }
+};
+
+// Reads an output back (STL corners welded) and returns its triangulation.
+TriMesh ReadBack(const std::string& path) {
+  PolyMesh m;
+  std::string error;
+  EXPECT_TRUE(io::ReadMesh(path, &m, &error)) << error;
+  return Triangulate(m);
+}
+
+std::string Describe(const EdgeReport& e) {
+  return std::to_string(e.boundaryEdges) + " boundary, " + std::to_string(e.nonManifoldEdges) +
+         " non-manifold, " + std::to_string(e.misorientedEdges) + " misoriented, " +
+         std::to_string(e.degenerateTriangles) + " degenerate";
+}
+
+// Reads an output back and checks it is a closed, consistently oriented manifold.
+double ClosedVolume(const std::string& path) {
+  TriMesh t = ReadBack(path);
+  EdgeReport e = CheckEdges(t);
+  EXPECT_TRUE(e.ClosedManifold()) << path << ": " << Describe(e);
+  return SignedVolume(t);
+}
+
+TEST(CliBoolean, OverlappingCubesEveryOpEveryFormat) {
+  CubePair p;
+  const std::pair<const char*, double> ops[] = {{"union", 15}, {"intersection", 1}, {"difference", 7}};
+  for (const auto& [op, volume] : ops)
+    for (const char* ext : {".stl", ".off", ".obj", ".ply"}) {
+      SCOPED_TRACE(std::string(op) + ext);
+      std::string out = p.dir / (std::string(op) + ext);
+      RunResult r = RunBspcsg(p.dir, {"boolean", op, p.a, p.b, "-o", out});
+      ASSERT_EQ(r.exitCode, 0) << r.err;
+      EXPECT_EQ(r.err, "");
+      EXPECT_DOUBLE_EQ(ClosedVolume(out), volume);
+    }
+}
+
+// A xor B of overlapping solids: A−B and B−A touch along the curves where the two boundaries
+// cross (here 6 edges of [1,2]^3), so the point set itself is not edge-manifold there. Checked:
+// volume, closed, consistently oriented; the 4-face edges are the kernel's to split (see
+// DISABLED_XorOverlappingCubesIsEdgeManifold).
+TEST(CliBoolean, XorOverlappingCubesEveryFormat) {
+  CubePair p;
+  for (const char* ext : {".stl", ".off", ".obj", ".ply"}) {
+    SCOPED_TRACE(ext);
+    std::string out = p.dir / (std::string("xor") + ext);
+    RunResult r = RunBspcsg(p.dir, {"boolean", "xor", p.a, p.b, "-o", out});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    TriMesh t = ReadBack(out);
+    EdgeReport e = CheckEdges(t);
+    EXPECT_EQ(e.boundaryEdges, 0u) << Describe(e);
+    EXPECT_EQ(e.misorientedEdges, 0u) << Describe(e);
+    EXPECT_EQ(e.degenerateTriangles, 0u) << Describe(e);
+    EXPECT_DOUBLE_EQ(SignedVolume(t), 14);
+  }
+}
+
+TEST(CliBoolean, DISABLED_XorOverlappingCubesIsEdgeManifold) {
+  CubePair p;
+  std::string out = p.dir / "xor.off";
+  RunResult r = RunBspcsg(p.dir, {"boolean", "xor", p.a, p.b, "-o", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_DOUBLE_EQ(ClosedVolume(out), 14);
+}
+
+// B strictly inside A: A xor B is A with a cavity (two shells), a proper closed manifold.
+TEST(CliBoolean, XorNestedCubesIsCavity) {
+  TempDir dir;
+  std::string a = dir / "a.off", b = dir / "b.off", out = dir / "out.obj";
+  WriteText(a, OffText(Cube({0, 0, 0}, {2, 2, 2})));
+  WriteText(b, OffText(Cube({0.5, 0.5, 0.5}, {1, 1, 1})));
+  RunResult r = RunBspcsg(dir, {"boolean", "xor", a, b, "-o", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_DOUBLE_EQ(ClosedVolume(out), 7);
+}
+
+TEST(CliBoolean, AsciiStlAndHeuristics) {
+  CubePair p;
+  for (const char* h : {"fewest", "balanced", "axis"}) {
+    SCOPED_TRACE(h);
+    std::string out = p.dir / (std::string(h) + ".stl");
+    RunResult r = RunBspcsg(p.dir, {"boolean", "difference", p.a, p.b, "-o", out, "--ascii-stl",
+                                    "--heuristic", h});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(ReadText(out).substr(0, 13), "solid bspcsg\n");
+    EXPECT_DOUBLE_EQ(ClosedVolume(out), 7);
+  }
+}
+
+// A − B − C with C = [0,1]^3 (inside A, disjoint from B): 8 − 1 − 1.
+TEST(CliBoolean, DifferenceOfThree) {
+  CubePair p;
+  std::string c = p.dir / "c.off", out = p.dir / "out.off";
+  WriteText(c, OffText(Cube({0, 0, 0}, {1, 1, 1})));
+  RunResult r = RunBspcsg(p.dir, {"boolean", "difference", p.a, p.b, c, "-o", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_DOUBLE_EQ(ClosedVolume(out), 6);
+  r = RunBspcsg(p.dir, {"boolean", "union", p.a, p.b, c, "-o", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_DOUBLE_EQ(ClosedVolume(out), 15);
+}
+
+TEST(CliBoolean, InsideOutInputIsReversedWithWarning) {
+  CubePair p;
+  PolyMesh m = Cube({1, 1, 1}, {2, 2, 2});
+  io::ReverseFaces(&m);
+  std::string inv = p.dir / "inv.off", out = p.dir / "out.off";
+  WriteText(inv, OffText(m));
+  RunResult r = RunBspcsg(p.dir, {"boolean", "intersection", p.a, inv, "-o", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err, inv + ": warning: mesh is inside out (negative volume); its faces were reversed\n");
+  EXPECT_DOUBLE_EQ(ClosedVolume(out), 1);
+}
+
+TEST(CliBoolean, StatsGoToStderr) {
+  CubePair p;
+  std::string out = p.dir / "out.off";
+  RunResult r = RunBspcsg(p.dir, {"boolean", "union", p.a, p.b, "-o", out, "--stats"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("bspcsg: stats: input " + p.a + ": BSP "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bspcsg: stats: result: BSP "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bspcsg: stats: kernel: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bspcsg: stats: time: read "), std::string::npos) << r.err;
+  PolyMesh m;
+  std::string error;
+  ASSERT_TRUE(io::ReadMesh(out, &m, &error)) << error;
+  EXPECT_NE(r.err.find("bspcsg: stats: output: " + std::to_string(m.faces.size()) + " triangles"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(CliBoolean, EmptyResultWarns) {
+  TempDir dir;
+  std::string a = dir / "a.off", b = dir / "b.off", out = dir / "out.off";
+  WriteText(a, OffText(Cube({0, 0, 0})));
+  WriteText(b, OffText(Cube({5, 0, 0})));
+  RunResult r = RunBspcsg(dir, {"boolean", "intersection", a, b, "-o", out});
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.err, "bspcsg: warning: the result of 'intersection' is empty; " + out +
+                       " has no triangles\n");
+  EXPECT_EQ(ReadText(out), "OFF\n0 0 0\n");
+}
+
+TEST(CliBoolean, UnwritableOutputLeavesNothing) {
+  CubePair p;
+  std::string out = p.dir / "missing/out.stl";
+  RunResult r = RunBspcsg(p.dir, {"boolean", "union", p.a, p.b, "-o", out});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err, out + ": error: cannot create temporary file: No such file or directory\n");
+  EXPECT_EQ(p.dir.List(), (std::vector<std::string>{"a.off", "b.obj"}));
+}
+
+TEST(CliDiff, SameFileIsZero) {
+  CubePair p;
+  RunResult r = RunBspcsg(p.dir, {"diff", p.a, p.a});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.out,
+            "{\"volume_a\":8,\"volume_b\":8,\"a_minus_b\":0,\"b_minus_a\":0,"
+            "\"symmetric_difference\":0,\"relative\":0,\"tolerance\":1e-06,"
+            "\"within_tolerance\":true}\n");
+}
+
+// The same cube written as OFF quads and as a binary STL of triangles is the same solid.
+TEST(CliDiff, SameSolidDifferentFormats) {
+  CubePair p;
+  std::string stl = p.dir / "a.stl", error;
+  ASSERT_TRUE(io::WriteMesh(stl, Triangulate(Cube({0, 0, 0}, {2, 2, 2})), &error)) << error;
+  RunResult r = RunBspcsg(p.dir, {"diff", p.a, stl});
+  EXPECT_EQ(r.exitCode, 0) << r.err << r.out;
+}
+
+TEST(CliDiff, DifferentCubesExit3) {
+  CubePair p;
+  RunResult r = RunBspcsg(p.dir, {"diff", p.a, p.b});
+  EXPECT_EQ(r.exitCode, 3) << r.err;
+  EXPECT_EQ(r.out,
+            "{\"volume_a\":8,\"volume_b\":8,\"a_minus_b\":7,\"b_minus_a\":7,"
+            "\"symmetric_difference\":14,\"relative\":1.75,\"tolerance\":1e-06,"
+            "\"within_tolerance\":false}\n");
+  r = RunBspcsg(p.dir, {"diff", p.a, p.b, "--tolerance", "2"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
+}  // namespace
+}  // namespace bspcsg::testing
