@@ -1,0 +1,2 @@
+module m() child(0);
+m() echo("via child");

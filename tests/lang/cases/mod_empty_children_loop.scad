@@ -1,0 +1,2 @@
+module m() for (i = [0:$children - 1]) echo(i);
+m();

@@ -1,0 +1,3 @@
+echo(later(2));
+function later(x) = x * helper;
+helper = 7;
