@@ -109,8 +109,14 @@ bool EncodeDraco(const Primitive& prim, const DracoOptions& options, DracoBlob* 
   draco::Encoder encoder;
   const int speed = kMaxCompressionLevel - options.compressionLevel;
   encoder.SetSpeedOptions(speed, speed);
-  encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, options.positionBits);
-  encoder.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, options.normalBits);
+  if (prim.TriangleCount() == 0) {
+    // Edgebreaker refuses a mesh without triangles and Draco's quantizer crashes on zero points:
+    // the sequential coder, unquantized, writes the empty mesh as a valid .drc.
+    encoder.SetEncodingMethod(draco::MESH_SEQUENTIAL_ENCODING);
+  } else {
+    encoder.SetAttributeQuantization(draco::GeometryAttribute::POSITION, options.positionBits);
+    encoder.SetAttributeQuantization(draco::GeometryAttribute::NORMAL, options.normalBits);
+  }
   draco::EncoderBuffer buffer;
   const draco::Status status = encoder.EncodeMeshToBuffer(mesh, &buffer);
   if (!status.ok()) {

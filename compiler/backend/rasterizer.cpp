@@ -13,8 +13,15 @@ struct P2 {
   double x, y, c;
 };
 
-double Edge(const P2& a, const P2& b, double px, double py) {
+double RawEdge(const P2& a, const P2& b, double px, double py) {
   return (b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x);
+}
+
+// Edge function evaluated with the endpoints in one canonical order, so the two triangles of a
+// shared edge get exactly opposite values (no cracks, no double coverage from rounding).
+double Edge(const P2& a, const P2& b, double px, double py) {
+  const bool ordered = a.y < b.y || (a.y == b.y && a.x < b.x);
+  return ordered ? RawEdge(a, b, px, py) : -RawEdge(b, a, px, py);
 }
 
 // Tie rule for a sample exactly on an edge: owned by "top" and "left" edges only.

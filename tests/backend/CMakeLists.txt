@@ -42,7 +42,7 @@ foreach(mesh cube cube_alpha tetra big empty)
   endforeach()
 endforeach()
 foreach(file cube_draco.glb cube_draco.gltf tetra_draco.glb big_draco.glb
-             cube_draco_nonormals.glb)
+             cube_draco_nonormals.glb empty_draco.glb)
   string(REPLACE "." "_" id ${file})
   backend_node_check(Validate_${id} validate ${out_dir}/${file})
 endforeach()
@@ -50,6 +50,7 @@ endforeach()
 # draco3d: every Draco output decodes to the expected point and triangle counts.
 # Without normals points are the mesh's vertices; with normals, vertices split per face plane.
 # big = GridSlab(190): 72200 vertices, 4*189^2 + 8*189 = 144396 triangles; 73720 split vertices.
+backend_node_check(Drc_empty drc ${out_dir}/empty.drc 0 0)
 backend_node_check(Drc_cube drc ${out_dir}/cube.drc 8 12)
 backend_node_check(Drc_cube_normals drc ${out_dir}/cube_normals.drc 24 12)
 backend_node_check(Drc_tetra drc ${out_dir}/tetra.drc 4 4)

@@ -330,6 +330,16 @@ TEST(BackendDraco, CubeDrcCounts) {
   EXPECT_EQ(mesh->GetNamedAttribute(draco::GeometryAttribute::NORMAL), nullptr);
 }
 
+TEST(BackendDraco, EmptyMeshGivesEmptyDrc) {
+  const std::string path = TempPath("empty.drc");
+  std::string error;
+  ASSERT_TRUE(WriteDraco(TriMesh{}, DracoOptions{}, path, &error)) << error;
+  auto mesh = DecodeFile(path);
+  ASSERT_NE(mesh, nullptr);
+  EXPECT_EQ(mesh->num_points(), 0u);
+  EXPECT_EQ(mesh->num_faces(), 0u);
+}
+
 TEST(BackendDraco, NormalsSplitVertices) {
   const std::string path = TempPath("cube_normals.drc");
   DracoOptions options;
@@ -402,7 +412,7 @@ Image Decode(const std::string& path) {
 void ExpectShadedColor(const std::array<int, 3>& pixel, const Color& color) {
   const double k = pixel[0] / (255.0 * color.r);
   EXPECT_GT(k, 0.2);
-  EXPECT_LE(k, 1.0 + 1e-9);
+  EXPECT_LE(k, 1.0 + 0.5 / (255.0 * color.r));  // 8-bit rounding
   EXPECT_NEAR(pixel[1], 255.0 * color.g * k, 1.5);
   EXPECT_NEAR(pixel[2], 255.0 * color.b * k, 1.5);
 }
@@ -411,7 +421,7 @@ TEST(BackendPng, DefaultViewCube) {
   const std::string path = TempPath("cube.png");
   std::string error;
   TriMesh cube = TwoMaterialCube();
-  cube.materials[0] = Color{};  // OpenSCAD yellow sides
+  cube.materials = {Color{}, Color{}};  // all OpenSCAD yellow
   ASSERT_TRUE(RenderPng(cube, RenderOptions{}, path, &error)) << error;
   const Image image = Decode(path);
   ASSERT_EQ(image.width, 800);
@@ -420,13 +430,76 @@ TEST(BackendPng, DefaultViewCube) {
   for (auto [x, y] : {std::pair{0, 0}, {799, 0}, {0, 599}, {799, 599}, {5, 300}, {400, 3}}) {
     EXPECT_EQ(image.At(x, y), background) << x << "," << y;
   }
-  // The default view (rotate 55,0,25) looks at a side face's corner region from the front:
-  // the center of the auto-centered view is on the cube.
-  const auto center = image.At(400, 300);
-  EXPECT_NE(center, background);
-  const bool side = std::abs(center[2] - center[0] * 0.173 / 0.976) < 3;
-  const bool top = std::abs(center[1] - center[0] * 0.1 / 0.8) < 3;
-  EXPECT_TRUE(side || top) << center[0] << " " << center[1] << " " << center[2];
+  // Auto-centered on the bounding box: the image center shows the cube, shaded yellow.
+  ExpectShadedColor(image.At(400, 300), Color{});
+  // Fitted like OpenSCAD's viewall: the cube spans a good part of the image, not all of it.
+  int covered = 0;
+  for (int x = 0; x < 800; ++x) covered += image.At(x, 300) != background;
+  EXPECT_GT(covered, 200);
+  EXPECT_LT(covered, 600);
+}
+
+TEST(BackendPng, CameraInsideMeshClipsNearPlane) {
+  // Eye at the cube's center looking at the y = 0 face (from inside): the four faces around the
+  // eye cross the near plane and must be clipped, not smeared over the image.
+  RenderOptions options;
+  options.width = 40;
+  options.height = 30;
+  std::string error;
+  Camera camera;
+  ASSERT_TRUE(ParseCamera("5,5,5,5,0,5", &camera, &error)) << error;
+  options.camera = camera;
+  const std::string path = TempPath("inside.png");
+  ASSERT_TRUE(RenderPng(TwoMaterialCube(), options, path, &error)) << error;
+  const Image image = Decode(path);
+  const double k = 0.2 + 1 / std::sqrt(3.0);  // face normal along the view axis
+  const auto center = image.At(20, 15);
+  EXPECT_NEAR(center[0], 255 * 0.2 * k, 1);
+  EXPECT_NEAR(center[1], 255 * 0.4 * k, 1);
+  EXPECT_NEAR(center[2], 255 * 0.8 * k, 1);
+  // The face fills the view (half-height 5 tan 11.25° < 5): every pixel is that face.
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) ASSERT_EQ(image.At(x, y), center) << x << "," << y;
+}
+
+TEST(BackendPng, FloorBehindCameraIsClipped) {
+  // A floor from behind the eye to far ahead, seen from 1 unit above looking level: below the
+  // horizon (the middle row) is floor, above is background. Unclipped, the vertices behind the
+  // eye would project mirrored and the floor would not fill the lower half.
+  TriMesh floor;
+  floor.vertices = {{-100, -100, 0}, {100, -100, 0}, {100, 100, 0}, {-100, 100, 0}};
+  floor.triangles = {{0, 1, 2}, {0, 2, 3}};
+  RenderOptions options;
+  options.width = 40;
+  options.height = 30;
+  std::string error;
+  Camera camera;
+  ASSERT_TRUE(ParseCamera("0,0,1,0,10,1", &camera, &error)) << error;
+  options.camera = camera;
+  const std::string path = TempPath("floor.png");
+  ASSERT_TRUE(RenderPng(floor, options, path, &error)) << error;
+  const Image image = Decode(path);
+  const std::array<int, 3> background{255, 255, 229};
+  for (int x = 0; x < 40; ++x) {
+    EXPECT_EQ(image.At(x, 2), background) << x;
+    EXPECT_NE(image.At(x, 27), background) << x;
+    ExpectShadedColor(image.At(x, 27), Color{});
+  }
+}
+
+TEST(BackendPng, OrthographicFitsSameAsPerspectiveCenter) {
+  RenderOptions options;
+  options.width = 100;
+  options.height = 100;
+  options.orthographic = true;
+  std::string error;
+  const std::string path = TempPath("ortho.png");
+  TriMesh cube = TwoMaterialCube();
+  cube.materials = {Color{}, Color{}};
+  ASSERT_TRUE(RenderPng(cube, options, path, &error)) << error;
+  const Image image = Decode(path);
+  ExpectShadedColor(image.At(50, 50), Color{});
+  EXPECT_EQ(image.At(0, 0), (std::array<int, 3>{255, 255, 229}));
 }
 
 TEST(BackendPng, VectorCameraFromAboveSeesTop) {

@@ -38,7 +38,6 @@ int main(int argc, char** argv) {
     GltfOptions plain;
     check(WriteGltf(m.mesh, plain, dir + "/" + m.name + ".glb", &error), error);
     check(WriteGltf(m.mesh, plain, dir + "/" + m.name + ".gltf", &error), error);
-    if (m.mesh.triangles.empty()) continue;
     GltfOptions draco;
     draco.draco = true;
     check(WriteGltf(m.mesh, draco, dir + "/" + m.name + "_draco.glb", &error), error);
