@@ -576,7 +576,11 @@ bool Lexer::EnterInclude(const std::string& path, SourceLoc loc) {
   uint32_t from = stack_.back().file;
   std::optional<uint32_t> id = sources_.Resolve(path, from);
   if (!id) {
-    Error(loc, "can't open include file '" + path + "'");
+    if (missingIncludeIsError_) {
+      Error(loc, "can't open include file '" + path + "'");
+    } else {
+      diags_.Warning(loc, "can't open include file '" + path + "'");
+    }
     return false;
   }
   for (const Frame& fr : stack_) {

@@ -49,6 +49,9 @@ class Lexer {
  public:
   Lexer(SourceManager& sources, uint32_t fileId, Diagnostics& diags);
 
+  // A missing include file: error (default) or warning.
+  void SetMissingIncludeIsError(bool error) { missingIncludeIsError_ = error; }
+
   // Next token; kEof at the end of the main file (included files end transparently).
   Token Next();
 
@@ -99,6 +102,7 @@ class Lexer {
   std::vector<Frame> stack_;  // back() is the file being read
   std::vector<uint32_t> includes_;
   int errors_ = 0;
+  bool missingIncludeIsError_ = true;
 };
 
 }  // namespace bspcsg::front

@@ -16,8 +16,10 @@ std::string LocText(SourceLoc loc) {
 
 class Parser {
  public:
-  Parser(SourceManager& sources, uint32_t fileId, Diagnostics& diags)
+  Parser(SourceManager& sources, uint32_t fileId, Diagnostics& diags,
+         const ParseOptions& options = {})
       : sources_(sources), diags_(diags), lex_(sources, fileId, diags), fileId_(fileId) {
+    lex_.SetMissingIncludeIsError(options.missingIncludeIsError);
     Fill(0);
     SkipErrorTokens();
   }
@@ -984,7 +986,12 @@ ExprPtr Parser::ParseComprehension() {
 }  // namespace
 
 ParsedFile Parse(SourceManager& sources, uint32_t fileId, Diagnostics& diags) {
-  Parser parser(sources, fileId, diags);
+  return Parse(sources, fileId, diags, ParseOptions{});
+}
+
+ParsedFile Parse(SourceManager& sources, uint32_t fileId, Diagnostics& diags,
+                 const ParseOptions& options) {
+  Parser parser(sources, fileId, diags, options);
   return parser.ParseFile();
 }
 
@@ -1002,7 +1009,7 @@ ParsedFile ParseString(SourceManager& sources, std::string name, std::string tex
 const ParsedFile& ParseCache::Get(uint32_t fileId) {
   auto it = files_.find(fileId);
   if (it == files_.end()) {
-    auto parsed = std::make_unique<ParsedFile>(Parse(sources_, fileId, diags_));
+    auto parsed = std::make_unique<ParsedFile>(Parse(sources_, fileId, diags_, options_));
     it = files_.emplace(fileId, std::move(parsed)).first;
   }
   return *it->second;

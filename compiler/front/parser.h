@@ -27,6 +27,13 @@ inline constexpr int kMaxIncludeDepth = 100;
 // print thousands of cascading errors).
 inline constexpr int kMaxSyntaxErrors = 50;
 
+// Parser options (defaults are bspcsg's behaviour).
+struct ParseOptions {
+  // OpenSCAD 2021.01 only warns about a missing include file and goes on; bspcsg makes it an
+  // error by default so that a build with a missing file fails visibly.
+  bool missingIncludeIsError = true;
+};
+
 // One `use <path>` of a file.
 struct UseDecl {
   std::string path;          // as written between < >
@@ -45,6 +52,8 @@ struct ParsedFile {
 
 // Parses file `fileId` (already loaded into `sources`). Never throws on bad input.
 ParsedFile Parse(SourceManager& sources, uint32_t fileId, Diagnostics& diags);
+ParsedFile Parse(SourceManager& sources, uint32_t fileId, Diagnostics& diags,
+                 const ParseOptions& options);
 
 // Parses the whole text of `fileId` as one expression (for `-D name=value`: AddString the value,
 // then parse). Returns null (after reporting) on a syntax error or trailing tokens.
@@ -60,6 +69,8 @@ ParsedFile ParseString(SourceManager& sources, std::string name, std::string tex
 class ParseCache {
  public:
   ParseCache(SourceManager& sources, Diagnostics& diags) : sources_(sources), diags_(diags) {}
+  // Options for files parsed from now on.
+  void SetOptions(const ParseOptions& options) { options_ = options; }
   // Parsed file `fileId` (parsed on first request).
   const ParsedFile& Get(uint32_t fileId);
   // Resolves `path` as written in `fromFile` and parses it; null if the file is not found
@@ -69,6 +80,7 @@ class ParseCache {
  private:
   SourceManager& sources_;
   Diagnostics& diags_;
+  ParseOptions options_;
   std::map<uint32_t, std::unique_ptr<ParsedFile>> files_;
 };
 

@@ -182,6 +182,20 @@ TEST(Include, MissingFile) {
   EXPECT_EQ(l.file.errorCount, 1);
 }
 
+TEST(Include, MissingFileAsWarningOption) {
+  TempDir t;
+  std::string main = t.Write("main.scad", "include <nope.scad>\nb = 2;\n");
+  SourceManager sm;
+  Diagnostics d(&sm);
+  d.SetQuiet(true);
+  ParseOptions options;
+  options.missingIncludeIsError = false;
+  ParsedFile f = Parse(sm, *sm.LoadFile(main), d, options);
+  EXPECT_EQ(DiagLines(d), "1:1: warning: can't open include file 'nope.scad'\n");
+  EXPECT_EQ(f.errorCount, 0);
+  EXPECT_EQ(DumpFile(f), "(= b 2)\n");
+}
+
 TEST(Include, Cycle) {
   TempDir t;
   t.Write("a.scad", "a = 1;\ninclude <b.scad>\n");
