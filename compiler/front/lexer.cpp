@@ -177,6 +177,8 @@ SourceLoc Lexer::Here() const {
 }
 
 void Lexer::Error(SourceLoc loc, std::string message) {
+  // Beyond kMaxSyntaxErrors the parser gives up; the lookahead may lex a little further.
+  if (errors_ >= kMaxSyntaxErrors) return;
   ++errors_;
   diags_.Error(loc, std::move(message));
 }

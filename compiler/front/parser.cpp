@@ -64,7 +64,15 @@ class Parser {
       panic_ = true;
       ++head_;
       Fill(0);
+      if (ErrorCount() >= kMaxSyntaxErrors) {
+        Abort(Cur().loc, TooManyErrorsMessage());
+        return;
+      }
     }
+  }
+  static std::string TooManyErrorsMessage() {
+    return "too many errors, giving up (limit kMaxSyntaxErrors = " +
+           std::to_string(kMaxSyntaxErrors) + ")";
   }
   bool Match(Tok t) {
     if (Kind() != t) return false;
@@ -97,10 +105,7 @@ class Parser {
     if (aborted_) return;
     ++errors_;
     diags_.Error(loc, std::move(message));
-    if (ErrorCount() >= kMaxSyntaxErrors) {
-      Abort(loc, "too many errors, giving up (limit kMaxSyntaxErrors = " +
-                     std::to_string(kMaxSyntaxErrors) + ")");
-    }
+    if (ErrorCount() >= kMaxSyntaxErrors) Abort(loc, TooManyErrorsMessage());
   }
   // A syntax error: reported unless already panicking; enters panic mode.
   void ErrorAt(SourceLoc loc, std::string message) {
