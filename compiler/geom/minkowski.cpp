@@ -1,6 +1,8 @@
 // geom/minkowski.cpp — Minkowski sums through exact convex hulls (see minkowski.h).
 #include "geom/minkowski.h"
 
+#include <algorithm>
+#include <cmath>
 #include <unordered_map>
 
 #include "geom/hull3d.h"
@@ -11,20 +13,33 @@ namespace bspcsg::geom {
 bool IsConvex(const PolyMesh& mesh) {
   TriMesh t = Triangulate(mesh);
   if (t.triangles.empty() || !CheckEdges(t).ClosedManifold()) return false;
-  // For each directed edge, the vertex opposite to it in its triangle.
-  std::unordered_map<uint64_t, uint32_t> opposite;
+  // Tessellated primitives have planar quads split in two whose four points are coplanar only
+  // up to rounding, so an exact test would call every sphere non-convex. A fold counts as
+  // concave when the far vertex rises above the triangle's plane by more than
+  // kConvexTolerance × the mesh size (a tiny error in the hull of sums, not a wrong shape).
+  constexpr double kConvexTolerance = 1e-9;
+  Vec3 lo = t.vertices[0], hi = t.vertices[0];
+  for (const Vec3& v : t.vertices)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
+  double size = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  std::unordered_map<uint64_t, uint32_t> opposite;  // directed edge → opposite vertex
   for (const auto& tri : t.triangles)
     for (int e = 0; e < 3; ++e)
       opposite[uint64_t(tri[e]) << 32 | tri[(e + 1) % 3]] = tri[(e + 2) % 3];
-  for (const auto& tri : t.triangles)
+  for (const auto& tri : t.triangles) {
+    const Vec3 &a = t.vertices[tri[0]], &b = t.vertices[tri[1]], &c = t.vertices[tri[2]];
+    double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
+    double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
+    double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+    double nlen = std::sqrt(nx * nx + ny * ny + nz * nz);
     for (int e = 0; e < 3; ++e) {
-      uint32_t a = tri[e], b = tri[(e + 1) % 3];
-      uint32_t d = opposite[uint64_t(b) << 32 | a];
-      // The neighbour's far vertex must not lie above this triangle.
-      if (pred::Orient3d(t.vertices[tri[0]], t.vertices[tri[1]], t.vertices[tri[2]],
-                         t.vertices[d]) > 0)
-        return false;
+      uint32_t d = opposite[uint64_t(tri[(e + 1) % 3]) << 32 | tri[e]];
+      const Vec3& p = t.vertices[d];
+      if (pred::Orient3d(a, b, c, p) <= 0) continue;
+      double h = (nx * (p[0] - a[0]) + ny * (p[1] - a[1]) + nz * (p[2] - a[2])) / nlen;
+      if (!(nlen > 0) || h > kConvexTolerance * size) return false;
     }
+  }
   return true;
 }
 

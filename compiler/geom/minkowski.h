@@ -7,7 +7,8 @@
 
 namespace bspcsg::geom {
 
-// Is the closed mesh convex? (every edge locally convex, checked exactly; open meshes: false)
+// Is the closed mesh convex? Every edge locally convex, folds up to a rounding-level tolerance
+// allowed (see minkowski.cpp); open or non-manifold meshes: false.
 bool IsConvex(const PolyMesh& mesh);
 
 // Supported cases:
