@@ -85,4 +85,18 @@ struct RenderOptions {
 bool RenderPng(const TriMesh& mesh, const RenderOptions& options, const std::string& path,
                std::string* error);
 
+// ---- one entry for the driver -------------------------------------------------------------
+struct ExportOptions {
+  GltfOptions gltf;      // kGltf / kGlb (binary is taken from the format)
+  DracoOptions draco;    // kDrc
+  RenderOptions render;  // kPng
+};
+
+// True for the formats this library writes: kGltf, kGlb, kDrc, kPng. (kStl/kOff/kObj/kPly are
+// io::WriteMesh's; kCsg and kEcho are the driver's.)
+bool IsBackendFormat(Format format);
+// Writes `mesh` to `path` in `format` (one of IsBackendFormat), whatever the path's extension.
+bool WriteBackendFormat(const TriMesh& mesh, Format format, const ExportOptions& options,
+                        const std::string& path, std::string* error);
+
 }  // namespace bspcsg::backend

@@ -56,4 +56,29 @@ std::string_view FormatName(Format format) {
   return "";
 }
 
+bool IsBackendFormat(Format format) {
+  return format == Format::kGltf || format == Format::kGlb || format == Format::kDrc ||
+         format == Format::kPng;
+}
+
+bool WriteBackendFormat(const TriMesh& mesh, Format format, const ExportOptions& options,
+                        const std::string& path, std::string* error) {
+  switch (format) {
+    case Format::kGltf:
+    case Format::kGlb: {
+      GltfOptions gltf = options.gltf;
+      gltf.binary = format == Format::kGlb;
+      return WriteGltf(mesh, gltf, path, error);
+    }
+    case Format::kDrc:
+      return WriteDraco(mesh, options.draco, path, error);
+    case Format::kPng:
+      return RenderPng(mesh, options.render, path, error);
+    default:
+      *error = "cannot write '" + path + "': format '" + std::string(FormatName(format)) +
+               "' is not written by the backend";
+      return false;
+  }
+}
+
 }  // namespace bspcsg::backend

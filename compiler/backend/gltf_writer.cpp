@@ -258,7 +258,8 @@ bool WriteGltf(const TriMesh& mesh, const GltfOptions& options, const std::strin
   gltf.WriteGltfSceneToStream(&model, stream, true, false);
   if (model.buffers.empty()) return WriteOutputFile(path, stream.str(), error);
   nlohmann::json json = nlohmann::json::parse(stream.str());
-  const std::string binPath = WithoutExtension(path) + ".bin";
+  std::string binPath = WithoutExtension(path) + ".bin";
+  if (binPath == path) binPath = path + ".bin";  // "x.bin" as the JSON's own name
   json["buffers"][0] = {{"byteLength", data.size()}, {"uri", UriEncode(BaseName(binPath))}};
   if (!WriteOutputFile(binPath, std::string_view(reinterpret_cast<const char*>(data.data()),
                                                  data.size()),

@@ -153,7 +153,8 @@ bool RenderPng(const TriMesh& mesh, const RenderOptions& options, const std::str
     const Vec3 n = view.NormalToEye(normals[t]);
     const double diffuse = std::fabs(n[0] * kLight[0] + n[1] * kLight[1] + n[2] * kLight[2]);
     const float shade = static_cast<float>(std::min(1.0, kAmbient + diffuse));
-    const Color& material = set.palette[mesh.triangleMaterial.empty() ? 0 : mesh.triangleMaterial[t]];
+    const uint32_t materialIndex = mesh.triangleMaterial.empty() ? 0 : mesh.triangleMaterial[t];
+    const Color& material = set.palette[materialIndex];
     Drawable d{{view.ToEye(a), view.ToEye(b), view.ToEye(c)},
                {material.r * shade, material.g * shade, material.b * shade},
                std::clamp(material.a, 0.0f, 1.0f),

@@ -85,6 +85,20 @@ TEST(BackendFormat, FromName) {
   EXPECT_EQ(FormatName(Format::kStl), "stl");
 }
 
+TEST(BackendFormat, WriteBackendFormatIgnoresExtension) {
+  const std::string path = TempPath("model.out");
+  std::string error;
+  ASSERT_TRUE(WriteBackendFormat(Tetra(), Format::kGlb, ExportOptions{}, path, &error)) << error;
+  EXPECT_EQ(ReadAll(path).substr(0, 4), "glTF");
+  ASSERT_TRUE(WriteBackendFormat(Tetra(), Format::kGltf, ExportOptions{}, path, &error)) << error;
+  EXPECT_EQ(ReadAll(path).substr(0, 1), "{");
+  EXPECT_TRUE(fs::exists(TempPath("model.bin")));
+  EXPECT_FALSE(WriteBackendFormat(Tetra(), Format::kStl, ExportOptions{}, path, &error));
+  EXPECT_EQ(error, "cannot write '" + path + "': format 'stl' is not written by the backend");
+  EXPECT_TRUE(IsBackendFormat(Format::kPng));
+  EXPECT_FALSE(IsBackendFormat(Format::kOff));
+}
+
 // ---- primitives --------------------------------------------------------------------------
 
 TEST(BackendPrimitives, CubeSplitsVerticesPerFacePlane) {
@@ -375,7 +389,8 @@ TEST(BackendDraco, RejectsBadBits) {
   options.positionBits = 31;
   std::string error;
   EXPECT_FALSE(WriteDraco(Tetra(), options, TempPath("bad.drc"), &error));
-  EXPECT_EQ(error, "cannot write '" + TempPath("bad.drc") + "': --draco-bits must be 1..30, got 31");
+  EXPECT_EQ(error,
+            "cannot write '" + TempPath("bad.drc") + "': --draco-bits must be 1..30, got 31");
 }
 
 TEST(BackendDraco, ByteIdenticalAcrossRuns) {

@@ -5,7 +5,9 @@ namespace bspcsg::backend::testing {
 
 TriMesh TwoMaterialCube(double s, float sideAlpha) {
   TriMesh m;
-  for (int i = 0; i < 8; ++i) m.vertices.push_back({(i & 1) * s, ((i >> 1) & 1) * s, ((i >> 2) & 1) * s});
+  for (int i = 0; i < 8; ++i) {
+    m.vertices.push_back({(i & 1) * s, ((i >> 1) & 1) * s, ((i >> 2) & 1) * s});
+  }
   // Quads CCW seen from outside; side faces first so material 0 is used first.
   const uint32_t quads[6][4] = {{0, 1, 5, 4}, {1, 3, 7, 5}, {3, 2, 6, 7}, {2, 0, 4, 6},
                                 {4, 5, 7, 6}, {0, 2, 3, 1}};

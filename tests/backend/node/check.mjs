@@ -31,10 +31,12 @@ async function validate(file) {
       }),
   });
   const issues = report.issues;
+  const severity = ['error', 'warning', 'info', 'hint'];
   for (const m of issues.messages) {
-    console.log(`${['error', 'warning', 'info', 'hint'][m.severity]}: ${m.code} ${m.message} (${m.pointer || ''})`);
+    console.log(`${severity[m.severity]}: ${m.code} ${m.message} (${m.pointer || ''})`);
   }
-  console.log(`errors=${issues.numErrors} warnings=${issues.numWarnings} infos=${issues.numInfos} hints=${issues.numHints}`);
+  console.log(`errors=${issues.numErrors} warnings=${issues.numWarnings} ` +
+              `infos=${issues.numInfos} hints=${issues.numHints}`);
   if (issues.numErrors !== 0 || issues.numWarnings !== 0) fail(`${file} has errors or warnings`);
 }
 
