@@ -6,8 +6,18 @@
 set -euo pipefail
 dest="${1:?usage: setup_node.sh DEST}"
 here="$(cd "$(dirname "$0")" && pwd)"
-command -v node >/dev/null || { echo "setup_node.sh: node not found (install Node.js)" >&2; exit 1; }
-command -v npm >/dev/null || { echo "setup_node.sh: npm not found (install npm)" >&2; exit 1; }
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  # A plain Debian 12 has neither: take Debian's (only when missing, so a newer Node.js stays).
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  if command -v apt-get >/dev/null; then
+    echo "setup_node.sh: node/npm missing, installing Debian's nodejs and npm" >&2
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends nodejs npm \
+      || { $SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive \
+           $SUDO apt-get install -y -qq --no-install-recommends nodejs npm; } || true
+  fi
+fi
+command -v node >/dev/null || { echo "setup_node.sh: FAIL: node not found (install Node.js)" >&2; exit 1; }
+command -v npm >/dev/null || { echo "setup_node.sh: FAIL: npm not found (install npm)" >&2; exit 1; }
 mkdir -p "$dest"
 cp "$here/node/package.json" "$here/node/check.mjs" "$dest/"
 installed() {
