@@ -146,6 +146,10 @@ Value B_norm(const Args& a, BuiltinHost& h) {
   }
   double s = 0;
   for (const Value& e : a[0].AsVector()) {
+    if (e.IsVector()) {
+      h.Warn("Incorrect arguments to norm()");
+      return Value();
+    }
     if (!e.IsNumber()) return Value();
     s += e.AsNumber() * e.AsNumber();
   }
@@ -211,21 +215,21 @@ void AppendChr(std::string& s, double d) {
   if (!(d > 0) || !(d <= 0x10FFFF)) return;
   s += EncodeUtf8(static_cast<uint32_t>(d));
 }
-Value B_chr(const Args& a, BuiltinHost&) {
-  std::string s;
-  for (const Value& v : a) {
-    if (v.IsNumber()) {
-      AppendChr(s, v.AsNumber());
-    } else if (v.IsVector()) {
-      for (const Value& e : v.AsVector())
-        if (e.IsNumber()) AppendChr(s, e.AsNumber());
-    } else if (v.IsRange()) {
+void ChrOf(std::string& s, const Value& v) {
+  if (v.IsNumber()) {
+    AppendChr(s, v.AsNumber());
+  } else if (v.IsVector()) {
+    for (const Value& e : v.AsVector()) ChrOf(s, e);
+  } else if (v.IsRange()) {
       const Range& r = v.AsRange();
       uint32_t n = r.Count();
       if (r.step != 0 && n < kMaxChrRange)
         for (uint32_t k = 0; k < n; ++k) AppendChr(s, r.At(k));
-    }
   }
+}
+Value B_chr(const Args& a, BuiltinHost&) {
+  std::string s;
+  for (const Value& v : a) ChrOf(s, v);
   return Value::String(std::move(s));
 }
 
@@ -348,7 +352,6 @@ Value B_search(const Args& a, BuiltinHost& h) {
         hits.push_back(Value::Number(static_cast<double>(j)));
         if (numReturns > 1 && count >= numReturns) break;
       }
-      if (count == 0) h.Warn("search term not found: \"" + std::string(c) + "\"");
       if (numReturns != 1) out.push_back(Value::Vector(std::move(hits)));
     }
     return Value::Vector(std::move(out));
@@ -388,6 +391,7 @@ Value B_rands(const Args& a, BuiltinHost& h) {
   if (lo > hi) std::swap(lo, hi);
   if (a.size() == 4) h.Random().seed(SeedHash(a[3].AsNumber()));
   ValueList out;
+  n = std::fabs(n);  // as OpenSCAD: the count's sign is ignored
   if (!(n >= 1)) return Value::Vector(std::move(out));
   size_t count = n > 1e7 ? 10000000 : static_cast<size_t>(n);
   std::uniform_real_distribution<double> dist(lo, hi);
@@ -433,7 +437,8 @@ Value B_parent_module(const Args& a, BuiltinHost& h) {
 template <Type T>
 Value IsType(const Args& a, BuiltinHost& h) {
   if (a.size() != 1) {
-    h.Warn("is_*() number of parameters does not match");
+    const char* names[] = {"is_undef", "is_bool", "is_num", "is_string", "is_list", "", "is_function"};
+    h.Warn(std::string(names[static_cast<int>(T)]) + "() number of parameters does not match");
     return Value();
   }
   if constexpr (T == Type::kNumber)
@@ -493,8 +498,11 @@ double CosDeg(double x) {
 
 double TanDeg(double x) {
   if (!(std::fabs(x) < kMaxTrigDegrees)) return std::nan("");
-  // tan has period 180: reduce to [0, 180), then mirror (180 - x) with a sign flip.
-  if (x < 0 || x >= 180) x -= 180 * std::floor(x / 180);
+  // tan has period 180: reduce to [0, 180), then mirror (180 - x) with a sign flip; at 90 the
+  // sign of the infinity follows the parity of the half-turns removed (as OpenSCAD).
+  double cycles = std::floor(x / 180);
+  x -= 180 * cycles;
+  if (x == 90) return std::fmod(cycles, 2) == 0 ? INFINITY : -INFINITY;
   bool neg = false;
   if (x > 90) {
     x = 180 - x;

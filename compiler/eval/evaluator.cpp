@@ -42,7 +42,6 @@ Interpreter::Interpreter(SourceManager& sources, Diagnostics& diags, const EvalO
   root_->Set(Symbol::Intern("$vpr"), vec3(0, 0, 0));
   root_->Set(Symbol::Intern("$vpd"), num(500));
   root_->Set(Symbol::Intern("$vpf"), num(22.5));
-  root_->Set(sChildren_, num(0));
   root_->Set(sParentModules_, num(0));
 }
 
@@ -157,7 +156,12 @@ ScopePtr Interpreter::BindLet(const std::vector<Argument>& bindings, const Scope
   auto s = std::make_shared<Scope>();
   s->parent = scope;
   for (const Argument& b : bindings) {
-    // Sequential: each binding sees the previous ones.
+    // Sequential: each binding sees the previous ones; a repeated name keeps the first.
+    if (!b.name.Empty() && s->FindVar(b.name)) {
+      Warning(b.loc, "Ignoring duplicate variable assignment " + b.name.Str() + " = " +
+                         ExprText(*b.value));
+      continue;
+    }
     Value v = Eval(*b.value, s);
     if (b.name.Empty()) continue;
     s->Set(b.name, std::move(v));
@@ -220,8 +224,6 @@ Value Interpreter::EvalRange(const RangeExpr& e, const ScopePtr& scope) {
   } else if (e.step) {
     if (r.begin < r.end && r.step < 0)
       Warning(e.loc, "begin is smaller than the end, but step is negative");
-    else if (r.begin > r.end && r.step > 0)
-      Warning(e.loc, "begin is greater than the end, but step is positive");
   }
   return Value::RangeOf(r);
 }
@@ -292,13 +294,11 @@ void Interpreter::EvalElement(const Expr& e, const ScopePtr& scope, ValueList& o
           Fail(e.loc, "for loop counter exceeded limit (kMaxForCIterations = " +
                           std::to_string(kMaxForCIterations) + ")");
         EvalElement(*f.body, s, out);
-        // Updates are computed from the previous iteration's values, then bound together.
+        // Updates run in order, each seeing the ones before it (as OpenSCAD).
         auto next = std::make_shared<Scope>();
         next->parent = scope;
         next->vars = s->vars;
-        std::vector<std::pair<Symbol, Value>> updated;
-        for (const Argument& u : f.update) updated.emplace_back(u.name, Eval(*u.value, s));
-        for (auto& p : updated) next->Set(p.first, std::move(p.second));
+        for (const Argument& u : f.update) next->Set(u.name, Eval(*u.value, next));
         s = std::move(next);
       }
       return;
@@ -489,19 +489,19 @@ Value Interpreter::Eval(const Expr& e, const ScopePtr& scope) {
 Value Interpreter::EvalCall(const CallExpr& e, const ScopePtr& scope) {
   if (e.callee->kind == ExprKind::kIdent) {
     Symbol name = e.callee->As<IdentExpr>().name;
-    ScopePtr where;
-    if (const FunctionDefStmt* def = FindFunction(*scope, name, &where)) {
-      if (!where) where = OwnerOf(scope, name, false);
-      ArgValues args = EvalArgs(e.args, scope);
-      return CallUser(def, nullptr, where, std::move(args), scope, e.loc);
-    }
-    // A variable holding a function literal.
+    // A variable holding a function literal wins over a named function (as OpenSCAD 2021.01).
     const Value* held = nullptr;
     for (const Scope* s = scope.get(); s && !held; s = s->parent.get()) held = s->FindVar(name);
     if (held && held->IsFunction()) {
       ClosurePtr c = held->AsFunction();
       ArgValues args = EvalArgs(e.args, scope);
       return CallUser(nullptr, c.get(), c->scope, std::move(args), scope, e.loc);
+    }
+    ScopePtr where;
+    if (const FunctionDefStmt* def = FindFunction(*scope, name, &where)) {
+      if (!where) where = OwnerOf(scope, name, false);
+      ArgValues args = EvalArgs(e.args, scope);
+      return CallUser(def, nullptr, where, std::move(args), scope, e.loc);
     }
     if (BuiltinFunction f = FindBuiltinFunction(name.View())) {
       std::vector<Value> args;
@@ -513,10 +513,6 @@ Value Interpreter::EvalCall(const CallExpr& e, const ScopePtr& scope) {
       }
       loc_ = e.loc;
       return f(args, *this);
-    }
-    if (held) {
-      Warning(e.loc, std::string("Can't call function on ") + TypeName(held->type()));
-      return Value();
     }
     Warning(e.loc, "Ignoring unknown function '" + name.Str() + "'");
     return Value();
@@ -552,6 +548,7 @@ void Interpreter::BindParams(const std::vector<Parameter>& params, const ArgValu
     bool found = false;
     for (size_t i = 0; i < params.size(); ++i)
       if (params[i].name == a.name) {
+        if (bound[i]) Warning(a.loc, "argument " + a.name.Str() + " supplied more than once");
         bound[i] = &a.value;
         found = true;
       }
@@ -563,13 +560,9 @@ void Interpreter::BindParams(const std::vector<Parameter>& params, const ArgValu
     }
   }
   for (size_t i = 0; i < params.size(); ++i) {
-    if (bound[i]) {
-      body.Set(params[i].name, *bound[i]);
-    } else if (params[i].defaultValue) {
-      body.Set(params[i].name, Eval(*params[i].defaultValue, defScope));
-    } else {
-      body.Set(params[i].name, Value());
-    }
+    // OpenSCAD evaluates every default (its warnings included), even when overridden.
+    Value dflt = params[i].defaultValue ? Eval(*params[i].defaultValue, defScope) : Value();
+    body.Set(params[i].name, bound[i] ? *bound[i] : std::move(dflt));
   }
 }
 
@@ -636,14 +629,14 @@ Value Interpreter::CallUser(const FunctionDefStmt* def, const Closure* closure, 
     ScopePtr nextScope;
     if (call.callee->kind == ExprKind::kIdent) {
       Symbol name = call.callee->As<IdentExpr>().name;
-      ScopePtr where;
-      nextDef = FindFunction(*cur, name, &where);
-      if (nextDef) {
-        nextScope = where ? where : OwnerOf(cur, name, false);
+      const Value* held = nullptr;
+      for (const Scope* s = cur.get(); s && !held; s = s->parent.get()) held = s->FindVar(name);
+      if (held && held->IsFunction()) {
+        nextClosure = held->AsFunction();
       } else {
-        const Value* held = nullptr;
-        for (const Scope* s = cur.get(); s && !held; s = s->parent.get()) held = s->FindVar(name);
-        if (held && held->IsFunction()) nextClosure = held->AsFunction();
+        ScopePtr where;
+        nextDef = FindFunction(*cur, name, &where);
+        if (nextDef) nextScope = where ? where : OwnerOf(cur, name, false);
       }
     } else if (call.callee->kind == ExprKind::kFunctionLit ||
                call.callee->kind == ExprKind::kIdent) {
@@ -672,6 +665,24 @@ Value Interpreter::CallUser(const FunctionDefStmt* def, const Closure* closure, 
 
 // --- statements ----------------------------------------------------------------------------
 
+// OpenSCAD 2021.01's rules: warn when both assignments are in the main file, or in one other
+// file on different lines (one file included twice is silent), or when an included file
+// overwrites the main file's; the main file overriding an included one is silent.
+void Interpreter::OverwriteWarning(SourceLoc first, SourceLoc later, Symbol name) {
+  std::string n = name.Str();
+  std::string line = std::to_string(first.line);
+  if (first.file == mainFile_ && later.file == mainFile_) {
+    Warning(later, n + " was assigned on line " + line + " but was overwritten");
+  } else if (first.file == later.file) {
+    if (first.line != later.line)
+      Warning(later, n + " was assigned on line " + line + " of " + sources_.Name(first.file) +
+                         " but was overwritten");
+  } else if (first.file == mainFile_) {
+    Warning(later, n + " was assigned on line " + line + " of " + sources_.Name(first.file) +
+                       " but was overwritten in " + sources_.Name(later.file));
+  }
+}
+
 const BodyPlan& Interpreter::Plan(const StmtList& body) {
   auto it = plans_.find(&body);
   if (it != plans_.end()) return it->second;
@@ -688,10 +699,7 @@ const BodyPlan& Interpreter::Plan(const StmtList& body) {
           plan.assigns.push_back({a.name, a.value.get(), a.loc});
         } else {
           BodyPlan::Assign& first = plan.assigns[found->second];
-          std::string where = "line " + std::to_string(first.loc.line);
-          if (first.loc.file != a.loc.file && first.loc.file != kNoFile)
-            where += " of \"" + sources_.Name(first.loc.file) + "\"";
-          Warning(a.loc, a.name.Str() + " was assigned on " + where + " but was overwritten");
+          OverwriteWarning(first.loc, a.loc, a.name);
           first.value = a.value.get();
         }
         break;
@@ -874,14 +882,7 @@ const Node* Interpreter::ControlModule(const ModuleCallStmt& call, const ScopePt
         loop(i + 1, s);
       });
     };
-    if (call.args.empty()) {
-      // for() without bindings instantiates its children once.
-      auto s = std::make_shared<Scope>();
-      s->parent = scope;
-      loop(0, s);
-    } else {
-      loop(0, scope);
-    }
+    if (!call.args.empty()) loop(0, scope);  // for() without bindings does nothing
     return result_.dag.Make(inter ? NodeKind::kIntersection : NodeKind::kGroup, NodeParams{},
                             std::move(nodes));
   }
@@ -917,13 +918,18 @@ const Node* Interpreter::ControlModule(const ModuleCallStmt& call, const ScopePt
       auto add = [&](const Value& v) {
         if (!v.IsNumber()) {
           Warning(call.loc, "Bad parameter type (" + v.ToEcho() + ") for children, only accept: "
-                            "empty, number, vector, range.");
+                            "empty, number, vector, range");
           return;
         }
         double d = v.AsNumber();
-        if (d < 0 || d >= static_cast<double>(insts.size())) {
-          Warning(call.loc, "Children index (" + FormatNumber(d) + ") out of bounds (" +
-                                std::to_string(insts.size()) + " children)");
+        // OpenSCAD prints these two without a location.
+        if (d < 0) {
+          Warning(SourceLoc{}, "Negative children index (" + FormatNumber(d) + ") not allowed");
+          return;
+        }
+        if (d >= static_cast<double>(insts.size())) {
+          Warning(SourceLoc{}, "Children index (" + FormatNumber(d) + ") out of bounds (" +
+                                   std::to_string(insts.size()) + " children)");
           return;
         }
         pick.push_back(static_cast<size_t>(d));
@@ -998,6 +1004,7 @@ void Interpreter::AddUses(const std::vector<UseDecl>& uses, Scope& scope) {
 }
 
 void Interpreter::Run(uint32_t mainFile) {
+  mainFile_ = mainFile;
   const ParsedFile& file = cache_.Get(mainFile);
   NoteFileRead(sources_.Path(mainFile).empty() ? sources_.Name(mainFile)
                                                : sources_.Path(mainFile));

@@ -147,6 +147,7 @@ class Interpreter : public BuiltinHost {
 
   // Statements
   const BodyPlan& Plan(const front::StmtList& body);
+  void OverwriteWarning(front::SourceLoc first, front::SourceLoc later, Symbol name);
   void PrebuildPlans(const front::StmtList& body);
   void ExecBody(const front::StmtList& body, const ScopePtr& scope,
                 std::vector<const Node*>& out, const BodyPlan* plan = nullptr);
@@ -170,6 +171,7 @@ class Interpreter : public BuiltinHost {
   front::ParseCache cache_;
   ScopePtr root_;  // builtin variables ($fn, PI, ...)
   front::SourceLoc loc_;
+  uint32_t mainFile_ = front::kNoFile;
   int depth_ = 0;
   std::vector<std::string> moduleStack_;
   std::mt19937 rng_{kDefaultRandomSeed};

@@ -61,14 +61,23 @@ Value MapScalar(const Value& v, double s, bool scalarLeft, F f) {
   return Value::Vector(std::move(out));
 }
 
-// Row i of a numeric matrix, or nullptr if v is not a vector of numeric vectors.
-bool NumericMatrix(const ValueList& m, size_t* cols) {
+// True if m is a rectangular matrix of numbers (*cols its row length); else OpenSCAD's warning.
+bool NumericMatrix(const ValueList& m, size_t* cols, std::string* warning = nullptr) {
   if (m.empty() || !m[0].IsVector()) return false;
   *cols = m[0].AsVector().size();
-  for (const Value& row : m) {
-    if (!row.IsVector() || row.AsVector().size() != *cols) return false;
-    for (const Value& e : row.AsVector())
-      if (!e.IsNumber()) return false;
+  for (size_t i = 0; i < m.size(); ++i) {
+    const Value& row = m[i];
+    if (!row.IsVector() || row.AsVector().size() != *cols) {
+      if (warning) *warning = "Matrix must be rectangular. Problem at row " + std::to_string(i);
+      return false;
+    }
+    for (size_t j = 0; j < *cols; ++j)
+      if (!row.AsVector()[j].IsNumber()) {
+        if (warning)
+          *warning = "Matrix must contain only numbers. Problem at row " + std::to_string(i) +
+                     ", col " + std::to_string(j);
+        return false;
+      }
   }
   return *cols > 0;
 }
@@ -103,7 +112,7 @@ Value VecMul(const Value& a, const Value& b, std::string* warning) {
   }
   if (x[0].IsNumber() && y[0].IsVector()) {  // vector * matrix
     size_t cols;
-    if (!NumericVector(x) || !NumericMatrix(y, &cols)) return Value();
+    if (!NumericVector(x) || !NumericMatrix(y, &cols, warning)) return Value();
     if (x.size() != y.size()) {
       if (warning)
         *warning = "vector*matrix requires vector length to match matrix row count " +
@@ -121,7 +130,7 @@ Value VecMul(const Value& a, const Value& b, std::string* warning) {
   }
   if (x[0].IsVector() && y[0].IsNumber()) {  // matrix * vector
     size_t cols;
-    if (!NumericMatrix(x, &cols) || !NumericVector(y)) return Value();
+    if (!NumericMatrix(x, &cols, warning) || !NumericVector(y)) return Value();
     if (cols != y.size()) {
       if (warning)
         *warning = "matrix*vector requires matrix column count to match vector length " +
@@ -139,7 +148,7 @@ Value VecMul(const Value& a, const Value& b, std::string* warning) {
   }
   if (x[0].IsVector() && y[0].IsVector()) {  // matrix * matrix
     size_t xc, yc;
-    if (!NumericMatrix(x, &xc) || !NumericMatrix(y, &yc)) return Value();
+    if (!NumericMatrix(x, &xc, warning) || !NumericMatrix(y, &yc, warning)) return Value();
     if (xc != y.size()) {
       if (warning)
         *warning = "matrix*matrix requires left operand column count to match right operand "
@@ -232,7 +241,22 @@ Value Binary(BinOp op, const Value& a, const Value& b, std::string* warning) {
                      (a.IsNumber() || a.IsBool() || a.IsString() || a.IsVector());
       if (!ordered) break;
       int c = Compare(a, b);
-      if (c == 2) return Value::Bool(false);
+      if (c == 2) {
+        if (a.IsVector()) {
+          // Lexicographic order met two elements of different types: undef, as OpenSCAD.
+          const ValueList& x = a.AsVector();
+          const ValueList& y = b.AsVector();
+          for (size_t i = 0; i < std::min(x.size(), y.size()); ++i) {
+            if (x[i] == y[i]) continue;
+            if (x[i].type() != y[i].type()) {
+              Undefined(op, x[i], y[i], warning);
+              return Value();
+            }
+            break;
+          }
+        }
+        return Value::Bool(false);
+      }
       switch (op) {
         case BinOp::kLt: return Value::Bool(c < 0);
         case BinOp::kLe: return Value::Bool(c <= 0);
