@@ -69,41 +69,51 @@ void Bounds(const std::vector<Float3>& points, Float3* min, Float3* max) {
   }
 }
 
-bool BuildPrimitives(const TriMesh& mesh, bool flatNormals, PrimitiveSet* out,
-                     std::string* error) {
-  out->primitives.clear();
-  out->palette = mesh.materials.empty() ? std::vector<Color>{Color{}} : mesh.materials;
+bool CheckMesh(const TriMesh& mesh, std::vector<Color>* palette, std::string* error) {
+  *palette = mesh.materials.empty() ? std::vector<Color>{Color{}} : mesh.materials;
   if (!mesh.triangleMaterial.empty() && mesh.triangleMaterial.size() != mesh.triangles.size()) {
     *error = "mesh has " + std::to_string(mesh.triangles.size()) + " triangles but " +
              std::to_string(mesh.triangleMaterial.size()) + " triangle materials";
     return false;
   }
-  std::vector<Float3> floats(mesh.vertices.size());
   for (size_t i = 0; i < mesh.vertices.size(); ++i) {
-    if (!ToFloat3(mesh.vertices[i], &floats[i])) {
+    Float3 f;
+    if (!ToFloat3(mesh.vertices[i], &f)) {
       *error = "vertex " + std::to_string(i) + " is not finite or does not fit a float";
       return false;
     }
   }
-
-  std::map<uint32_t, size_t> primitiveOfMaterial;
-  // Per primitive: source vertex (and normal) → output index.
-  std::vector<std::unordered_map<VertexKey, uint32_t, VertexKeyHash>> vertexMaps;
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
     const uint32_t material = mesh.triangleMaterial.empty() ? 0 : mesh.triangleMaterial[t];
-    if (material >= out->palette.size()) {
+    if (material >= palette->size()) {
       *error = "triangle " + std::to_string(t) + " uses material " + std::to_string(material) +
-               " of " + std::to_string(out->palette.size());
+               " of " + std::to_string(palette->size());
       return false;
     }
-    const auto& tri = mesh.triangles[t];
-    for (uint32_t v : tri) {
+    for (uint32_t v : mesh.triangles[t]) {
       if (v >= mesh.vertices.size()) {
         *error = "triangle " + std::to_string(t) + " uses vertex " + std::to_string(v) + " of " +
                  std::to_string(mesh.vertices.size());
         return false;
       }
     }
+  }
+  return true;
+}
+
+bool BuildPrimitives(const TriMesh& mesh, bool flatNormals, PrimitiveSet* out,
+                     std::string* error) {
+  out->primitives.clear();
+  if (!CheckMesh(mesh, &out->palette, error)) return false;
+  std::vector<Float3> floats(mesh.vertices.size());
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) ToFloat3(mesh.vertices[i], &floats[i]);
+
+  std::map<uint32_t, size_t> primitiveOfMaterial;
+  // Per primitive: source vertex (and normal) → output index.
+  std::vector<std::unordered_map<VertexKey, uint32_t, VertexKeyHash>> vertexMaps;
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const uint32_t material = mesh.triangleMaterial.empty() ? 0 : mesh.triangleMaterial[t];
+    const auto& tri = mesh.triangles[t];
     auto [it, inserted] = primitiveOfMaterial.emplace(material, out->primitives.size());
     if (inserted) {
       out->primitives.push_back(Primitive{material, {}, {}, {}});

@@ -31,6 +31,9 @@ struct PrimitiveSet {
 // vertex index out of range, or a coordinate that is not finite or does not fit a float.
 bool BuildPrimitives(const TriMesh& mesh, bool flatNormals, PrimitiveSet* out, std::string* error);
 
+// The checks of BuildPrimitives without building anything; *palette as BuildPrimitives gives it.
+bool CheckMesh(const TriMesh& mesh, std::vector<Color>* palette, std::string* error);
+
 // Unit normal of a triangle in double precision; (0,0,1) for a zero-area triangle.
 Vec3 TriangleNormal(const Vec3& a, const Vec3& b, const Vec3& c);
 

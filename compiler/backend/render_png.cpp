@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <numeric>
 
 #include "backend.h"
@@ -66,25 +65,40 @@ void Draw(const Drawable& d, const View& view, SampleBuffer* buffer) {
 
 void DrawEdges(const TriMesh& mesh, const std::vector<Vec3>& normals, const View& view,
                const Float3& color, SampleBuffer* buffer) {
-  // Undirected edge → the triangles using it, in triangle order.
-  std::map<std::pair<uint32_t, uint32_t>, std::vector<size_t>> edges;
+  // Undirected edges (low, high, triangle), sorted: the users of one edge are adjacent.
+  struct EdgeUse {
+    uint32_t low, high;
+    uint32_t triangle;
+    bool operator<(const EdgeUse& o) const {
+      return low != o.low ? low < o.low : high != o.high ? high < o.high : triangle < o.triangle;
+    }
+  };
+  std::vector<EdgeUse> uses;
+  uses.reserve(mesh.triangles.size() * 3);
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
     const auto& tri = mesh.triangles[t];
     for (int k = 0; k < 3; ++k) {
       const uint32_t a = tri[k], b = tri[(k + 1) % 3];
-      edges[{std::min(a, b), std::max(a, b)}].push_back(t);
+      uses.push_back({std::min(a, b), std::max(a, b), static_cast<uint32_t>(t)});
     }
   }
-  for (const auto& [edge, users] : edges) {
-    bool feature = users.size() != 2;
+  std::sort(uses.begin(), uses.end());
+  for (size_t i = 0; i < uses.size();) {
+    size_t end = i + 1;
+    while (end < uses.size() && uses[end].low == uses[i].low && uses[end].high == uses[i].high) {
+      ++end;
+    }
+    const EdgeUse edge = uses[i];
+    bool feature = end - i != 2;
     if (!feature) {
-      const Vec3& n0 = normals[users[0]];
-      const Vec3& n1 = normals[users[1]];
+      const Vec3& n0 = normals[uses[i].triangle];
+      const Vec3& n1 = normals[uses[i + 1].triangle];
       feature = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2] < kCoplanarDot;
     }
+    i = end;
     if (!feature) continue;
-    std::vector<Vec3> seg{view.ToEye(mesh.vertices[edge.first]),
-                          view.ToEye(mesh.vertices[edge.second])};
+    std::vector<Vec3> seg{view.ToEye(mesh.vertices[edge.low]),
+                          view.ToEye(mesh.vertices[edge.high])};
     if (!view.Orthographic()) {
       const double nearDepth = view.NearDepth();
       const double da = -seg[0][2] - nearDepth, db = -seg[1][2] - nearDepth;
@@ -118,9 +132,9 @@ bool RenderPng(const TriMesh& mesh, const RenderOptions& options, const std::str
     return fail("image size " + std::to_string(options.width) + "x" +
                 std::to_string(options.height) + " is out of range");
   }
-  PrimitiveSet set;  // validates the mesh; the palette is what glTF would write
+  std::vector<Color> palette;  // the palette glTF would write
   std::string why;
-  if (!BuildPrimitives(mesh, false, &set, &why)) return fail(why);
+  if (!CheckMesh(mesh, &palette, &why)) return fail(why);
 
   // Bounds of the vertices that triangles use.
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};
@@ -154,7 +168,7 @@ bool RenderPng(const TriMesh& mesh, const RenderOptions& options, const std::str
     const double diffuse = std::fabs(n[0] * kLight[0] + n[1] * kLight[1] + n[2] * kLight[2]);
     const float shade = static_cast<float>(std::min(1.0, kAmbient + diffuse));
     const uint32_t materialIndex = mesh.triangleMaterial.empty() ? 0 : mesh.triangleMaterial[t];
-    const Color& material = set.palette[materialIndex];
+    const Color& material = palette[materialIndex];
     Drawable d{{view.ToEye(a), view.ToEye(b), view.ToEye(c)},
                {material.r * shade, material.g * shade, material.b * shade},
                std::clamp(material.a, 0.0f, 1.0f),
