@@ -33,6 +33,8 @@ DROPPED_SUBSTRINGS = (
 )
 # `in file some/dir/name.scad, line 7` -> `in file name.scad, line 7`
 IN_FILE_RE = re.compile(r"in file ([^,]*), line")
+# ` in file F, line N` at the end of a message
+LOCATION_SUFFIX_RE = re.compile(r" in file [^,]*, line \d+$")
 # bspcsg's own diagnostic form `path:LINE:COL: error: message` (and warning) -> OpenSCAD form.
 OWN_DIAG_RE = re.compile(r"^(.*?):(\d+):(\d+): (error|warning): (.*)$")
 ARG_WORD_RE = re.compile(r'(?:"(?:\\.|[^"\\])*"|[^\s"])+')
@@ -46,8 +48,10 @@ def normalise(text):
         line = raw.rstrip("\r\n").rstrip()
         m = OWN_DIAG_RE.match(line)
         if m:
-            kind = "ERROR" if m.group(4) == "error" else "WARNING"
-            line = "%s: %s in file %s, line %s" % (kind, m.group(5), os.path.basename(m.group(1)),
+            kind, msg = ("ERROR" if m.group(4) == "error" else "WARNING"), m.group(5)
+            if msg.startswith("DEPRECATED: "):  # `warning: DEPRECATED: x` is OpenSCAD's
+                kind, msg = "DEPRECATED", msg[len("DEPRECATED: "):]  # `DEPRECATED: x`
+            line = "%s: %s in file %s, line %s" % (kind, msg, os.path.basename(m.group(1)),
                                                    m.group(2))
         if not line.startswith(KEPT_PREFIXES):
             continue
@@ -99,6 +103,19 @@ def run(binary, script, extra):
             proc.stderr.decode("utf-8", "replace"))
 
 
+def match_locations(got, want):
+    """OpenSCAD prints some messages without a location (`Can't open library 'x'.`, children
+    index warnings); bspcsg always gives one. A got line whose text without its trailing
+    ` in file F, line N` equals such an expected line counts as that line."""
+    wanted = set(want)
+    unlocated = set(l for l in want if not IN_FILE_RE.search(l))
+    out = []
+    for line in got:
+        bare = LOCATION_SUFFIX_RE.sub("", line)
+        out.append(bare if line not in wanted and bare in unlocated else line)
+    return out
+
+
 def expects_failure(lines, exit_code):
     # OpenSCAD 2021.01 exits 0 after a run-time ERROR when exporting CSG (assert, recursion);
     # bspcsg must report every ERROR with a non-zero exit, so an ERROR line also means "fails".
@@ -111,7 +128,7 @@ def check_case(binary, script, expected_path):
     if code is None:
         print("FAIL: timed out after %d s" % CASE_TIME_LIMIT)
         return 1
-    got = normalise(err)
+    got = match_locations(normalise(err), want)
     ok = True
     if got != want:
         ok = False
@@ -168,9 +185,15 @@ def judge_error(script, want, want_exit, code, out, err, tmp):
             if l.startswith("ERROR:") and m:
                 line = m.group(1)
                 break
+        # `// error-line: N` names a second acceptable line where OpenSCAD's is past the
+        # construct (unterminated string/comment/block: OpenSCAD reports the end of the file).
+        lines = [line] if line else []
+        own = header_args(script, "error-line")
+        lines += own
         name = re.escape(os.path.basename(script))
-        pat = re.compile(r"^(.*/)?%s:%s:\d+: error: " % (name, line if line else r"\d+"),
-                         re.M)
+        pat = re.compile(r"^(.*/)?%s:(%s):\d+: error: " % (
+            name, "|".join(lines) if lines else r"\d+"), re.M)
+        line = "|".join(lines) if lines else None
         if not pat.search(err):
             ok = False
             print("FAIL: no `%s:%s:COL: error: ` line" % (os.path.basename(script),
