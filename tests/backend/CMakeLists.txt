@@ -35,30 +35,36 @@ function(backend_node_check name)
                        FIXTURES_REQUIRED "backend_node;backend_files" TIMEOUT 300)
 endfunction()
 
-# Khronos validator: 0 errors, 0 warnings.
+# Every file backend_fixture_writer makes, by mesh: "<mesh>[_draco[_nonormals]].<glb|gltf>",
+# "<mesh>[_normals].drc". Expected counts per mesh: points without normals, points with flat
+# normals (vertices split per face plane), triangles.
+# big = GridSlab(190): 72200 vertices, 73720 split vertices, 4*189^2 + 8*189 = 144396 triangles.
+set(counts_cube 8 24 12)
+set(counts_cube_alpha 8 24 12)
+set(counts_tetra 4 12 4)
+set(counts_big 72200 73720 144396)
+set(counts_empty 0 0 0)
 foreach(mesh cube cube_alpha tetra big empty)
-  foreach(ext glb gltf)
-    backend_node_check(Validate_${mesh}_${ext} validate ${out_dir}/${mesh}.${ext})
+  list(GET counts_${mesh} 0 points)
+  list(GET counts_${mesh} 1 split_points)
+  list(GET counts_${mesh} 2 faces)
+  # Khronos validator: 0 errors, 0 warnings.
+  foreach(variant "" _draco _draco_nonormals)
+    foreach(ext glb gltf)
+      if(variant STREQUAL "_draco_nonormals" AND ext STREQUAL "gltf")
+        continue()
+      endif()
+      backend_node_check(Validate_${mesh}${variant}_${ext} validate
+                         ${out_dir}/${mesh}${variant}.${ext})
+    endforeach()
   endforeach()
-endforeach()
-foreach(file cube_draco.glb cube_draco.gltf tetra_draco.glb big_draco.glb
-             cube_draco_nonormals.glb empty_draco.glb)
-  string(REPLACE "." "_" id ${file})
-  backend_node_check(Validate_${id} validate ${out_dir}/${file})
+  # draco3d: every Draco output decodes to the expected counts.
+  backend_node_check(Drc_${mesh} drc ${out_dir}/${mesh}.drc ${points} ${faces})
+  backend_node_check(Drc_${mesh}_normals drc ${out_dir}/${mesh}_normals.drc ${split_points}
+                     ${faces})
+  backend_node_check(GltfDraco_${mesh}_glb gltf-draco ${out_dir}/${mesh}_draco.glb ${faces})
+  backend_node_check(GltfDraco_${mesh}_gltf gltf-draco ${out_dir}/${mesh}_draco.gltf ${faces})
+  backend_node_check(GltfDraco_${mesh}_nonormals gltf-draco
+                     ${out_dir}/${mesh}_draco_nonormals.glb ${faces})
 endforeach()
 
-# draco3d: every Draco output decodes to the expected point and triangle counts.
-# Without normals points are the mesh's vertices; with normals, vertices split per face plane.
-# big = GridSlab(190): 72200 vertices, 4*189^2 + 8*189 = 144396 triangles; 73720 split vertices.
-backend_node_check(Drc_empty drc ${out_dir}/empty.drc 0 0)
-backend_node_check(Drc_cube drc ${out_dir}/cube.drc 8 12)
-backend_node_check(Drc_cube_normals drc ${out_dir}/cube_normals.drc 24 12)
-backend_node_check(Drc_tetra drc ${out_dir}/tetra.drc 4 4)
-backend_node_check(Drc_tetra_normals drc ${out_dir}/tetra_normals.drc 12 4)
-backend_node_check(Drc_big drc ${out_dir}/big.drc 72200 144396)
-backend_node_check(Drc_big_normals drc ${out_dir}/big_normals.drc 73720 144396)
-backend_node_check(GltfDraco_cube_glb gltf-draco ${out_dir}/cube_draco.glb 12)
-backend_node_check(GltfDraco_cube_gltf gltf-draco ${out_dir}/cube_draco.gltf 12)
-backend_node_check(GltfDraco_cube_nonormals gltf-draco ${out_dir}/cube_draco_nonormals.glb 12)
-backend_node_check(GltfDraco_tetra gltf-draco ${out_dir}/tetra_draco.glb 4)
-backend_node_check(GltfDraco_big gltf-draco ${out_dir}/big_draco.glb 144396)

@@ -19,6 +19,7 @@ fi
 command -v node >/dev/null || { echo "setup_node.sh: FAIL: node not found (install Node.js)" >&2; exit 1; }
 command -v npm >/dev/null || { echo "setup_node.sh: FAIL: npm not found (install npm)" >&2; exit 1; }
 mkdir -p "$dest"
+dest="$(cd "$dest" && pwd)"  # absolute: node's require() needs it
 cp "$here/node/package.json" "$here/node/check.mjs" "$dest/"
 installed() {
   node -e '

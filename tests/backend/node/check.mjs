@@ -89,7 +89,10 @@ function readGltf(file) {
 async function gltfDraco(file, faces) {
   const { json, bin } = readGltf(file);
   const ext = 'KHR_draco_mesh_compression';
-  if (!(json.extensionsRequired || []).includes(ext)) fail(`${ext} not in extensionsRequired`);
+  const hasPrimitives = (json.meshes || []).some((m) => m.primitives.length > 0);
+  if (hasPrimitives && !(json.extensionsRequired || []).includes(ext)) {
+    fail(`${ext} not in extensionsRequired`);
+  }
   let total = 0;
   let primitives = 0;
   for (const mesh of json.meshes || []) {
