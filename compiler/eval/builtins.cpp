@@ -176,9 +176,12 @@ Value B_cross(const Args& a, BuiltinHost& h) {
     }
     p[i] = x[i].AsNumber();
     q[i] = y[i].AsNumber();
-    if (!std::isfinite(p[i]) || !std::isfinite(q[i])) {
-      h.Warn("Invalid value (NaN or infinite) in parameter vector for cross()");
-      return Value();
+    for (double d : {p[i], q[i]}) {
+      if (std::isnan(d) || std::isinf(d)) {
+        h.Warn(std::string("Invalid value (") + (std::isnan(d) ? "NaN" : "INF") +
+               ") in parameter vector for cross()");
+        return Value();
+      }
     }
   }
   if (x.size() == 2) return Value::Number(p[0] * q[1] - p[1] * q[0]);
@@ -331,6 +334,7 @@ Value B_search(const Args& a, BuiltinHost& h) {
     size_t tn = table.IsString() ? tchars.size() : t.size();
     for (std::string_view c : chars) {
       unsigned count = 0;
+      bool warnMiss = !table.IsString();  // OpenSCAD warns only for table searches
       ValueList hits;
       for (size_t j = 0; j < tn; ++j) {
         bool hit;
@@ -352,6 +356,7 @@ Value B_search(const Args& a, BuiltinHost& h) {
         hits.push_back(Value::Number(static_cast<double>(j)));
         if (numReturns > 1 && count >= numReturns) break;
       }
+      if (count == 0 && warnMiss) h.Warn("search term not found: \"" + std::string(c) + "\"");
       if (numReturns != 1) out.push_back(Value::Vector(std::move(hits)));
     }
     return Value::Vector(std::move(out));

@@ -216,14 +216,22 @@ Value Interpreter::EvalRange(const RangeExpr& e, const ScopePtr& scope) {
   Value en = Eval(*e.end, scope);
   if (!b.IsNumber() || !s.IsNumber() || !en.IsNumber()) return Value();
   Range r{b.AsNumber(), s.AsNumber(), en.AsNumber()};
+  auto literal = [](const Expr* x) {
+    while (x->kind == ExprKind::kUnary) x = x->As<UnaryExpr>().operand.get();
+    return x->kind == ExprKind::kNumber;
+  };
+  bool isLiteral = literal(e.begin.get()) && literal(e.end.get()) && (!e.step || literal(e.step.get()));
   if (!e.step && r.end < r.begin) {
     Warning(e.loc,
             "DEPRECATED: Using ranges of the form [begin:end] with begin value greater than the "
             "end value is deprecated");
     std::swap(r.begin, r.end);
-  } else if (e.step) {
+  } else if (e.step && isLiteral) {
+    // OpenSCAD checks only ranges written with literal numbers.
     if (r.begin < r.end && r.step < 0)
       Warning(e.loc, "begin is smaller than the end, but step is negative");
+    else if (r.begin > r.end && r.step > 0)
+      Warning(e.loc, "begin is greater than the end, but step is positive");
   }
   return Value::RangeOf(r);
 }
@@ -390,8 +398,10 @@ Value Interpreter::EvalBinary(const BinaryExpr& e, const ScopePtr& scope) {
     }
     default: break;
   }
-  Value a = Eval(*e.lhs, scope);
+  // OpenSCAD 2021.01 (built with GCC) evaluates the right operand first: echo() side effects
+  // inside operands appear in that order.
   Value b = Eval(*e.rhs, scope);
+  Value a = Eval(*e.lhs, scope);
   std::string warning;
   Value r = Binary(ToBinOp(e.op), a, b, &warning);
   if (!warning.empty()) Warning(e.loc, warning);
@@ -675,11 +685,11 @@ void Interpreter::OverwriteWarning(SourceLoc first, SourceLoc later, Symbol name
     Warning(later, n + " was assigned on line " + line + " but was overwritten");
   } else if (first.file == later.file) {
     if (first.line != later.line)
-      Warning(later, n + " was assigned on line " + line + " of " + sources_.Name(first.file) +
-                         " but was overwritten");
+      Warning(later, n + " was assigned on line " + line + " of \"" +
+                         sources_.Name(first.file) + "\" but was overwritten");
   } else if (first.file == mainFile_) {
-    Warning(later, n + " was assigned on line " + line + " of " + sources_.Name(first.file) +
-                       " but was overwritten in " + sources_.Name(later.file));
+    Warning(later, n + " was assigned on line " + line + " of \"" + sources_.Name(first.file) +
+                       "\" but was overwritten");
   }
 }
 
@@ -886,7 +896,10 @@ const Node* Interpreter::ControlModule(const ModuleCallStmt& call, const ScopePt
     return result_.dag.Make(inter ? NodeKind::kIntersection : NodeKind::kGroup, NodeParams{},
                             std::move(nodes));
   }
-  if (name == "let") {
+  if (name == "let" || name == "assign") {
+    if (name == "assign")
+      Warning(call.loc, "DEPRECATED: The assign() module will be removed in future releases. "
+                        "Use a regular assignment instead.");
     ScopePtr s = BindLet(call.args, scope);
     std::vector<const Node*> nodes;
     ExecBody(call.children, s, nodes);
@@ -900,7 +913,10 @@ const Node* Interpreter::ControlModule(const ModuleCallStmt& call, const ScopePt
     std::vector<const Node*> nodes = Children(call.children, scope);
     return nodes.empty() ? nullptr : Group(std::move(nodes));
   }
-  if (name == "children") {
+  if (name == "children" || name == "child") {
+    if (name == "child")
+      Warning(SourceLoc{}, "DEPRECATED: child() will be removed in future releases. Use "
+                           "children() instead.");
     // Nearest enclosing user-module body (lexically).
     const Scope* s = scope.get();
     while (s && !s->frame) s = s->parent.get();

@@ -237,12 +237,16 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     np.hasPaths = faces.IsVector();
     for (const Value& f : faces.AsVector()) {
       std::vector<int64_t> idx;
+      size_t col = 0;
       for (const Value& i : f.AsVector()) {
+        size_t c = col++;
         if (!i.IsNumber()) continue;
         double d = i.AsNumber();
         if (d < 0 || d >= static_cast<double>(np.points.size()) || std::isnan(d)) {
           Warning(loc, std::string(is3 ? "Point index " : "Polygon path index ") +
-                           FormatNumber(d) + " is out of bounds");
+                           FormatNumber(d) + " is out of bounds (from " +
+                           (is3 ? "faces[" : "paths[") + std::to_string(np.faces.size()) + "][" +
+                           std::to_string(c) + "])");
           continue;
         }
         idx.push_back(static_cast<int64_t>(d));
@@ -275,7 +279,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
       v[0] = v[1] = v[2] = 1;
       if (p.Has("v"))
         Warning(loc, "Unable to convert scale(" + val.ToEcho() +
-                         ") parameter to a number, vec3 or vec2 of numbers");
+                         ") parameter to a number, a vec3 or vec2 of numbers or a number");
     }
     for (int i = 0; i < 3; ++i) np.matrix[i][i] = v[i];
     return make(NodeKind::kMultmatrix);
@@ -325,7 +329,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
       if (a.IsNumber() && std::isfinite(a.AsNumber())) {
         deg = a.AsNumber();
       } else if (p.Has("a")) {
-        Warning(loc, "Unable to convert rotate(a=" + a.ToEcho() + ") parameter to a number");
+        Warning(loc, "Problem converting rotate(a=" + a.ToEcho() + ") parameter");
       }
       double v[3] = {0, 0, 1};
       Value vv = p.Or("v");
@@ -521,7 +525,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
   if (name == "text" || name == "surface")
     Fail(loc, name + "() is not supported by bspcsg");
   for (const char* removed : {"import_stl", "import_off", "import_dxf", "dxf_linear_extrude",
-                              "dxf_rotate_extrude", "child", "assign"}) {
+                              "dxf_rotate_extrude"}) {
     if (name == removed)
       Fail(loc, name + "() (deprecated in OpenSCAD 2021.01) is not supported by bspcsg");
   }
