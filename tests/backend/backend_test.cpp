@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include "backend.h"
 #include "primitives.h"
@@ -28,10 +29,20 @@ using testing::kBigGrid;
 using testing::Tetra;
 using testing::TwoMaterialCube;
 
+// One scratch folder per test process (CTest runs test cases in parallel processes, and other
+// runs may share /tmp), removed when the process ends.
+struct ScratchDir {
+  fs::path path = fs::temp_directory_path() / ("bspcsg_backend_test_" + std::to_string(getpid()));
+  ~ScratchDir() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+
 std::string TempPath(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "bspcsg_backend_test";
-  fs::create_directories(dir);
-  return (dir / name).string();
+  static ScratchDir scratch;
+  fs::create_directories(scratch.path);
+  return (scratch.path / name).string();
 }
 
 std::string ReadAll(const std::string& path) {
