@@ -304,6 +304,7 @@ std::string DumpCsg(const Node& root) {
   std::string out;
   if (root.kind == NodeKind::kRoot) {
     for (const Node* c : root.children) DumpTree(out, *c, 0);
+    out += '\n';  // OpenSCAD's .csg files end with an empty line
   } else {
     DumpTree(out, root, 0);
   }

@@ -120,7 +120,8 @@ class Dag {
 };
 
 // OpenSCAD's .csg text of the tree under `root` (shared nodes printed at each use). For the
-// root node, its children are printed at the top level, as OpenSCAD does.
+// root node, its children are printed at the top level followed by an empty line, exactly as
+// OpenSCAD 2021.01 writes a .csg file.
 std::string DumpCsg(const Node& root);
 // Each distinct reachable node once, children first: "n3 = multmatrix([...]) {n1, n2}".
 std::string DumpDag(const Node& root);

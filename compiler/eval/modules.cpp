@@ -425,7 +425,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     for (const char* n : {"v", "segments", "h"})
       if (p.Has(n)) Warning(loc, std::string("linear_extrude(): parameter '") + n +
                                     "' is not supported by OpenSCAD 2021.01, ignored");
-    if (p.Has("file"))
+    if (p.Or("file").IsString())
       Fail(loc, "linear_extrude(file=...) is not supported (DXF import)");
     np.height = h;
     const Value* c = p.Get("center");
@@ -454,7 +454,8 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
   if (name == "rotate_extrude") {
     Params p(*this, loc, args, {"file", "layer", "origin", "scale"}, {"convexity", "angle"});
     np.frag = FragmentsAt(scope);
-    if (p.Has("file")) Fail(loc, "rotate_extrude(file=...) is not supported (DXF import)");
+    if (p.Or("file").IsString())
+      Fail(loc, "rotate_extrude(file=...) is not supported (DXF import)");
     double a = 360;
     if (Num(p.Get("angle"), &a) && std::isfinite(a)) {
       if (a <= -360 || a > 360) a = 360;
