@@ -63,23 +63,29 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
     if (p.v.size() >= 3) polys.push_back(std::move(p));
   }
 
-  // 2. T-junctions.
-  std::unordered_map<uint64_t, uint32_t> directed;
+  // 2. T-junctions. Directed edges are counted with multiplicity; an edge whose reverse count
+  // differs marks its end vertices. Every edge at a marked vertex is then split at the vertices
+  // lying exactly on it, found by walking from its ends along all edges on the same line.
+  std::unordered_map<uint64_t, int> directed;
   directed.reserve(polys.size() * 4);
   for (const OutPoly& p : polys)
-    for (size_t i = 0; i < p.v.size(); ++i)
-      ++directed[EdgeKey(p.v[i], p.v[(i + 1) % p.v.size()])];
-  std::unordered_map<uint32_t, std::vector<uint32_t>> adj;  // over unmatched edges
-  bool anyUnmatched = false;
-  for (const OutPoly& p : polys)
-    for (size_t i = 0; i < p.v.size(); ++i) {
-      uint32_t a = p.v[i], b = p.v[(i + 1) % p.v.size()];
-      if (directed.count(EdgeKey(b, a))) continue;
-      adj[a].push_back(b);
-      adj[b].push_back(a);
-      anyUnmatched = true;
-    }
-  if (anyUnmatched) {
+    for (size_t i = 0; i < p.v.size(); ++i) ++directed[EdgeKey(p.v[i], p.v[(i + 1) % p.v.size()])];
+  std::vector<uint8_t> marked(rep.size(), 0);
+  bool anyMarked = false;
+  for (const auto& [key, c] : directed) {
+    uint32_t a = uint32_t(key >> 32), b = uint32_t(key);
+    auto it = directed.find(EdgeKey(b, a));
+    if (it == directed.end() || it->second != c) marked[a] = marked[b] = 1, anyMarked = true;
+  }
+  if (anyMarked) {
+    std::unordered_map<uint32_t, std::vector<uint32_t>> adj;  // all edges at marked vertices
+    for (const OutPoly& p : polys)
+      for (size_t i = 0; i < p.v.size(); ++i) {
+        uint32_t a = p.v[i], b = p.v[(i + 1) % p.v.size()];
+        if (!marked[a] && !marked[b]) continue;
+        adj[a].push_back(b);
+        adj[b].push_back(a);
+      }
     std::vector<uint32_t> stack, found;
     std::unordered_map<uint32_t, uint8_t> seen;
     for (OutPoly& p : polys) {
@@ -90,7 +96,7 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
         uint32_t a = p.v[i], b = p.v[(i + 1) % p.v.size()];
         nv.push_back(a);
         ne.push_back(p.e[i]);
-        if (directed.count(EdgeKey(b, a))) continue;
+        if (!marked[a] && !marked[b]) continue;
         const Vertex& A = core.verts.Get(rep[a]);
         const Vertex& B = core.verts.Get(rep[b]);
         double d[3] = {B.x[0] - A.x[0], B.x[1] - A.x[1], B.x[2] - A.x[2]};
@@ -116,8 +122,10 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
             if (seen.count(w)) continue;
             seen[w] = 1;
             double t = param(w);
-            if (!(t > 0 && t < 1) || !onLine(w)) continue;
-            found.push_back(w);
+            // Walk the whole run of edges on this line: a covering edge on the other side may
+            // start beyond this edge's ends.
+            if (!onLine(w)) continue;
+            if (t > 0 && t < 1) found.push_back(w);
             stack.push_back(w);
           }
         }

@@ -99,9 +99,11 @@ bool Region::CertifyEmpty(const HalfSpace* hsIn, int count) const {
   return false;
 }
 
-bool Region::Lp1(int pi, int pj, const std::vector<int>& order, size_t upto, const double obj[3],
-                 const double o[3], const double dir[3], double x[3], int* defK, int cert[4]) {
-  // Constraints: box, order[0..upto); the line lies on constraints pi and pj.
+bool Region::Lp1(int pi, int pj, int boxUpto, const std::vector<int>& order, size_t upto,
+                 const double obj[3], const double o[3], const double dir[3], double x[3],
+                 int* defK, int cert[4]) {
+  // Constraints: box[0..boxUpto), order[0..upto); the line lies on constraints pi and pj.
+  // (Seidel: only constraints processed before pj, or a partial optimum may look infeasible.)
   const double big = kBigFactor * scale_, tol = 1e-11 * scale_;
   double lo = -big, hi = big;
   int loC = -1, hiC = -1;
@@ -124,7 +126,7 @@ bool Region::Lp1(int pi, int pj, const std::vector<int>& order, size_t upto, con
     }
     return true;
   };
-  for (int c = 0; c < 6; ++c)
+  for (int c = 0; c < boxUpto; ++c)
     if (!visit(c)) return false;
   for (size_t t = 0; t < upto; ++t)
     if (!visit(order[t])) return false;
@@ -184,10 +186,9 @@ bool Region::Lp2(int pi, const std::vector<int>& order, size_t upto, const doubl
     Normalize(u);
     double nx[3];
     int k = -1;
-    // The 1-D problem sees all six box constraints (the optimum satisfies them anyway) and
-    // the constraints processed before c.
-    size_t up = inBox ? 0 : prefixUpto;
-    if (!Lp1(pi, c, order, up, obj, lp, u, nx, &k, cert)) return false;
+    // The 1-D problem sees only the constraints processed before c.
+    if (!Lp1(pi, c, inBox ? c : 6, order, inBox ? 0 : prefixUpto, obj, lp, u, nx, &k, cert))
+      return false;
     for (int i = 0; i < 3; ++i) x[i] = nx[i];
     defJ = c, defK = k;
     return true;

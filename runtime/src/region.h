@@ -42,8 +42,9 @@ class Region {
   bool SolveMin(const double obj[3], double x[3], int cert[4]);
   bool Lp2(int planeIdx, const std::vector<int>& order, size_t upto, const double obj[3],
            double x[3], int def[3], int cert[4]);
-  bool Lp1(int pi, int pj, const std::vector<int>& order, size_t upto, const double obj[3],
-           const double o[3], const double dir[3], double x[3], int* defK, int cert[4]);
+  bool Lp1(int pi, int pj, int boxUpto, const std::vector<int>& order, size_t upto,
+           const double obj[3], const double o[3], const double dir[3], double x[3], int* defK,
+           int cert[4]);
 
   const PlaneTable* planes_;
   std::vector<HalfSpace> hs_;

@@ -5,6 +5,10 @@
 
 #include <functional>
 #include <random>
+#include <cstdio>
+#include <map>
+#include <cstdlib>
+#include <string>
 
 #include "bspcsg/kernel.h"
 #include "shapes.h"
@@ -268,6 +272,59 @@ TEST_P(Differential, MembershipMatchesReference) {
   }
   EXPECT_EQ(mismatches, 0);
   EXPECT_GT(compared, 50000) << "skipped " << skipped;
+}
+
+PolyMesh ReadObj(const std::string& path) {
+  PolyMesh m;
+  FILE* f = std::fopen(path.c_str(), "r");
+  if (!f) {
+    ADD_FAILURE() << "cannot open " << path;
+    return m;
+  }
+  char line[4096];
+  while (std::fgets(line, sizeof line, f)) {
+    if (line[0] == 'v' && line[1] == ' ') {
+      Vec3 v;
+      std::sscanf(line + 2, "%lf %lf %lf", &v[0], &v[1], &v[2]);
+      m.vertices.push_back(v);
+    } else if (line[0] == 'f' && line[1] == ' ') {
+      std::vector<uint32_t> face;
+      char* p = line + 2;
+      while (*p) {
+        while (*p == ' ') ++p;
+        if (!*p || *p == '\n') break;
+        face.push_back(uint32_t(std::strtoul(p, &p, 10) - 1));
+        while (*p && *p != ' ') ++p;
+      }
+      m.faces.push_back(face);
+    }
+  }
+  std::fclose(f);
+  return m;
+}
+
+TEST(RealMesh, SpotMembershipMatchesRayCasting) {
+  PolyMesh spot = ReadObj(std::string(BSPCSG_TEST_DATA) + "/meshes/spot.obj");
+  ASSERT_GT(spot.faces.size(), 5000u);
+  Kernel k(BoundsOf({&spot}));
+  Solid s;
+  std::string msg;
+  ASSERT_EQ(k.FromMesh(spot, 0, &s, &msg), Status::kOk) << msg;
+  GridMesh g = Snap(k, spot);
+  std::mt19937_64 rng(7);
+  Box box = BoundsOf({&spot});
+  G lo = k.ToGrid(box.min), hi = k.ToGrid(box.max);
+  int mismatches = 0, compared = 0;
+  for (int i = 0; i < 3000; ++i) {
+    G p;
+    for (int a = 0; a < 3; ++a) p[a] = std::uniform_int_distribution<int64_t>(lo[a], hi[a])(rng);
+    int ref = Inside(g, p, rng);
+    if (ref < 0) continue;
+    ++compared;
+    Membership m = k.ClassifyGrid(s, p);
+    if ((m == Membership::kInside) != (ref == 1)) ++mismatches;
+  }
+  EXPECT_EQ(mismatches, 0) << "of " << compared;
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, Differential, ::testing::Values(0, 1),

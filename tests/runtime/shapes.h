@@ -1,6 +1,7 @@
 // shapes.h — test solids generated in code: boxes, octahedra, tetrahedra, transformed meshes,
 // and exact reference point-in-solid tests for them (shared by the kernel tests).
 #pragma once
+#include <gtest/gtest.h>
 #include <array>
 #include <cmath>
 #include <random>
