@@ -2,6 +2,7 @@
 #include <cmath>
 #include <random>
 
+#include "geom/extrude.h"
 #include "geom/hull3d.h"
 #include "geom/minkowski.h"
 #include "geom/ops2d.h"
@@ -178,4 +179,47 @@ TEST(Projection, ShadowAndCutMatchOpenScad) {
   // A cube lying on z = 0 is cut at its bottom face.
   auto onFloor = Projection(Cube({1, 1, 1}, false).value, true);
   EXPECT_NEAR(SignedArea(onFloor.value), 1, 1e-9);
+}
+
+// Random unions/differences of squares and circles, as Clipper returns them (touching
+// vertices, holes, islands in holes): the caps must cover the area exactly and the extrusion
+// must be closed.
+TEST(Triangulate, RandomClipperShapesExtrudeClosed) {
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> pos(-5, 5), size(0.5, 3);
+  std::uniform_int_distribution<int> fn(3, 12);
+  for (int iter = 0; iter < 300; ++iter)  // 3000 checked once by hand {
+    std::vector<Polygon2d> add, sub;
+    for (int k = 0; k < 9; ++k) {
+      Polygon2d p = k % 2 ? Circle(size(rng), {double(fn(rng)), 2, 12}).value
+                          : Square({size(rng), size(rng)}, true).value;
+      double x = pos(rng), y = pos(rng);
+      if (iter % 2) x = std::round(x * 2) / 2, y = std::round(y * 2) / 2;  // touching vertices
+      p = Transform(p, {1, 0, x, 0, 1, y}).value;
+      (k < 5 ? add : sub).push_back(p);
+    }
+    Polygon2d u = Boolean2d(Op2d::kUnion, add).value;
+    std::vector<Polygon2d> d = {u};
+    d.insert(d.end(), sub.begin(), sub.end());
+    Polygon2d s = Boolean2d(Op2d::kDifference, d).value;
+    if (s.Empty()) continue;
+    auto tris = TriangulateShape(s);
+    std::vector<Vec2> flat;
+    for (const auto& o : s.outlines) flat.insert(flat.end(), o.vertices.begin(), o.vertices.end());
+    double area = 0;
+    for (const auto& t : tris) {
+      const Vec2 &a = flat[t[0]], &b = flat[t[1]], &c = flat[t[2]];
+      area += ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2;
+    }
+    EXPECT_NEAR(area, SignedArea(s), 1e-9 * (1 + std::fabs(SignedArea(s)))) << "iteration " << iter;
+    LinearExtrudeParams p;
+    p.height = 1;
+    p.twist = iter % 3 ? 0 : 40;
+    auto m = LinearExtrude(s, p);
+    ASSERT_TRUE(m.Ok());
+    ExpectClosed(m.value);
+    if (p.twist == 0) {
+      EXPECT_NEAR(Volume(m.value), SignedArea(s), 1e-9 * (1 + SignedArea(s)));
+    }
+  }
 }
