@@ -118,6 +118,12 @@ class Parser {
     if (panic_ || aborted_) return;
     Report(loc, std::move(message));
   }
+  [[gnu::noinline, gnu::cold]] void SoftError(SourceLoc loc, const char* message) {
+    SoftError(loc, std::string(message));
+  }
+  [[gnu::noinline, gnu::cold]] void NestingTooDeep(SourceLoc loc) {
+    Abort(loc, "nesting too deep (limit kMaxNesting = " + std::to_string(kMaxNesting) + ")");
+  }
   // Stops parsing this file: everything after reads as end of file.
   void Abort(SourceLoc loc, std::string message) {
     if (aborted_) return;
@@ -134,8 +140,33 @@ class Parser {
   // "expected X" points at the offending token, like OpenSCAD's parser (whose line numbers
   // users and tests compare with), even when the missing token belongs at the end of the line
   // before.
-  void ErrorExpected(const std::string& what, const std::string& suffix = "") {
-    ErrorAt(Cur().loc, "expected " + what + " before " + Describe(Cur()) + suffix);
+  // Error paths are kept out of line (and cold) so that the recursive parse functions keep
+  // small stack frames: the depth limit is reached with far less stack (sanitizer builds too).
+  [[gnu::noinline, gnu::cold]] void ErrorExpected(const char* what, const char* suffix = "") {
+    ErrorAt(Cur().loc, std::string("expected ") + what + " before " + Describe(Cur()) + suffix);
+  }
+  [[gnu::noinline, gnu::cold]] void ErrorUnclosed(Tok close, Tok open, SourceLoc openLoc) {
+    std::string suffix =
+        std::string(" (to close ") + TokName(open) + " at " + LocText(openLoc) + ")";
+    ErrorExpected(TokName(close), suffix.c_str());
+  }
+  [[gnu::noinline, gnu::cold]] void ErrorUnsupportedOperator(SourceLoc loc, Tok op) {
+    SoftError(loc, std::string("operator ") + TokName(op) +
+                       " is not supported (OpenSCAD 2021.01 has no bitwise operators)");
+  }
+  [[gnu::noinline, gnu::cold]] void ErrorPrefixOperand(SourceLoc loc, Tok t) {
+    SoftError(loc, std::string(TokName(t)) +
+                       " expression used as an operand must be put in parentheses");
+  }
+  [[gnu::noinline, gnu::cold]] void ErrorUnexpected() {
+    if (Kind() == Tok::kEof) {
+      ErrorAt(Cur().loc, "unexpected end of file");
+    } else {
+      ErrorAt(Cur().loc, "unexpected token " + Describe(Cur()));
+    }
+  }
+  [[gnu::noinline, gnu::cold]] void SoftExpectedSemicolon() {
+    SoftError(Cur().loc, "expected ';' before " + Describe(Cur()));
   }
   // True when the current token starts on a later line (or file) than the previous one ended.
   bool OnNewLine() const {
@@ -149,8 +180,7 @@ class Parser {
   }
   bool ExpectClosing(Tok close, Tok open, SourceLoc openLoc) {
     if (Match(close)) return true;
-    ErrorExpected(TokName(close),
-                  std::string(" (to close ") + TokName(open) + " at " + LocText(openLoc) + ")");
+    ErrorUnclosed(close, open, openLoc);
     return false;
   }
   // ';' that ends a statement. When it is missing at the end of a line, the statement is
@@ -158,7 +188,7 @@ class Parser {
   void ExpectSemicolon() {
     if (Match(Tok::kSemicolon)) return;
     if (OnNewLine() && Kind() != Tok::kEof) {
-      SoftError(Cur().loc, "expected ';' before " + Describe(Cur()));
+      SoftExpectedSemicolon();
     } else {
       ErrorExpected("';'");
     }
@@ -193,16 +223,14 @@ class Parser {
     bool ok;
     Nest(Parser& parser, SourceLoc loc) : p(parser) {
       ok = ++p.depth_ <= kMaxNesting;
-      if (!ok) {
-        p.Abort(loc, "nesting too deep (limit kMaxNesting = " + std::to_string(kMaxNesting) + ")");
-      }
+      if (!ok) p.NestingTooDeep(loc);
     }
     ~Nest() { --p.depth_; }
   };
   // For left-deep chains (a+b+c..., f()()[0]...): each link counts as one nesting level.
   bool Deepen(SourceLoc loc) {
     if (++depth_ <= kMaxNesting) return true;
-    Abort(loc, "nesting too deep (limit kMaxNesting = " + std::to_string(kMaxNesting) + ")");
+    NestingTooDeep(loc);
     return false;
   }
 
@@ -221,7 +249,17 @@ class Parser {
   void ParseParams(std::vector<Parameter>& out, SourceLoc openLoc);
   void ParseArgs(std::vector<Argument>& out);
   void ParseParenArgs(std::vector<Argument>& out);
+  // [[gnu::noinline]] on the helpers keeps each recursive function's frame small (see
+  // ErrorExpected): locals of one alternative do not sit in every level's frame.
   ExprPtr ParseExpr();
+  [[gnu::noinline]] ExprPtr ParseFunctionLiteral();
+  [[gnu::noinline]] ExprPtr ParseLetExpr();
+  [[gnu::noinline]] ExprPtr ParseAssertOrEcho();
+  [[gnu::noinline]] ExprPtr ParseCallSuffix(ExprPtr callee);
+  [[gnu::noinline]] ExprPtr ParseIndexSuffix(ExprPtr object);
+  [[gnu::noinline]] ExprPtr ParseMemberSuffix(ExprPtr object);
+  [[gnu::noinline]] ExprPtr ParseLiteral();
+  [[gnu::noinline]] ExprPtr ParseRangeRest(SourceLoc open, ExprPtr first);
   ExprPtr ParseTernary();
   ExprPtr ParseBinary(int minLevel);
   ExprPtr ParseUnary();
@@ -289,8 +327,9 @@ ParsedFile Parser::ParseFile() {
 
 ExprPtr Parser::ParseWholeExpression() {
   ExprPtr e = ParseExpr();
-  if (Kind() != Tok::kEof) ErrorAt(Cur().loc, "unexpected token " + Describe(Cur()) +
-                                                  " after the expression");
+  if (Kind() != Tok::kEof) {
+    ErrorAt(Cur().loc, "unexpected token " + Describe(Cur()) + " after the expression");
+  }
   if (ErrorCount() > 0) return nullptr;
   return e;
 }
@@ -503,10 +542,8 @@ void Parser::ParseInstantiation(StmtList& out, bool statementLevel) {
     default:
       if (mods != kModNone) {
         ErrorExpected("a module instantiation after the modifier");
-      } else if (Kind() == Tok::kEof) {
-        ErrorAt(Cur().loc, "unexpected end of file");
       } else {
-        ErrorAt(Cur().loc, "unexpected token " + Describe(Cur()));
+        ErrorUnexpected();
       }
       return;
   }
@@ -602,44 +639,52 @@ void Parser::ParseParenArgs(std::vector<Argument>& out) {
 ExprPtr Parser::ParseExpr() {
   Nest nest(*this, Cur().loc);
   if (!nest.ok) return Undef();
-  SourceLoc loc = Cur().loc;
   switch (Kind()) {
-    case Tok::kFunction: {
-      auto f = std::make_unique<FunctionLitExpr>(loc);
-      Advance();
-      SourceLoc open = Cur().loc;
-      if (Expect(Tok::kLParen)) ParseParams(f->params, open);
-      f->body = ParseExpr();
-      return f;
-    }
-    case Tok::kLet: {
-      auto l = std::make_unique<LetExpr>(loc);
-      Advance();
-      ParseParenArgs(l->bindings);
-      l->body = ParseExpr();
-      return l;
-    }
+    case Tok::kFunction: return ParseFunctionLiteral();
+    case Tok::kLet: return ParseLetExpr();
     case Tok::kAssert:
-    case Tok::kEcho: {
-      bool isAssert = Kind() == Tok::kAssert;
-      Advance();
-      std::vector<Argument> args;
-      ParseParenArgs(args);
-      ExprPtr body = CanStartExpr(Kind()) ? ParseExpr() : nullptr;
-      if (isAssert) {
-        auto a = std::make_unique<AssertExpr>(loc);
-        a->args = std::move(args);
-        a->body = std::move(body);
-        return a;
-      }
-      auto e = std::make_unique<EchoExpr>(loc);
-      e->args = std::move(args);
-      e->body = std::move(body);
-      return e;
-    }
-    default:
-      return ParseTernary();
+    case Tok::kEcho: return ParseAssertOrEcho();
+    default: return ParseTernary();
   }
+}
+
+// "function" "(" params ")" expr
+ExprPtr Parser::ParseFunctionLiteral() {
+  auto f = std::make_unique<FunctionLitExpr>(Cur().loc);
+  Advance();
+  SourceLoc open = Cur().loc;
+  if (Expect(Tok::kLParen)) ParseParams(f->params, open);
+  f->body = ParseExpr();
+  return f;
+}
+
+// "let" "(" args ")" expr
+ExprPtr Parser::ParseLetExpr() {
+  auto l = std::make_unique<LetExpr>(Cur().loc);
+  Advance();
+  ParseParenArgs(l->bindings);
+  l->body = ParseExpr();
+  return l;
+}
+
+// ( "assert" | "echo" ) "(" args ")" [ expr ]
+ExprPtr Parser::ParseAssertOrEcho() {
+  SourceLoc loc = Cur().loc;
+  bool isAssert = Kind() == Tok::kAssert;
+  Advance();
+  std::vector<Argument> args;
+  ParseParenArgs(args);
+  ExprPtr body = CanStartExpr(Kind()) ? ParseExpr() : nullptr;
+  if (isAssert) {
+    auto a = std::make_unique<AssertExpr>(loc);
+    a->args = std::move(args);
+    a->body = std::move(body);
+    return a;
+  }
+  auto e = std::make_unique<EchoExpr>(loc);
+  e->args = std::move(args);
+  e->body = std::move(body);
+  return e;
 }
 
 // ternary = or_expr [ "?" expr ":" expr ] ;
@@ -699,11 +744,8 @@ ExprPtr Parser::ParseBinary(int minLevel) {
     int level = BinaryLevel(Kind(), &op);
     if (level == 0 || level < minLevel) break;
     SourceLoc loc = Cur().loc;
-    if (level >= 5 && level <= 7) {
-      // | & << >> exist only in newer OpenSCAD: reported, then parsed as if valid.
-      SoftError(loc, std::string("operator ") + TokName(Kind()) +
-                         " is not supported (OpenSCAD 2021.01 has no bitwise operators)");
-    }
+    // | & << >> exist only in newer OpenSCAD: reported, then parsed as if valid.
+    if (level >= 5 && level <= 7) ErrorUnsupportedOperator(loc, Kind());
     Advance();
     if (!Deepen(loc)) break;
     ExprPtr rhs = ParseBinary(level + 1);
@@ -723,7 +765,7 @@ ExprPtr Parser::ParseUnary() {
     case Tok::kBang: op = UnaryOp::kNot; break;
     case Tok::kTilde:
       op = UnaryOp::kBitNot;
-      SoftError(loc, "operator '~' is not supported (OpenSCAD 2021.01 has no bitwise operators)");
+      ErrorUnsupportedOperator(loc, Tok::kTilde);
       break;
     default: return ParsePower();
   }
@@ -749,39 +791,48 @@ ExprPtr Parser::ParsePostfix() {
   ExprPtr e = ParsePrimary();
   int savedDepth = depth_;
   for (;;) {
-    SourceLoc loc = Cur().loc;
-    if (Kind() == Tok::kLParen) {
-      if (!Deepen(loc)) break;
-      auto call = std::make_unique<CallExpr>(loc);
-      call->callee = std::move(e);
-      ParseParenArgs(call->args);
-      e = std::move(call);
-    } else if (Kind() == Tok::kLBracket) {
-      if (!Deepen(loc)) break;
-      auto index = std::make_unique<IndexExpr>(loc);
-      Advance();
-      index->object = std::move(e);
-      index->index = ParseExpr();
-      ExpectClosing(Tok::kRBracket, Tok::kLBracket, loc);
-      e = std::move(index);
-    } else if (Kind() == Tok::kDot) {
-      if (!Deepen(loc)) break;
-      Advance();
-      auto member = std::make_unique<MemberExpr>(loc);
-      member->object = std::move(e);
-      if (Kind() == Tok::kIdent) {
-        member->member = Cur().sym;
-        Advance();
-      } else {
-        ErrorExpected("member name");
-      }
-      e = std::move(member);
-    } else {
-      break;
-    }
+    Tok t = Kind();
+    if (t != Tok::kLParen && t != Tok::kLBracket && t != Tok::kDot) break;
+    if (!Deepen(Cur().loc)) break;
+    e = t == Tok::kLParen ? ParseCallSuffix(std::move(e))
+        : t == Tok::kLBracket ? ParseIndexSuffix(std::move(e))
+                              : ParseMemberSuffix(std::move(e));
   }
   depth_ = savedDepth;
   return e;
+}
+
+// "(" args ")" after a postfix operand
+ExprPtr Parser::ParseCallSuffix(ExprPtr callee) {
+  auto call = std::make_unique<CallExpr>(Cur().loc);
+  call->callee = std::move(callee);
+  ParseParenArgs(call->args);
+  return call;
+}
+
+// "[" expr "]" after a postfix operand
+ExprPtr Parser::ParseIndexSuffix(ExprPtr object) {
+  SourceLoc loc = Cur().loc;
+  auto index = std::make_unique<IndexExpr>(loc);
+  Advance();
+  index->object = std::move(object);
+  index->index = ParseExpr();
+  ExpectClosing(Tok::kRBracket, Tok::kLBracket, loc);
+  return index;
+}
+
+// "." ID after a postfix operand
+ExprPtr Parser::ParseMemberSuffix(ExprPtr object) {
+  auto member = std::make_unique<MemberExpr>(Cur().loc);
+  Advance();
+  member->object = std::move(object);
+  if (Kind() == Tok::kIdent) {
+    member->member = Cur().sym;
+    Advance();
+  } else {
+    ErrorExpected("member name");
+  }
+  return member;
 }
 
 // primary = "true" | "false" | "undef" | NUMBER | STRING | ID | "(" expr ")"
@@ -789,32 +840,9 @@ ExprPtr Parser::ParsePostfix() {
 ExprPtr Parser::ParsePrimary() {
   SourceLoc loc = Cur().loc;
   switch (Kind()) {
-    case Tok::kNumber: {
-      auto n = std::make_unique<NumberExpr>(loc, Cur().number);
-      Advance();
-      return n;
-    }
-    case Tok::kString: {
-      auto s = std::make_unique<StringExpr>(loc, std::move(buf_[head_].text));
-      Advance();
-      return s;
-    }
-    case Tok::kIdent: {
-      auto id = std::make_unique<IdentExpr>(loc, Cur().sym);
-      Advance();
-      return id;
-    }
-    case Tok::kTrue:
-    case Tok::kFalse: {
-      auto b = std::make_unique<BoolExpr>(loc, Kind() == Tok::kTrue);
-      Advance();
-      return b;
-    }
-    case Tok::kUndef: {
-      auto u = std::make_unique<UndefExpr>(loc);
-      Advance();
-      return u;
-    }
+    case Tok::kNumber: case Tok::kString: case Tok::kIdent: case Tok::kTrue: case Tok::kFalse:
+    case Tok::kUndef:
+      return ParseLiteral();
     case Tok::kLParen: {  // (nesting is counted by ParseExpr)
       Advance();
       ExprPtr e = ParseExpr();
@@ -828,13 +856,28 @@ ExprPtr Parser::ParsePrimary() {
     case Tok::kAssert:
     case Tok::kEcho:
       // OpenSCAD only accepts these prefix forms as a whole expression, not as an operand.
-      SoftError(loc, std::string(TokName(Kind())) +
-                         " expression used as an operand must be put in parentheses");
+      ErrorPrefixOperand(loc, Kind());
       return ParseExpr();
     default:
       ErrorExpected("expression");
       return Undef();
   }
+}
+
+// "true" | "false" | "undef" | NUMBER | STRING | ID
+ExprPtr Parser::ParseLiteral() {
+  SourceLoc loc = Cur().loc;
+  ExprPtr e;
+  switch (Kind()) {
+    case Tok::kNumber: e = std::make_unique<NumberExpr>(loc, Cur().number); break;
+    case Tok::kString: e = std::make_unique<StringExpr>(loc, std::move(buf_[head_].text)); break;
+    case Tok::kIdent: e = std::make_unique<IdentExpr>(loc, Cur().sym); break;
+    case Tok::kTrue: e = std::make_unique<BoolExpr>(loc, true); break;
+    case Tok::kFalse: e = std::make_unique<BoolExpr>(loc, false); break;
+    default: e = std::make_unique<UndefExpr>(loc); break;
+  }
+  Advance();
+  return e;
 }
 
 // vector = "[" { "," } "]"
@@ -857,20 +900,7 @@ ExprPtr Parser::ParseVectorOrRange() {
     vec->elements.push_back(ParseComprehension());
   } else {
     ExprPtr first = ParseExpr();
-    if (Kind() == Tok::kColon) {
-      auto range = std::make_unique<RangeExpr>(open);
-      Advance();
-      range->begin = std::move(first);
-      ExprPtr second = ParseExpr();
-      if (Match(Tok::kColon)) {
-        range->step = std::move(second);
-        range->end = ParseExpr();
-      } else {
-        range->end = std::move(second);
-      }
-      ExpectClosing(Tok::kRBracket, Tok::kLBracket, open);
-      return range;
-    }
+    if (Kind() == Tok::kColon) return ParseRangeRest(open, std::move(first));
     vec->elements.push_back(std::move(first));
   }
   while (Kind() == Tok::kComma) {
@@ -881,6 +911,22 @@ ExprPtr Parser::ParseVectorOrRange() {
   }
   ExpectClosing(Tok::kRBracket, Tok::kLBracket, open);
   return vec;
+}
+
+// The rest of a range after "[" expr, at the first ":".
+ExprPtr Parser::ParseRangeRest(SourceLoc open, ExprPtr first) {
+  auto range = std::make_unique<RangeExpr>(open);
+  Advance();
+  range->begin = std::move(first);
+  ExprPtr second = ParseExpr();
+  if (Match(Tok::kColon)) {
+    range->step = std::move(second);
+    range->end = ParseExpr();
+  } else {
+    range->end = std::move(second);
+  }
+  ExpectClosing(Tok::kRBracket, Tok::kLBracket, open);
+  return range;
 }
 
 // Lookahead: does a comprehension start here? Skips '(' and "let ( ... )" prefixes, then looks
