@@ -188,7 +188,7 @@ TEST(Triangulate, RandomClipperShapesExtrudeClosed) {
   std::mt19937 rng(12345);
   std::uniform_real_distribution<double> pos(-5, 5), size(0.5, 3);
   std::uniform_int_distribution<int> fn(3, 12);
-  for (int iter = 0; iter < 300; ++iter)  // 3000 checked once by hand {
+  for (int iter = 0; iter < 300; ++iter) {  // 3000 checked once by hand
     std::vector<Polygon2d> add, sub;
     for (int k = 0; k < 9; ++k) {
       Polygon2d p = k % 2 ? Circle(size(rng), {double(fn(rng)), 2, 12}).value
