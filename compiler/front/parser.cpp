@@ -198,7 +198,8 @@ class Parser {
   void Synchronize() {
     panic_ = false;
     while (Kind() != Tok::kEof) {
-      if (prevKind_ == Tok::kSemicolon) return;
+      // A statement ends after ';' or after its child block.
+      if (prevKind_ == Tok::kSemicolon || prevKind_ == Tok::kRBrace) return;
       switch (Kind()) {
         case Tok::kRBrace: case Tok::kModule: case Tok::kFunction: return;
         case Tok::kLBrace: {
