@@ -1,0 +1,3 @@
+module show() echo($q);
+let($q = "from let") show();
+echo(let($q = 2) $q);

@@ -1,0 +1,3 @@
+function f(x = $d) = x;
+$d = 9;
+echo(f(), f(1));

@@ -1,0 +1,2 @@
+module cube(s) echo("my cube", s);
+cube(3);
