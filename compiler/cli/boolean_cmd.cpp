@@ -215,6 +215,15 @@ int RunBoolean(const std::vector<std::string>& args) {
   t0 = std::chrono::steady_clock::now();
   TriMesh mesh = kernel.ToMesh(result);
   double tMesh = Seconds(t0);
+  // The kernel promises a closed, consistently oriented 2-manifold; say so when it isn't
+  // (the file is still written: it is the best result there is, and the counts help a report).
+  EdgeReport edges = CheckEdges(mesh);
+  if (!edges.ClosedManifold())
+    std::fprintf(stderr,
+                 "bspcsg: warning: internal: the result is not a closed 2-manifold (%zu boundary, "
+                 "%zu non-manifold, %zu misoriented edges, %zu degenerate triangles)\n",
+                 edges.boundaryEdges, edges.nonManifoldEdges, edges.misorientedEdges,
+                 edges.degenerateTriangles);
   if (mesh.triangles.empty())
     std::fprintf(stderr, "bspcsg: warning: the result of '%s' is empty; %s has no triangles\n",
                  opName.c_str(), outPath.c_str());

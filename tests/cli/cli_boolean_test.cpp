@@ -16,16 +16,16 @@ struct CubePair {
   std::string a = dir / "a.off", b = dir / "b.obj";
   CubePair() {
     WriteText(a, OffText(Cube({0, 0, 0}, {2, 2, 2})));
-    std::string obj;
+    std::ostringstream obj;  // with v/vt/vn face indices
+    obj << "vt 0 0\nvn 0 0 1\n";
     PolyMesh m = Cube({1, 1, 1}, {2, 2, 2});
-    for (const auto& v : m.vertices)
-      obj += "v " + std::to_string(v[0]) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]) + "\n";
+    for (const auto& v : m.vertices) obj << "v " << v[0] << " " << v[1] << " " << v[2] << "\n";
     for (const auto& f : m.faces) {
-      obj += "f";
-      for (auto i : f) obj += " " + std::to_string(i + 1) + "/1/1";
-      obj += "\n";
+      obj << "f";
+      for (auto i : f) obj << " " << i + 1 << "/1/1";
+      obj << "\n";
     }
-    WriteText(b, "vt 0 0\nvn 0 0 1\n" + obj);
+    WriteText(b, obj.str());
   }
 };
 

@@ -27,10 +27,14 @@ inline std::string ShellQuote(const std::string& s) {
 // Runs BSPCSG_EXE with `args`; stdout and stderr go through files in `dir`.
 inline RunResult RunBspcsg(const TempDir& dir, const std::vector<std::string>& args) {
   std::string cmd = ShellQuote(BSPCSG_EXE);
-  for (const auto& a : args) cmd += " " + ShellQuote(a);
+  for (const auto& a : args) {  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on " " + s
+    cmd += ' ';
+    cmd += ShellQuote(a);
+  }
   std::string outPath = dir.path() + "/../" + "stdout-" + std::to_string(::getpid());
   std::string errPath = outPath + ".err";
-  cmd += " >" + ShellQuote(outPath) + " 2>" + ShellQuote(errPath) + " </dev/null";
+  cmd.append(" >").append(ShellQuote(outPath)).append(" 2>").append(ShellQuote(errPath));
+  cmd.append(" </dev/null");
   int status = std::system(cmd.c_str());
   RunResult r;
   r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
