@@ -7,6 +7,7 @@ add_executable(front_tests
   limits_test.cpp
   source_test.cpp
   fuzz_test.cpp
+  models_test.cpp
 )
 target_link_libraries(front_tests PRIVATE bspcsg_front GTest::gtest_main)
 target_include_directories(front_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
