@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <clocale>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <locale.h>
