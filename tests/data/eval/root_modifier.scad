@@ -1,0 +1,1 @@
+cube(); !sphere(); !cylinder();

@@ -1,0 +1,106 @@
+// tests/eval/csg_test.cpp — the CSG DAG: hash-consing shares identical subtrees, node
+// parameters (matrices, colours, fragments), and the .csg dump byte-identical to OpenSCAD 2021.01.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "eval/csg.h"
+#include "eval_harness.h"
+
+namespace bspcsg::eval {
+namespace {
+
+using testing::RunScript;
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Dag, IdenticalSubtreesAreOneNode) {
+  auto r = RunScript("translate([1,0,0]) cube(2);\ntranslate([1,0,0]) cube(2);\n");
+  ASSERT_TRUE(r.ok);
+  const Node* root = r.result.dag.Root();
+  ASSERT_EQ(root->children.size(), 2u);
+  EXPECT_EQ(root->children[0], root->children[1]);
+  EXPECT_EQ(r.result.dag.Size(), 3u);  // cube, multmatrix, root
+}
+
+TEST(Dag, DifferentParametersAreDifferentNodes) {
+  auto r = RunScript("cube(2); cube(2, center=true); sphere(1, $fn=8); sphere(1, $fn=9);");
+  const Node* root = r.result.dag.Root();
+  ASSERT_EQ(root->children.size(), 4u);
+  EXPECT_NE(root->children[0], root->children[1]);
+  EXPECT_NE(root->children[2], root->children[3]);
+  EXPECT_EQ(root->children[2]->params.frag.fn, 8);
+}
+
+TEST(Dag, SharedAcrossModuleCalls) {
+  auto r = RunScript("module bolt() cylinder(h=10, r=2, $fn=12);\n"
+                     "for (i=[0:3]) translate([i*10,0,0]) bolt();\n");
+  ASSERT_TRUE(r.ok);
+  const Node* group = r.result.dag.Root()->children[0];
+  ASSERT_EQ(group->children.size(), 4u);
+  const Node* bolt = group->children[0]->children[0];
+  for (const Node* t : group->children) EXPECT_EQ(t->children[0], bolt);
+  EXPECT_EQ(bolt->kind, NodeKind::kGroup);
+  EXPECT_EQ(bolt->children[0]->kind, NodeKind::kCylinder);
+  EXPECT_EQ(bolt->dim, 3);
+}
+
+TEST(Dag, RotateMatchesOpenScadMatrix) {
+  auto r = RunScript("rotate([0,0,90]) cube(); rotate(a=30, v=[1,1,0]) cube();");
+  const Mat4& m = r.result.dag.Root()->children[0]->params.matrix;
+  EXPECT_EQ(m[0][0], 0.0);  // exact-degree trig: cos(90) is exactly 0
+  EXPECT_EQ(m[0][1], -1.0);
+  EXPECT_EQ(m[1][0], 1.0);
+  EXPECT_EQ(NodeText(*r.result.dag.Root()->children[1]),
+            "multmatrix([[0.933013, 0.0669873, 0.353553, 0], [0.0669873, 0.933013, -0.353553, 0], "
+            "[-0.353553, 0.353553, 0.866025, 0], [0, 0, 0, 1]])");
+}
+
+TEST(Dag, ColorsByName) {
+  auto r = RunScript("color(\"Red\") cube(); color(\"#ff000080\") cube(); color(\"teal\", 0.5) cube();");
+  const auto& c = r.result.dag.Root()->children;
+  EXPECT_EQ(NodeText(*c[0]), "color([1, 0, 0, 1])");
+  EXPECT_EQ(NodeText(*c[1]), "color([1, 0, 0, 0.501961])");
+  EXPECT_EQ(NodeText(*c[2]), "color([0, 0.501961, 0.501961, 0.5])");
+}
+
+TEST(Dag, BackgroundAndDisableModifiers) {
+  auto r = RunScript("%cube(); *sphere(); #cylinder();");
+  const auto& c = r.result.dag.Root()->children;
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_TRUE(c[0]->Background());
+  EXPECT_TRUE(c[1]->Highlight());
+  EXPECT_EQ(DumpCsg(*r.result.dag.Root()),
+            "%cube(size = [1, 1, 1], center = false);\n"
+            "#cylinder($fn = 0, $fa = 12, $fs = 2, h = 1, r1 = 1, r2 = 1, center = false);\n\n");
+}
+
+TEST(Dag, DumpListsEachNodeOnce) {
+  auto r = RunScript("union() { translate([1,0,0]) cube(2); translate([1,0,0]) cube(2); }");
+  EXPECT_EQ(DumpDag(*r.result.dag.Root()),
+            "n0 = cube(size = [2, 2, 2], center = false) dim=3\n"
+            "n1 = multmatrix([[1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]) dim=3 {n0}\n"
+            "n2 = union() dim=3 {n1, n1}\n"
+            "n3 = root() dim=3 {n2}\n");
+}
+
+class CsgDump : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CsgDump, ByteIdenticalToOpenScad) {
+  std::string base = std::string(BSPCSG_TEST_DATA) + "/eval/" + GetParam();
+  auto r = RunScript(ReadFile(base + ".scad"));
+  ASSERT_TRUE(r.ok) << r.diagnostics;
+  EXPECT_EQ(DumpCsg(*r.result.dag.Root()), ReadFile(base + ".csg"));
+}
+
+INSTANTIATE_TEST_SUITE_P(OpenScad2021, CsgDump,
+                         ::testing::Values("primitives", "degenerate", "root_modifier"));
+
+}  // namespace
+}  // namespace bspcsg::eval
