@@ -7,12 +7,16 @@
 //  * kCaps: extrusions with caps. OpenSCAD triangulates caps with libtess2, we by ear clipping:
 //    same vertex set (compared sorted), same face count, the side-wall faces (all faces after
 //    the caps) identical by coordinates and order, same volume.
+//  * kHull: hull()/minkowski() of convex operands (OpenSCAD: CGAL hull, triangulated): same
+//    sorted vertex set, same face count, same volume.
 //  * 2D (SVG): outlines in the same order, each with the same vertices from the same start.
 #include <algorithm>
 #include <functional>
 #include <map>
 
 #include "geom/extrude.h"
+#include "geom/hull3d.h"
+#include "geom/minkowski.h"
 #include "geom/ops2d.h"
 #include "geom/primitives.h"
 #include "geom/triangulate.h"
@@ -24,7 +28,7 @@ using namespace geomtest;
 
 namespace {
 
-enum class Mode { kExact, kCaps };
+enum class Mode { kExact, kCaps, kHull };
 struct Case3 {
   std::function<Result<PolyMesh>()> build;
   Mode mode = Mode::kExact;
@@ -148,6 +152,35 @@ std::map<std::string, Case3> Cases3() {
   m["rot_axis_touch"] = Rot([] { return Must(Square({1, 1}, false)); }, rp(360, Fn(5)));
   m["rot_default_r"] =
       Rot([] { return Translate(Must(Circle(1, FaFs(12, 0.5))), 5, 0); }, rp(360, kDefault));
+  auto hull = [&](const char* name, std::function<Result<PolyMesh>()> f) {
+    m[name] = {f, Mode::kHull};
+  };
+  auto moved = [](PolyMesh mesh, Vec3 d) {
+    for (Vec3& v : mesh.vertices) v = {v[0] + d[0], v[1] + d[1], v[2] + d[2]};
+    return mesh;
+  };
+  auto points = [](std::vector<PolyMesh> ms) {
+    std::vector<Vec3> p;
+    for (const auto& m : ms) p.insert(p.end(), m.vertices.begin(), m.vertices.end());
+    return p;
+  };
+  auto one = [](Result<std::vector<PolyMesh>> r) {
+    if (!r.Ok()) return Result<PolyMesh>::Fail(r.error);
+    if (r.value.size() != 1) return Result<PolyMesh>::Fail("expected one convex piece");
+    return Success(r.value[0]);
+  };
+  hull("hull3d_cube_sphere", [=] {
+    return Hull3D(points({Cube({1, 1, 1}, false).value, moved(Sphere(1, Fn(8)).value, {2, 0, 0})}));
+  });
+  hull("hull3d_cylinders", [=] {
+    return Hull3D(points({Cylinder(1, 1, 1, false, Fn(6)).value,
+                          moved(Cylinder(1, 0.5, 0.5, false, Fn(5)).value, {0, 3, 2})}));
+  });
+  hull("minkowski_cube_sphere",
+       [=] { return one(Minkowski(Cube({2, 1, 1}, false).value, Sphere(0.5, Fn(8)).value)); });
+  hull("minkowski_cube_cylinder", [=] {
+    return one(Minkowski(Cube({1, 1, 1}, true).value, Cylinder(1, 1, 1, false, Fn(6)).value));
+  });
   return m;
 }
 
@@ -197,9 +230,15 @@ std::map<std::string, std::function<Result<Polygon2d>()>> Cases2() {
   return m;
 }
 
-void CompareVertex(const Vec3& ours, const Vec3& theirs, const std::string& what) {
+// OpenSCAD's minkowski() output passes through CGAL Nef conversions that move vertices by up to
+// ~1e-6 from the exact sums (which we output); both sides are rounded to 6 digits before the
+// sorted comparison, so those cases allow print rounding twice plus that drift.
+constexpr double kLooseTolerance = 1.2e-5;
+void CompareVertex(const Vec3& ours, const Vec3& theirs, const std::string& what,
+                   bool loose = false) {
   for (int k = 0; k < 3; ++k)
-    EXPECT_TRUE(SamePrinted(ours[k], theirs[k]))
+    EXPECT_TRUE(loose ? std::fabs(ours[k] - theirs[k]) <= kLooseTolerance * std::max(1.0, std::fabs(theirs[k]))
+                      : SamePrinted(ours[k], theirs[k]))
         << what << " coord " << k << ": ours " << ours[k] << " openscad " << theirs[k];
 }
 
@@ -233,6 +272,9 @@ TEST_P(OpenScad3d, SameTessellation) {
     for (size_t f = 0; f < m.faces.size(); ++f)
       EXPECT_EQ(m.faces[f], want.faces[f]) << "face " << f;
   } else {
+    if (c.mode == Mode::kHull) {
+      EXPECT_NEAR(Volume(m), Volume(want), 1e-4 * std::fabs(Volume(want)));
+    }
     // Sort both lists by the printed (6-digit) value, so that equal prints line up.
     auto sorted = [](std::vector<Vec3> v) {
       for (Vec3& p : v)
@@ -245,15 +287,19 @@ TEST_P(OpenScad3d, SameTessellation) {
       return v;
     };
     std::vector<Vec3> a = sorted(m.vertices), b = sorted(want.vertices);
-    for (size_t i = 0; i < a.size(); ++i) CompareVertex(a[i], b[i], "sorted vertex " + std::to_string(i));
-    for (size_t f = c.caps; f < m.faces.size(); ++f) {
+    bool loose = GetParam().rfind("minkowski", 0) == 0;
+    for (size_t i = 0; i < a.size(); ++i)
+      CompareVertex(a[i], b[i], "sorted vertex " + std::to_string(i), loose);
+    for (size_t f = c.caps; c.mode == Mode::kCaps && f < m.faces.size(); ++f) {
       if (c.ridge && m.faces[f].size() > want.faces[f].size()) continue;  // split ridge edge
       ASSERT_EQ(m.faces[f].size(), want.faces[f].size()) << "face " << f;
       for (size_t k = 0; k < m.faces[f].size(); ++k)
         CompareVertex(m.vertices[m.faces[f][k]], want.vertices[want.faces[f][k]],
                       "side face " + std::to_string(f) + " vertex " + std::to_string(k));
     }
-    EXPECT_NEAR(Volume(m), Volume(want), 1e-4 * std::fabs(Volume(want)) + 1e-9);
+    if (c.mode == Mode::kCaps) {
+      EXPECT_NEAR(Volume(m), Volume(want), 1e-4 * std::fabs(Volume(want)) + 1e-9);
+    }
   }
 }
 
