@@ -2,6 +2,7 @@
 #include "atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -17,6 +18,48 @@ namespace {
 constexpr int kMaxCreateAttempts = 100;
 
 std::string Errno() { return std::strerror(errno); }
+
+// Ctrl-C (or a kill) while writing must not leave the temporary behind either: while a write is
+// in progress, SIGINT/SIGTERM/SIGHUP unlink it (unlink is async-signal-safe) and then take their
+// previous action. Only one write at a time is guarded (the program writes its outputs in turn).
+constexpr int kGuardedSignals[] = {SIGINT, SIGTERM, SIGHUP};
+char gTempPath[4096];
+volatile sig_atomic_t gTempActive = 0;
+struct sigaction gPrevious[3];
+
+void OnSignal(int sig) {
+  if (gTempActive) ::unlink(gTempPath);
+  gTempActive = 0;
+  for (int i = 0; i < 3; ++i)
+    if (kGuardedSignals[i] == sig) ::sigaction(sig, &gPrevious[i], nullptr);
+  ::raise(sig);
+}
+
+class SignalGuard {
+ public:
+  explicit SignalGuard(const std::string& tmpPath) {
+    if (gTempActive || tmpPath.size() >= sizeof gTempPath) return;  // nested or too long: skip
+    std::memcpy(gTempPath, tmpPath.c_str(), tmpPath.size() + 1);
+    struct sigaction sa = {};
+    sa.sa_handler = OnSignal;
+    sigemptyset(&sa.sa_mask);
+    for (int i = 0; i < 3; ++i) {
+      ::sigaction(kGuardedSignals[i], &sa, &gPrevious[i]);
+      if (gPrevious[i].sa_handler == SIG_IGN)  // an ignored signal stays ignored
+        ::sigaction(kGuardedSignals[i], &gPrevious[i], nullptr);
+    }
+    gTempActive = 1;
+    armed_ = true;
+  }
+  ~SignalGuard() {
+    if (!armed_) return;
+    gTempActive = 0;
+    for (int i = 0; i < 3; ++i) ::sigaction(kGuardedSignals[i], &gPrevious[i], nullptr);
+  }
+
+ private:
+  bool armed_ = false;
+};
 
 // Splits "dir/name.ext" into "dir/" (possibly empty), "name" and ".ext" (possibly empty).
 void SplitPath(const std::string& path, std::string* dir, std::string* stem, std::string* ext) {
@@ -85,6 +128,7 @@ bool WriteFileAtomically(
     std::string* err) {
   std::string tmpPath;
   if (!CreateTemp(path, &tmpPath, err)) return false;
+  SignalGuard guard(tmpPath);
   bool ok = false;
   try {
     ok = writer(tmpPath, err);

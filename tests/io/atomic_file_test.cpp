@@ -2,6 +2,10 @@
 // (neither the output nor the temporary) when the writer fails or throws.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <stdexcept>
 
 #include "atomic_file.h"
@@ -92,6 +96,30 @@ TEST(AtomicFile, DestinationIsAFolder) {
   EXPECT_FALSE(WriteFileAtomically(dir / "out.stl", std::string_view("x"), &err));
   EXPECT_EQ(err, "cannot replace file: Is a directory");
   EXPECT_EQ(dir.List(), std::vector<std::string>{"out.stl"});
+}
+
+// A process killed while writing (here: SIGTERM from the writer itself) leaves no temporary.
+TEST(AtomicFile, KilledWhileWritingLeavesNothing) {
+  TempDir dir;
+  pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::string err;
+    WriteFileAtomically(
+        dir / "out.stl",
+        [](const std::string& tmp, std::string*) {
+          WriteText(tmp, "half");
+          ::raise(SIGTERM);
+          return true;
+        },
+        &err);
+    ::_exit(0);  // not reached
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFSIGNALED(status));
+  EXPECT_EQ(WTERMSIG(status), SIGTERM);
+  EXPECT_TRUE(dir.List().empty());
 }
 
 }  // namespace
