@@ -44,8 +44,8 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
   for (const Poly& f : faces) {
     OutPoly p{f.support, f.tag, {}, {}};
     for (size_t i = 0; i < f.v.size(); ++i) {
-      const Vertex& V = core.verts.Get(f.v[i]);
-      std::array<double, 3> key = {V.x[0], V.x[1], V.x[2]};
+      const double* r = core.verts.Exact(f.v[i]).rounded;
+      std::array<double, 3> key = {r[0], r[1], r[2]};
       auto [it, fresh] = weld.emplace(key, uint32_t(rep.size()));
       if (fresh) rep.push_back(f.v[i]);
       uint32_t id = it->second;
@@ -148,7 +148,7 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
   // 3. Output vertices and triangles.
   mesh.vertices.resize(rep.size());
   for (size_t i = 0; i < rep.size(); ++i) {
-    const double* x = core.verts.Get(rep[i]).x;
+    const double* x = core.verts.Exact(rep[i]).rounded;
     mesh.vertices[i] = {x[0] * gridStep, x[1] * gridStep, x[2] * gridStep};
   }
   HalfSpace diagonal = 0xFFFFFFFEu;  // fresh ids for cut diagonals: never equal to a plane

@@ -89,17 +89,30 @@ VertexId VertexTable::AddGrid(const GridPoint& g) {
   Vertex V;
   V.isGrid = true;
   V.grid = g;
-  V.X = g[0];
-  V.Y = g[1];
-  V.Z = g[2];
-  V.W = 1;
-  for (int i = 0; i < 3; ++i) V.x[i] = V.fX[i] = double(g[i]);
-  V.fX[3] = 1;
+  for (int i = 0; i < 3; ++i) V.x[i] = V.fX[i] = double(g[i]), V.eX[i] = 0;
+  V.fX[3] = 1, V.eX[3] = 0;
+  V.planes[0] = V.planes[1] = V.planes[2] = 0;
   VertexId id = VertexId(verts_.size());
   verts_.push_back(V);
   byGrid_.emplace(g, id);
   return id;
 }
+
+namespace {
+// 3x3 determinant in doubles with a bound on its absolute error: 8 eps * permanent covers the
+// rounding of the inputs (relative eps each), the products and the sums.
+inline double Det3Float(const double r[3][3], double* err) {
+  double c0 = r[1][1] * r[2][2] - r[1][2] * r[2][1];
+  double c1 = r[1][0] * r[2][2] - r[1][2] * r[2][0];
+  double c2 = r[1][0] * r[2][1] - r[1][1] * r[2][0];
+  double p0 = std::fabs(r[1][1] * r[2][2]) + std::fabs(r[1][2] * r[2][1]);
+  double p1 = std::fabs(r[1][0] * r[2][2]) + std::fabs(r[1][2] * r[2][0]);
+  double p2 = std::fabs(r[1][0] * r[2][1]) + std::fabs(r[1][1] * r[2][0]);
+  double perm = std::fabs(r[0][0]) * p0 + std::fabs(r[0][1]) * p1 + std::fabs(r[0][2]) * p2;
+  *err = 8 * kEps * perm;
+  return r[0][0] * c0 - r[0][1] * c1 + r[0][2] * c2;
+}
+}  // namespace
 
 VertexId VertexTable::AddIntersection(uint32_t p0, uint32_t p1, uint32_t p2) {
   std::array<uint32_t, 3> key = {p0, p1, p2};
@@ -108,74 +121,80 @@ VertexId VertexTable::AddIntersection(uint32_t p0, uint32_t p1, uint32_t p2) {
   if (key[0] > key[1]) std::swap(key[0], key[1]);
   auto it = byTriple_.find(key);
   if (it != byTriple_.end()) return it->second;
-  const Plane& A = planes_->Get(key[0]);
-  const Plane& B = planes_->Get(key[1]);
-  const Plane& C = planes_->Get(key[2]);
-  // Solve n_i·x = -d_i by Cramer's rule: x = (X, Y, Z) / W.
-  Int256 W = exact::Det3(A.n, B.n, C.n);
-  Int256 dA = exact::Wide(-A.d), dB = exact::Wide(-B.d), dC = exact::Wide(-C.d);
-  auto det3mixed = [&](int col) {
-    // Determinant of the normal matrix with column `col` replaced by (-d).
-    Int256 m[3][3];
-    const Plane* rows[3] = {&A, &B, &C};
-    Int256 rhs[3] = {dA, dB, dC};
-    for (int r = 0; r < 3; ++r)
-      for (int k = 0; k < 3; ++k) m[r][k] = (k == col) ? rhs[r] : Int256(rows[r]->n[k]);
-    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-           m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-  };
+  const Plane* rows[3] = {&planes_->Get(key[0]), &planes_->Get(key[1]), &planes_->Get(key[2])};
+  // Cramer's rule for n_i·x = -d_i: x = (X, Y, Z) / W, here in doubles with error bounds.
   Vertex V;
-  V.X = det3mixed(0);
-  V.Y = det3mixed(1);
-  V.Z = det3mixed(2);
-  V.W = W;
-  if (V.W.sign() < 0) {
-    V.X = -V.X;
-    V.Y = -V.Y;
-    V.Z = -V.Z;
-    V.W = -V.W;
+  for (int col = 0; col < 4; ++col) {
+    double m[3][3];
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) m[r][k] = (k == col) ? -rows[r]->fd : rows[r]->fn[k];
+    V.fX[col] = Det3Float(m, &V.eX[col]);
   }
-  // A grid point reached as an intersection is stored once, as the grid vertex.
-  if (V.W == 1 || (V.X % V.W == 0 && V.Y % V.W == 0 && V.Z % V.W == 0)) {
-    GridPoint g = {(V.X / V.W).convert_to<int64_t>(), (V.Y / V.W).convert_to<int64_t>(),
-                   (V.Z / V.W).convert_to<int64_t>()};
-    VertexId id = AddGrid(g);
-    byTriple_.emplace(key, id);
-    return id;
-  }
-  V.fX[0] = exact::ToDouble(V.X);
-  V.fX[1] = exact::ToDouble(V.Y);
-  V.fX[2] = exact::ToDouble(V.Z);
-  V.fX[3] = exact::ToDouble(V.W);
-  V.x[0] = exact::RoundedQuotient(V.X, V.W);
-  V.x[1] = exact::RoundedQuotient(V.Y, V.W);
-  V.x[2] = exact::RoundedQuotient(V.Z, V.W);
+  // col 3 did not replace anything: it is W = det(N).
+  if (V.fX[3] < 0)
+    for (double& v : V.fX) v = -v;
+  for (int i = 0; i < 3; ++i) V.x[i] = V.fX[i] / V.fX[3];
+  V.planes[0] = key[0], V.planes[1] = key[1], V.planes[2] = key[2];
   VertexId id = VertexId(verts_.size());
-  verts_.push_back(std::move(V));
+  verts_.push_back(V);
   byTriple_.emplace(key, id);
   return id;
+}
+
+const ExactPoint& VertexTable::Exact(VertexId vid) const {
+  const Vertex& V = verts_[vid];
+  if (V.exact >= 0) return exact_[V.exact];
+  ExactPoint E;
+  if (V.isGrid) {
+    E.X = V.grid[0], E.Y = V.grid[1], E.Z = V.grid[2], E.W = 1;
+    for (int i = 0; i < 3; ++i) E.rounded[i] = double(V.grid[i]);
+  } else {
+    const Plane& A = planes_->Get(V.planes[0]);
+    const Plane& B = planes_->Get(V.planes[1]);
+    const Plane& C = planes_->Get(V.planes[2]);
+    const Plane* rows[3] = {&A, &B, &C};
+    Int256 rhs[3] = {exact::Wide(-A.d), exact::Wide(-B.d), exact::Wide(-C.d)};
+    auto det = [&](int col) {
+      Int256 m[3][3];
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k) m[r][k] = (k == col) ? rhs[r] : Int256(rows[r]->n[k]);
+      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+             m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+             m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    };
+    E.X = det(0), E.Y = det(1), E.Z = det(2);
+    E.W = exact::Det3(A.n, B.n, C.n);
+    if (E.W.sign() < 0) E.X = -E.X, E.Y = -E.Y, E.Z = -E.Z, E.W = -E.W;
+    E.rounded[0] = exact::RoundedQuotient(E.X, E.W);
+    E.rounded[1] = exact::RoundedQuotient(E.Y, E.W);
+    E.rounded[2] = exact::RoundedQuotient(E.Z, E.W);
+  }
+  const_cast<Vertex&>(V).exact = int32_t(exact_.size());
+  exact_.push_back(std::move(E));
+  return exact_.back();
 }
 
 int VertexTable::Side(HalfSpace h, VertexId vid) const {
   const Vertex& V = verts_[vid];
   if (V.isGrid) return planes_->SideOfGrid(h, V.grid);
   const Plane& P = planes_->Get(PlaneOf(h));
-  // Filter: each product has relative error <= 3 eps (inputs rounded, product rounded),
-  // the sum of four adds <= 3 eps of the absolute sum.
   double t0 = P.fn[0] * V.fX[0], t1 = P.fn[1] * V.fX[1], t2 = P.fn[2] * V.fX[2],
          t3 = P.fd * V.fX[3];
   double v = (t0 + t1) + (t2 + t3);
-  double bound = 8 * kEps * (std::fabs(t0) + std::fabs(t1) + std::fabs(t2) + std::fabs(t3));
+  double bound = std::fabs(P.fn[0]) * V.eX[0] + std::fabs(P.fn[1]) * V.eX[1] +
+                 std::fabs(P.fn[2]) * V.eX[2] + std::fabs(P.fd) * V.eX[3] +
+                 8 * kEps * (std::fabs(t0) + std::fabs(t1) + std::fabs(t2) + std::fabs(t3));
+  bound *= 1.0 + 16 * kEps;
   int s;
-  if (v > bound) {
+  if (v > bound && V.fX[3] > V.eX[3]) {
     s = 1;
-  } else if (v < -bound) {
+  } else if (v < -bound && V.fX[3] > V.eX[3]) {
     s = -1;
   } else {
     ++exactFallbacks;
-    Int256 e = Int256(P.n[0]) * V.X + Int256(P.n[1]) * V.Y + Int256(P.n[2]) * V.Z +
-               exact::Wide(P.d) * V.W;
+    const ExactPoint& E = Exact(vid);
+    Int256 e = Int256(P.n[0]) * E.X + Int256(P.n[1]) * E.Y + Int256(P.n[2]) * E.Z +
+               exact::Wide(P.d) * E.W;
     s = e.sign();
   }
   return IsFlipped(h) ? -s : s;

@@ -68,11 +68,18 @@ class PlaneTable {
 using VertexId = uint32_t;
 
 struct Vertex {
-  exact::Int256 X, Y, Z, W;  // homogeneous exact point (W > 0)
-  double x[3];               // X/W, Y/W, Z/W correctly rounded (also the output position)
-  double fX[4];              // X, Y, Z, W as doubles (relative error <= 2^-53)
+  double fX[4];     // homogeneous X, Y, Z, W in doubles ...
+  double eX[4];     // ... with absolute error bounds (0 for grid points)
+  double x[3];      // approximate position X/W (heuristics only; never for decisions)
+  uint32_t planes[3];
   bool isGrid = false;
-  GridPoint grid{};          // valid when isGrid
+  GridPoint grid{};  // valid when isGrid
+  int32_t exact = -1;  // index into the lazily computed exact coordinates
+};
+
+struct ExactPoint {
+  exact::Int256 X, Y, Z, W;  // W > 0
+  double rounded[3];         // X/W, Y/W, Z/W correctly rounded: the output position
 };
 
 class VertexTable {
@@ -86,6 +93,8 @@ class VertexTable {
 
   // Exact sign of Eval(h, v): -1 behind, 0 on, +1 in front.
   int Side(HalfSpace h, VertexId v) const;
+  // The exact point (computed on first use) and its correctly rounded coordinates.
+  const ExactPoint& Exact(VertexId v) const;
   mutable uint64_t exactFallbacks = 0;
 
  private:
@@ -106,6 +115,7 @@ class VertexTable {
   };
   const PlaneTable* planes_;
   std::vector<Vertex> verts_;
+  mutable std::vector<ExactPoint> exact_;
   std::unordered_map<std::array<uint32_t, 3>, VertexId, TripleHash> byTriple_;
   std::unordered_map<GridPoint, VertexId, GridHash> byGrid_;
 };

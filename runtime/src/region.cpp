@@ -1,5 +1,9 @@
-// region.cpp — feasibility of the open region R ∩ h: witness test, float Seidel LP for a new
-// witness or an emptiness candidate, exact Farkas certificate for every "empty".
+// region.cpp — feasibility of the open region R ∩ h. In order of cost: the plane is already on
+// the stack (same side: nothing to do; other side: empty); an axis-aligned half-space tightens
+// the region's box; the eight corners of the box decide h alone (all in front: empty; all
+// behind: h is redundant); the parent's witness is strictly behind h; otherwise a float Seidel
+// LP finds a new witness (certified by the filter) or an emptiness candidate whose Farkas
+// certificate is checked exactly. An empty answer is never given without a certificate.
 #include "region.h"
 
 #include <algorithm>
@@ -30,27 +34,42 @@ inline bool Normalize(double v[3]) {
 
 Region::Region(const PlaneTable* planes, const std::array<HalfSpace, 6>& box,
                const double center[3], double scale)
-    : planes_(planes), scale_(scale) {
-  for (HalfSpace h : box) {
-    const Plane& P = planes_->Get(PlaneOf(h));
-    double s = IsFlipped(h) ? -1 : 1;
-    cons_.push_back({{s * P.un[0], s * P.un[1], s * P.un[2]}, s * P.ud, h});
-    hs_.push_back(h);
+    : planes_(planes), box_(box), scale_(scale) {
+  for (int k = 0; k < 3; ++k) {
+    hi_[k] = int64_t(-planes_->Get(PlaneOf(box[2 * k])).d);
+    lo_[k] = int64_t(-planes_->Get(PlaneOf(box[2 * k + 1])).d);
+    ++planeCount_[PlaneOf(box[2 * k])][box[2 * k] & 1];
+    ++planeCount_[PlaneOf(box[2 * k + 1])][box[2 * k + 1] & 1];
   }
   witness_.push_back({center[0], center[1], center[2]});
   witnessOk_.push_back(1);
 }
 
+Region::Constraint Region::MakeConstraint(HalfSpace h) const {
+  const Plane& P = planes_->Get(PlaneOf(h));
+  const double s = IsFlipped(h) ? -1 : 1;
+  return {{s * P.un[0], s * P.un[1], s * P.un[2]}, s * P.ud, h};
+}
+
 void Region::Pop() {
-  hs_.pop_back();
-  cons_.pop_back();
+  const Undo& u = undo_.back();
+  --planeCount_[PlaneOf(u.h)][u.h & 1];
+  if (u.kind == Undo::kGeneral) {
+    cons_.pop_back();
+  } else if (u.kind == Undo::kBox) {
+    box_[u.slot] = u.oldBox;
+    (u.slot & 1 ? lo_ : hi_)[u.slot >> 1] = u.oldValue;
+  }
+  undo_.pop_back();
   witness_.pop_back();
   witnessOk_.pop_back();
 }
 
 bool Region::StrictlyInside(const double x[3]) const {
-  for (HalfSpace h : hs_) {
-    double err, v = planes_->EvalFloat(h, x, &err);
+  for (int k = 0; k < 3; ++k)
+    if (!(x[k] > double(lo_[k]) && x[k] < double(hi_[k]))) return false;
+  for (const Constraint& c : cons_) {
+    double err, v = planes_->EvalFloat(c.h, x, &err);
     if (!(v < -err)) return false;
   }
   return true;
@@ -62,10 +81,10 @@ bool Region::CertifyEmpty(const HalfSpace* hsIn, int count) const {
   if (count == 4) {
     tries.push_back({hsIn[0], hsIn[1], hsIn[2], hsIn[3]});
   } else if (count == 3) {
-    for (int b = 0; b < 6; ++b) tries.push_back({hsIn[0], hsIn[1], hsIn[2], hs_[b]});
+    for (int b = 0; b < 6; ++b) tries.push_back({hsIn[0], hsIn[1], hsIn[2], box_[b]});
   } else if (count == 2) {
     for (int b = 0; b < 6; ++b)
-      for (int c = b + 2; c < 6; ++c) tries.push_back({hsIn[0], hsIn[1], hs_[b], hs_[c]});
+      for (int c = b + 2; c < 6; ++c) tries.push_back({hsIn[0], hsIn[1], box_[b], box_[c]});
   } else {
     return false;
   }
@@ -109,7 +128,7 @@ bool Region::Lp1(int pi, int pj, int boxUpto, const std::vector<int>& order, siz
   int loC = -1, hiC = -1;
   auto visit = [&](int c) -> bool {
     if (c == pi || c == pj) return true;
-    const Constraint& C = cons_[c];
+    const Constraint& C = lp_[c];
     double a = Dot(C.n, dir), b = Dot(C.n, o) + C.d;
     if (std::fabs(a) < 1e-13) {
       if (b > tol) {
@@ -143,7 +162,7 @@ bool Region::Lp1(int pi, int pj, int boxUpto, const std::vector<int>& order, siz
 
 bool Region::Lp2(int pi, const std::vector<int>& order, size_t upto, const double obj[3],
                  double x[3], int def[3], int cert[4]) {
-  const Constraint& P = cons_[pi];
+  const Constraint& P = lp_[pi];
   const double big = kBigFactor * scale_, tol = 1e-11 * scale_;
   double s[3], t[3];
   double on = Dot(obj, P.n);
@@ -161,7 +180,7 @@ bool Region::Lp2(int pi, const std::vector<int>& order, size_t upto, const doubl
   int defJ = -1, defK = -1;
   auto handle = [&](int c, size_t prefixUpto, bool inBox) -> bool {
     if (c == pi) return true;
-    const Constraint& C = cons_[c];
+    const Constraint& C = lp_[c];
     if (Dot(C.n, x) + C.d <= tol) return true;
     double dir[3];
     Cross(P.n, C.n, dir);
@@ -202,14 +221,11 @@ bool Region::Lp2(int pi, const std::vector<int>& order, size_t upto, const doubl
 }
 
 bool Region::SolveMin(const double obj[3], double x[3], int cert[4]) {
-  const int m = int(cons_.size());
-  // Start at the box corner minimising obj.
-  double lo[3], hi[3];
-  for (int k = 0; k < 3; ++k) {
-    hi[k] = -cons_[2 * k].d;     // x_k <= hi  (n = +e_k)
-    lo[k] = cons_[2 * k + 1].d;  // -x_k + lo <= 0
-  }
-  for (int k = 0; k < 3; ++k) x[k] = obj[k] > 0 ? lo[k] : hi[k];
+  lp_.clear();
+  for (HalfSpace h : box_) lp_.push_back(MakeConstraint(h));
+  lp_.insert(lp_.end(), cons_.begin(), cons_.end());
+  const int m = int(lp_.size());
+  for (int k = 0; k < 3; ++k) x[k] = obj[k] > 0 ? double(lo_[k]) : double(hi_[k]);
   int def[3] = {obj[0] > 0 ? 1 : 0, obj[1] > 0 ? 3 : 2, obj[2] > 0 ? 5 : 4};
   order_.clear();
   for (int c = 6; c < m; ++c) order_.push_back(c);
@@ -219,7 +235,7 @@ bool Region::SolveMin(const double obj[3], double x[3], int cert[4]) {
   }
   const double tol = 1e-11 * scale_;
   for (size_t t = 0; t < order_.size(); ++t) {
-    const Constraint& C = cons_[order_[t]];
+    const Constraint& C = lp_[order_[t]];
     if (Dot(C.n, x) + C.d <= tol) continue;
     if (!Lp2(order_[t], order_, t, obj, x, def, cert)) return false;
   }
@@ -227,76 +243,144 @@ bool Region::SolveMin(const double obj[3], double x[3], int cert[4]) {
   return true;
 }
 
+void Region::Record(HalfSpace h, Undo::Kind kind, int slot, HalfSpace oldBox, int64_t oldValue) {
+  ++planeCount_[PlaneOf(h)][h & 1];
+  undo_.push_back({h, kind, slot, oldBox, oldValue});
+}
+
 bool Region::Push(HalfSpace h) {
   ++stats.calls;
-  const Plane& P = planes_->Get(PlaneOf(h));
-  const double sgn = IsFlipped(h) ? -1 : 1;
-  Constraint C{{sgn * P.un[0], sgn * P.un[1], sgn * P.un[2]}, sgn * P.ud, h};
+  const uint32_t p = PlaneOf(h);
   const auto& w = witness_.back();
-  if (witnessOk_.back()) {
+  const bool wOk = witnessOk_.back();
+  auto keep = [&](Undo::Kind kind) {  // pushed; the parent's witness stays valid
+    Record(h, kind, 0, 0, 0);
+    witness_.push_back(w);
+    witnessOk_.push_back(wOk);
+    return true;
+  };
+  // 1. The same plane is already on the stack.
+  auto pc = planeCount_.find(p);
+  if (pc != planeCount_.end()) {
+    if (pc->second[(h & 1) ^ 1] > 0) {  // h and Flip(h): interiors are disjoint
+      ++stats.pruned;
+      return false;
+    }
+    if (pc->second[h & 1] > 0) {
+      ++stats.witnessHits;
+      return keep(Undo::kDuplicate);
+    }
+  }
+  const Plane& P = planes_->Get(p);
+  Constraint C = MakeConstraint(h);
+  // 2. Axis-aligned unit planes tighten the box: x_k <= v or x_k >= v with v = -d.
+  int axis = -1;
+  for (int k = 0; k < 3; ++k)
+    if (P.n[k] == 1 && P.n[(k + 1) % 3] == 0 && P.n[(k + 2) % 3] == 0) axis = k;
+  bool boxed = false;
+  if (axis >= 0) {
+    const int64_t v = int64_t(-P.d);
+    const bool upper = !IsFlipped(h);
+    const int slot = 2 * axis + (upper ? 0 : 1);
+    if (upper ? v >= hi_[axis] : v <= lo_[axis]) {
+      ++stats.witnessHits;
+      return keep(Undo::kDuplicate);  // the box is already tighter
+    }
+    if (upper ? v <= lo_[axis] : v >= hi_[axis]) {
+      ++stats.pruned;
+      return false;
+    }
+    Record(h, Undo::kBox, slot, box_[slot], upper ? hi_[axis] : lo_[axis]);
+    box_[slot] = h;
+    (upper ? hi_ : lo_)[axis] = v;
+    boxed = true;
+  } else {
+    // 3. The corners of the box decide h alone.
+    int front = 0, behind = 0;
+    for (int c = 0; c < 8; ++c) {
+      GridPoint g = {(c & 1) ? hi_[0] : lo_[0], (c & 2) ? hi_[1] : lo_[1], (c & 4) ? hi_[2] : lo_[2]};
+      int sd = planes_->SideOfGrid(h, g);
+      front += sd >= 0;
+      behind += sd < 0;
+    }
+    if (front == 8) {  // box ∩ {h < 0} is empty, so is R ∩ h
+      ++stats.pruned;
+      return false;
+    }
+    if (behind == 8) {  // the box lies strictly behind h: h adds nothing
+      ++stats.witnessHits;
+      return keep(Undo::kDuplicate);
+    }
+  }
+  // 4. The parent's witness.
+  if (wOk) {
     double err, v = planes_->EvalFloat(h, w.data(), &err);
     if (v < -err) {
       ++stats.witnessHits;
-      hs_.push_back(h);
-      cons_.push_back(C);
+      if (!boxed) {
+        Record(h, Undo::kGeneral, 0, 0, 0);
+        cons_.push_back(C);
+      }
       witness_.push_back(w);
       witnessOk_.push_back(1);
       return true;
     }
   }
+  // 5. Solve: the deepest point into h of the region (for a box push, R already holds h).
   ++stats.solves;
   double q[3];
   int cert[4];
   bool feasible = SolveMin(C.n, q, cert);
-  auto certIds = [&](HalfSpace extra, bool withExtra) {
+  auto certified = [&](bool withH) {
     HalfSpace ids[4];
     int n = 0;
-    if (withExtra) ids[n++] = extra;
+    if (withH) ids[n++] = h;
     for (int i = 0; i < 4 && n < 4; ++i)
-      if (cert[i] >= 0) ids[n++] = cons_[cert[i]].h;
+      if (cert[i] >= 0) ids[n++] = lp_[cert[i]].h;
     return CertifyEmpty(ids, n);
   };
-  const double tolSmall = 1e-9 * scale_;
-  if (!feasible) {
-    if (certIds(h, false)) {
-      ++stats.pruned;
-      return false;
+  auto reject = [&] {  // undo a box push
+    ++stats.pruned;
+    if (boxed) {
+      const Undo& u = undo_.back();
+      --planeCount_[PlaneOf(u.h)][u.h & 1];
+      box_[u.slot] = u.oldBox;
+      (u.slot & 1 ? lo_ : hi_)[u.slot >> 1] = u.oldValue;
+      undo_.pop_back();
     }
+    return false;
+  };
+  const double tolSmall = 1e-9 * scale_;
+  bool ok = false;
+  double cand[3] = {w[0], w[1], w[2]};
+  if (!feasible) {
+    if (certified(false)) return reject();
   } else {
     double hq = Dot(C.n, q) + C.d;
     if (hq > -tolSmall) {
-      if (cert[1] >= 0 && cert[2] >= 0 && certIds(h, true)) {
-        ++stats.pruned;
-        return false;
-      }
-    } else {
-      // New witness between the old one and the LP optimum q (strictly inside h).
-      hs_.push_back(h);
-      cons_.push_back(C);
-      double cand[3];
-      bool ok = false;
-      if (witnessOk_.back()) {
-        double hp = Dot(C.n, w.data()) + C.d;
-        double t0 = hp / (hp - hq);
-        for (double t : {0.5, t0 + (1 - t0) * 0.5, t0 + (1 - t0) * 0.9}) {
-          if (t <= t0 || t >= 1) continue;
-          for (int i = 0; i < 3; ++i) cand[i] = w[i] + t * (q[i] - w[i]);
-          if (StrictlyInside(cand)) {
-            ok = true;
-            break;
-          }
+      if (cert[1] >= 0 && cert[2] >= 0 && certified(true)) return reject();
+    } else if (wOk) {
+      if (!boxed) cons_.push_back(C);
+      double hp = Dot(C.n, w.data()) + C.d;
+      double t0 = hp / (hp - hq);
+      for (double t : {0.5, t0 + (1 - t0) * 0.5, t0 + (1 - t0) * 0.9}) {
+        if (t <= t0 || t >= 1) continue;
+        for (int i = 0; i < 3; ++i) cand[i] = w[i] + t * (q[i] - w[i]);
+        if (StrictlyInside(cand)) {
+          ok = true;
+          break;
         }
       }
-      witness_.push_back({cand[0], cand[1], cand[2]});
-      witnessOk_.push_back(ok ? 1 : 0);
-      return true;
+      if (!boxed) cons_.pop_back();
     }
   }
-  ++stats.uncertified;
-  hs_.push_back(h);
-  cons_.push_back(C);
-  witness_.push_back(w);
-  witnessOk_.push_back(0);
+  if (!ok) ++stats.uncertified;
+  if (!boxed) {
+    Record(h, Undo::kGeneral, 0, 0, 0);
+    cons_.push_back(C);
+  }
+  witness_.push_back({cand[0], cand[1], cand[2]});
+  witnessOk_.push_back(ok ? 1 : 0);
   return true;
 }
 

@@ -1,13 +1,15 @@
-// region.h — the region R of Alg. 2: a stack of half-spaces (bounded by the model box) with an
-// incremental feasibility test of its OPEN interior.
+// region.h — the region R of Alg. 2: a stack of half-spaces inside a box, with an incremental
+// feasibility test of its OPEN interior.
 //
 // Exactness: "non-empty" is only answered with a witness point certified strictly inside every
 // half-space (float filter with a proven error bound), or when no certificate of emptiness is
 // found (safe: an empty region kept only costs tree size). "Empty" is only answered with an
-// exact Farkas certificate of at most four half-spaces checked in 256-bit integers.
+// exact certificate: a plane and its flip, an empty box, h in front of all eight box corners,
+// or a Farkas certificate of at most four half-spaces checked in 256-bit integers.
 #pragma once
 #include <array>
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "geometry.h"
@@ -20,14 +22,14 @@ struct RegionStats {
 
 class Region {
  public:
-  // box: six half-spaces bounding the model (never popped), center strictly inside them.
+  // box: six half-spaces bounding the model, box[2k]: x_k <= hi, box[2k+1]: x_k >= lo, with
+  // unit normals and integer offsets; center strictly inside.
   Region(const PlaneTable* planes, const std::array<HalfSpace, 6>& box, const double center[3],
          double scale);
   // Pushes h if R ∩ h may have a non-empty interior and returns true; returns false (and
   // pushes nothing) when R ∩ h is certified empty.
   bool Push(HalfSpace h);
   void Pop();
-  size_t Depth() const { return hs_.size(); }
   RegionStats stats;
 
  private:
@@ -35,10 +37,20 @@ class Region {
     double n[3], d;  // unit normal form: n·x + d <= 0
     HalfSpace h;
   };
-  bool StrictlyInside(const double x[3]) const;  // all constraints, filter-certified
+  struct Undo {
+    enum Kind : uint8_t { kDuplicate, kBox, kGeneral };
+    HalfSpace h;
+    Kind kind;
+    int slot;
+    HalfSpace oldBox;
+    int64_t oldValue;
+  };
+  Constraint MakeConstraint(HalfSpace h) const;
+  void Record(HalfSpace h, Undo::Kind kind, int slot, HalfSpace oldBox, int64_t oldValue);
+  bool StrictlyInside(const double x[3]) const;  // box and constraints, filter-certified
   bool CertifyEmpty(const HalfSpace* hs, int count) const;
-  // Float LP: minimise obj·x over the constraints. Returns false if the float solve finds the
-  // constraints infeasible (cert receives up to 4 constraint indices, -1 for none).
+  // Float LP over lp_ (box first, then the general constraints): minimise obj·x. Returns false
+  // if the float solve finds them infeasible (cert: up to 4 lp_ indices, -1 for none).
   bool SolveMin(const double obj[3], double x[3], int cert[4]);
   bool Lp2(int planeIdx, const std::vector<int>& order, size_t upto, const double obj[3],
            double x[3], int def[3], int cert[4]);
@@ -47,10 +59,14 @@ class Region {
            int cert[4]);
 
   const PlaneTable* planes_;
-  std::vector<HalfSpace> hs_;
-  std::vector<Constraint> cons_;
+  std::array<HalfSpace, 6> box_;
+  int64_t lo_[3], hi_[3];
+  std::vector<Constraint> cons_;  // general (non-box) constraints on the stack
+  std::vector<Undo> undo_;
+  std::unordered_map<uint32_t, std::array<int, 2>> planeCount_;  // by plane, per orientation
   std::vector<std::array<double, 3>> witness_;  // witness for each prefix
   std::vector<uint8_t> witnessOk_;
+  std::vector<Constraint> lp_;
   double scale_;
   uint64_t rng_ = 0x9E3779B97F4A7C15ull;
   std::vector<int> order_;
