@@ -29,8 +29,10 @@ constexpr uint64_t kMaxGlbBytes = std::numeric_limits<uint32_t>::max() - 1024;
 // so uint16 serves primitives of at most 65535 vertices (indices 0..65534).
 constexpr size_t kMaxUint16Vertices = 65535;
 
-// The shortest decimal that reads back as the same float (0.976f → 0.976), for colors.
+// The shortest decimal that reads back as the same float (0.976f → 0.976), for colors; the
+// value is clamped to [0, 1] first (NaN → 0), the range glTF allows for color factors.
 double ShortFloat(float f) {
+  f = f > 1.0f ? 1.0f : (f >= 0.0f ? f : 0.0f);
   char text[32];
   const auto result = std::to_chars(text, text + sizeof text, f);
   double d = f;
@@ -126,7 +128,7 @@ class GltfBuilder {
                                                      ShortFloat(color.b), ShortFloat(color.a)};
     material.pbrMetallicRoughness.metallicFactor = 0.0;  // CSG output is plastic, not metal
     material.pbrMetallicRoughness.roughnessFactor = 0.5;
-    if (color.a < 1.0f) material.alphaMode = "BLEND";
+    if (!(color.a >= 1.0f)) material.alphaMode = "BLEND";
     model_->materials.push_back(material);
   }
 

@@ -197,6 +197,18 @@ TEST(BackendGltf, TranslucentMaterialBlends) {
   EXPECT_EQ(model.materials[1].alphaMode, "OPAQUE");
 }
 
+TEST(BackendGltf, ColorsAreClampedToUnitRange) {
+  TriMesh mesh = Tetra();
+  mesh.materials = {Color{1.5f, -0.25f, std::nanf(""), 2.0f}};
+  const std::string path = TempPath("clamped.glb");
+  std::string error;
+  ASSERT_TRUE(WriteGltf(mesh, GltfOptions{}, path, &error)) << error;
+  const tinygltf::Model model = Load(path);
+  EXPECT_EQ(model.materials[0].pbrMetallicRoughness.baseColorFactor,
+            (std::vector<double>{1.0, 0.0, 0.0, 1.0}));
+  EXPECT_EQ(model.materials[0].alphaMode, "OPAQUE");
+}
+
 TEST(BackendGltf, TextGltfWritesRelativeBin) {
   const std::string path = TempPath("tetra model.gltf");
   std::string error;
