@@ -98,18 +98,18 @@ Result<Polygon2d> Hull2d(const std::vector<Polygon2d>& shapes) {
 }
 
 namespace {
-// Section loops of a closed triangle mesh with the plane z = 0, vertices at z = 0 classified as
-// `zeroAbove` (above) or below: the cross-section just below (resp. above) the plane.
-void SectionPaths(const TriMesh& tm, bool zeroAbove, ClipperLib::Paths* out) {
+using Seg = std::pair<Vec2, Vec2>;
+
+// Directed section segments of a closed triangle mesh with the plane z = 0, vertices at z = 0
+// classified as above (`zeroAbove`) or below: the section just below (resp. above) the plane.
+// With outward normals the segments run counter-clockwise around the solid's section.
+std::vector<Seg> SectionSegments(const TriMesh& tm, bool zeroAbove) {
   auto above = [&](const Vec3& p) { return zeroAbove ? p[2] >= 0 : p[2] > 0; };
-  // Each triangle crossing the plane gives a directed segment; with outward normals, walking
-  // the segment from "in" to "out" keeps the solid's section on the left (CCW outer loops).
+  std::vector<Seg> out;
   for (const auto& t : tm.triangles) {
     const Vec3* v[3] = {&tm.vertices[t[0]], &tm.vertices[t[1]], &tm.vertices[t[2]]};
     bool up[3] = {above(*v[0]), above(*v[1]), above(*v[2])};
     if (up[0] == up[1] && up[1] == up[2]) continue;
-    // Edge i→i+1 going down gives the segment's start, going up its end; reversing every
-    // segment would do as well (non-zero fill only needs consistency).
     Vec2 start{}, end{};
     for (int i = 0; i < 3; ++i) {
       const Vec3& a = *v[i];
@@ -122,28 +122,25 @@ void SectionPaths(const TriMesh& tm, bool zeroAbove, ClipperLib::Paths* out) {
       Vec2 x{p[0] + (q[0] - p[0]) * s, p[1] + (q[1] - p[1]) * s};
       if (up[i]) start = x; else end = x;
     }
-    ClipperLib::Path seg;
-    for (const Vec2& q : {start, end})
-      seg.emplace_back(static_cast<ClipperLib::cInt>(q[0] * kClipperScale),
-                       static_cast<ClipperLib::cInt>(q[1] * kClipperScale));
-    out->push_back(seg);
+    if (start != end) out.push_back({start, end});
   }
+  return out;
 }
 
-// Chains directed segments (exact integer endpoints) into closed loops.
-ClipperLib::Paths ChainSegments(const ClipperLib::Paths& segs) {
-  std::multimap<std::pair<ClipperLib::cInt, ClipperLib::cInt>, size_t> byStart;
-  for (size_t i = 0; i < segs.size(); ++i) byStart.insert({{segs[i][0].X, segs[i][0].Y}, i});
+// Chains directed segments (bit-identical shared end points) into closed loops.
+std::vector<std::vector<Vec2>> ChainSegments(const std::vector<Seg>& segs) {
+  std::multimap<Vec2, size_t> byStart;
+  for (size_t i = 0; i < segs.size(); ++i) byStart.insert({segs[i].first, i});
   std::vector<bool> used(segs.size(), false);
-  ClipperLib::Paths loops;
+  std::vector<std::vector<Vec2>> loops;
   for (size_t i = 0; i < segs.size(); ++i) {
     if (used[i]) continue;
-    ClipperLib::Path loop;
+    std::vector<Vec2> loop;
     size_t cur = i;
     while (!used[cur]) {
       used[cur] = true;
-      loop.push_back(segs[cur][0]);
-      auto range = byStart.equal_range({segs[cur][1].X, segs[cur][1].Y});
+      loop.push_back(segs[cur].first);
+      auto range = byStart.equal_range(segs[cur].second);
       size_t next = cur;
       for (auto it = range.first; it != range.second; ++it)
         if (!used[it->second]) { next = it->second; break; }
@@ -154,6 +151,29 @@ ClipperLib::Paths ChainSegments(const ClipperLib::Paths& segs) {
   }
   return loops;
 }
+// Drops loop vertices that lie on the line through their neighbours up to kCollinearTolerance
+// × the coordinate magnitude: a triangulated planar face (a quad's diagonal) would otherwise
+// leave a rounding-level extra vertex where OpenSCAD's Nef section has none.
+void RemoveCollinear(std::vector<Vec2>* loop) {
+  constexpr double kCollinearTolerance = 1e-11;
+  bool changed = true;
+  while (changed && loop->size() >= 3) {
+    changed = false;
+    for (size_t i = 0; i < loop->size() && loop->size() >= 3; ++i) {
+      size_t n = loop->size();
+      const Vec2& a = (*loop)[(i + n - 1) % n];
+      const Vec2& b = (*loop)[i];
+      const Vec2& c = (*loop)[(i + 1) % n];
+      double dx = c[0] - a[0], dy = c[1] - a[1], len = std::hypot(dx, dy);
+      double cross = dx * (b[1] - a[1]) - dy * (b[0] - a[0]);
+      double mag = 1 + std::max({std::fabs(a[0]), std::fabs(a[1]), std::fabs(c[0]), std::fabs(c[1])});
+      if (std::fabs(cross) <= kCollinearTolerance * mag * len) {
+        loop->erase(loop->begin() + i);
+        changed = true;
+      }
+    }
+  }
+}
 }  // namespace
 
 Result<Polygon2d> Projection(const PolyMesh& mesh, bool cut) {
@@ -163,24 +183,50 @@ Result<Polygon2d> Projection(const PolyMesh& mesh, bool cut) {
         return Result<Polygon2d>::Fail(std::string("projection(): ") + kRangeError);
   ClipperLib::PolyTree tree;
   if (!cut) {
-    ClipperLib::Clipper sum;
+    // OpenSCAD: every face as an outline turned up, unioned (non-zero), then a second,
+    // StrictlySimple union of that result.
+    ClipperLib::Paths faces, merged;
     for (const auto& f : mesh.faces) {
       Outline2d o;
       for (uint32_t i : f) o.vertices.push_back({mesh.vertices[i][0], mesh.vertices[i][1]});
       ClipperLib::Path p;
-      clip::ToPath(o, false, &p);  // oriented up, as OpenSCAD's project()
-      sum.AddPath(p, ClipperLib::ptSubject, true);
+      clip::ToPath(o, false, &p);
+      faces.push_back(std::move(p));
     }
+    ClipperLib::Clipper first;
+    first.AddPaths(faces, ClipperLib::ptSubject, true);
+    first.Execute(ClipperLib::ctUnion, merged, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    ClipperLib::Clipper sum;
+    sum.AddPaths(merged, ClipperLib::ptSubject, true);
+    sum.StrictlySimple(true);
     sum.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
     return Success(clip::FromTree(tree));
   }
   TriMesh tm = Triangulate(mesh);
-  ClipperLib::Paths below, above;
-  SectionPaths(tm, true, &below);
-  SectionPaths(tm, false, &above);
+  bool touches = false;
+  for (const Vec3& v : tm.vertices) touches = touches || v[2] == 0;
+  if (!touches) {
+    // The plane meets no vertex: the section is exact (OpenSCAD's Nef section is not
+    // quantised either). Loops start at their smallest vertex; outer CCW, holes CW.
+    Polygon2d out;
+    for (auto& loop : ChainSegments(SectionSegments(tm, true))) {
+      RemoveCollinear(&loop);
+      if (loop.size() < 3) continue;
+      std::rotate(loop.begin(), std::min_element(loop.begin(), loop.end()), loop.end());
+      Outline2d o{std::move(loop), true};
+      o.positive = SignedArea(o) > 0;
+      out.outlines.push_back(std::move(o));
+    }
+    return Success(out);
+  }
+  // Faces in the plane: union of the sections just above and just below (quantised).
   ClipperLib::Clipper c;
-  c.AddPaths(ChainSegments(below), ClipperLib::ptSubject, true);
-  c.AddPaths(ChainSegments(above), ClipperLib::ptClip, true);
+  for (bool zeroAbove : {true, false})
+    for (const auto& loop : ChainSegments(SectionSegments(tm, zeroAbove))) {
+      ClipperLib::Path p;
+      clip::ToPath(Outline2d{loop, true}, true, &p);
+      c.AddPath(p, zeroAbove ? ClipperLib::ptSubject : ClipperLib::ptClip, true);
+    }
   c.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
   return Success(clip::FromTree(tree));
 }

@@ -3,6 +3,7 @@
 #include <random>
 
 #include "geom/extrude.h"
+#include "geom/fragments.h"
 #include "geom/hull3d.h"
 #include "geom/minkowski.h"
 #include "geom/ops2d.h"
@@ -164,11 +165,12 @@ TEST(Projection, ShadowAndCutMatchOpenScad) {
   EXPECT_NEAR(SignedArea(cut.value), SignedArea(want[0]), 1e-4);
   // Shadow of a cube rotated by [30,20,0]: compare the area with OpenSCAD's outline.
   auto cube = Cube({1, 2, 3}, false).value;
-  double ax = 30 * M_PI / 180, ay = 20 * M_PI / 180;
+  // OpenSCAD's rotate([30,20,0]) matrix (Ry·Rx, exact-degree trig).
+  double sx = SinDeg(30), cx = CosDeg(30), sy = SinDeg(20), cy = CosDeg(20);
+  double M[3][3] = {{cy, sx * sy, cx * sy}, {0, cx, -sx}, {-sy, cy * sx, cx * cy}};
   for (auto& v : cube.vertices) {
-    double y = v[1] * std::cos(ax) - v[2] * std::sin(ax), z = v[1] * std::sin(ax) + v[2] * std::cos(ax);
-    double x = v[0] * std::cos(ay) + z * std::sin(ay);
-    v = {x, y, -v[0] * std::sin(ay) + z * std::cos(ay)};
+    Vec3 p = v;
+    for (int i = 0; i < 3; ++i) v[i] = M[i][0] * p[0] + M[i][1] * p[1] + M[i][2] * p[2];
   }
   auto shadow = Projection(cube, false);
   ASSERT_TRUE(shadow.Ok());
@@ -176,6 +178,16 @@ TEST(Projection, ShadowAndCutMatchOpenScad) {
   ASSERT_EQ(shadow.value.outlines.size(), want2.size());
   EXPECT_EQ(shadow.value.outlines[0].vertices.size(), want2[0].vertices.size());
   EXPECT_NEAR(SignedArea(shadow.value), SignedArea(want2[0]), 1e-4);
+  for (size_t i = 0; i < want2[0].vertices.size(); ++i)
+    for (int k = 0; k < 2; ++k)
+      EXPECT_TRUE(SamePrinted(shadow.value.outlines[0].vertices[i][k], want2[0].vertices[i][k]))
+          << i << " " << k << " " << shadow.value.outlines[0].vertices[i][k] << " "
+          << want2[0].vertices[i][k];
+  for (size_t i = 0; i < want[0].vertices.size(); ++i)
+    for (int k = 0; k < 2; ++k)
+      EXPECT_TRUE(SamePrinted(cut.value.outlines[0].vertices[i][k], want[0].vertices[i][k]))
+          << i << " " << k << " " << cut.value.outlines[0].vertices[i][k] << " "
+          << want[0].vertices[i][k];
   // A cube lying on z = 0 is cut at its bottom face.
   auto onFloor = Projection(Cube({1, 1, 1}, false).value, true);
   EXPECT_NEAR(SignedArea(onFloor.value), 1, 1e-9);
