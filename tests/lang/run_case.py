@@ -38,8 +38,17 @@ LOCATION_SUFFIX_RE = re.compile(r" in file [^,]*, line \d+$")
 # bspcsg's own diagnostic form `path:LINE:COL: error: message` (and warning) -> OpenSCAD form.
 OWN_DIAG_RE = re.compile(r"^(.*?):(\d+):(\d+): (error|warning): (.*)$")
 ARG_WORD_RE = re.compile(r'(?:"(?:\\.|[^"\\])*"|[^\s"])+')
+OWN_BARE_RE = re.compile(r"^(error|warning): (.*)$")
 # Seconds a single case may run before it counts as a hang (CTest's TIMEOUT is 20).
 CASE_TIME_LIMIT = 18
+
+
+def own_kind(tag, msg):
+    """OpenSCAD's prefix for a bspcsg `error:`/`warning:` message (`warning: DEPRECATED: x` is
+    OpenSCAD's `DEPRECATED: x`)."""
+    if msg.startswith("DEPRECATED: "):
+        return "DEPRECATED", msg[len("DEPRECATED: "):]
+    return ("ERROR" if tag == "error" else "WARNING"), msg
 
 
 def normalise(text):
@@ -47,12 +56,13 @@ def normalise(text):
     for raw in text.splitlines():
         line = raw.rstrip("\r\n").rstrip()
         m = OWN_DIAG_RE.match(line)
+        bare = OWN_BARE_RE.match(line)
         if m:
-            kind, msg = ("ERROR" if m.group(4) == "error" else "WARNING"), m.group(5)
-            if msg.startswith("DEPRECATED: "):  # `warning: DEPRECATED: x` is OpenSCAD's
-                kind, msg = "DEPRECATED", msg[len("DEPRECATED: "):]  # `DEPRECATED: x`
+            kind, msg = own_kind(m.group(4), m.group(5))
             line = "%s: %s in file %s, line %s" % (kind, msg, os.path.basename(m.group(1)),
                                                    m.group(2))
+        elif bare:  # bspcsg's location-less form `warning: MSG` / `error: MSG`
+            line = "%s: %s" % own_kind(bare.group(1), bare.group(2))
         if not line.startswith(KEPT_PREFIXES):
             continue
         if any(s in line for s in DROPPED_SUBSTRINGS):
