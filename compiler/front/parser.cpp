@@ -269,7 +269,7 @@ class Parser {
   ExprPtr ParsePrimary();
   ExprPtr ParseVectorOrRange();
   ExprPtr ParseElement();
-  ExprPtr ParseComprehension();
+  ExprPtr ParseComprehension(bool parenAllowed = true);
   bool IsComprehensionStart();
 
   SourceManager& sources_;
@@ -882,7 +882,8 @@ ExprPtr Parser::ParseLiteral() {
 }
 
 // vector = "[" { "," } "]"
-//        | "[" element { "," { "," } element } { "," } "]" ;
+//        | "[" first_element { "," { "," } element } { "," } "]" ;
+// first_element = comprehension | expr ;
 // range  = "[" expr ":" expr [ ":" expr ] "]" ;
 ExprPtr Parser::ParseVectorOrRange() {
   SourceLoc open = Cur().loc;  // (nesting is counted by ParseExpr / ParseComprehension)
@@ -898,7 +899,8 @@ ExprPtr Parser::ParseVectorOrRange() {
   }
   if (Match(Tok::kRBracket)) return vec;
   if (IsComprehensionStart()) {
-    vec->elements.push_back(ParseComprehension());
+    // OpenSCAD 2021.01 quirk: the first element may not be a parenthesised comprehension.
+    vec->elements.push_back(ParseComprehension(/*parenAllowed=*/false));
   } else {
     ExprPtr first = ParseExpr();
     if (Kind() == Tok::kColon) return ParseRangeRest(open, std::move(first));
@@ -952,7 +954,7 @@ bool Parser::IsComprehensionStart() {
   }
 }
 
-// element = comprehension | expr ;
+// element = paren_comprehension | expr ;
 ExprPtr Parser::ParseElement() {
   if (IsComprehensionStart()) return ParseComprehension();
   return ParseExpr();
@@ -962,17 +964,20 @@ ExprPtr Parser::ParseElement() {
 //               | "for" "(" args ";" expr ";" args ")" element
 //               | "if" "(" expr ")" element [ "else" element ]
 //               | "each" element
-//               | "let" "(" args ")" comprehension ;
-ExprPtr Parser::ParseComprehension() {
+//               | "let" "(" args ")" paren_comprehension ;
+// paren_comprehension = comprehension | "(" comprehension ")" ;
+// (element uses paren_comprehension, except for a vector's first element)
+ExprPtr Parser::ParseComprehension(bool parenAllowed) {
   SourceLoc loc = Cur().loc;
   Nest nest(*this, loc);
   if (!nest.ok) return Undef();
   switch (Kind()) {
     case Tok::kLParen: {
-      // Accepted by newer OpenSCAD, not by 2021.01: reported, then parsed as if valid.
-      SoftError(loc, "a list comprehension cannot be put in parentheses");
+      // One level of parentheses, not around a vector's first element (2021.01; newer versions
+      // accept more): reported, then parsed as if valid.
+      if (!parenAllowed) SoftError(loc, "a list comprehension cannot be put in parentheses here");
       Advance();
-      ExprPtr c = ParseComprehension();
+      ExprPtr c = ParseComprehension(/*parenAllowed=*/false);
       ExpectClosing(Tok::kRParen, Tok::kLParen, loc);
       return c;
     }

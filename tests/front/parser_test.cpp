@@ -330,14 +330,26 @@ TEST(ParserComprehension, LetIsAComprehensionOnlyBeforeOne) {
 
 TEST(ParserComprehension, ParenthesisedComprehensionIsNot2021Syntax) {
   EXPECT_EQ(DumpE("[(1), (2 + 3)]"), "(vec 1 (+ 2 3))");
-  ParseResult r = ParseText("x = [(for (i = v) i), (if (c) 1)];\ny = [let (a = 1) (each a)];");
+  // Not around the first element, nor two levels deep (2021.01).
+  ParseResult r = ParseText("x = [(for (i = v) i), (if (c) 1)];\ny = [0, ((each a))];");
   EXPECT_EQ(r.diags,
-            "1:6: error: a list comprehension cannot be put in parentheses\n"
-            "1:23: error: a list comprehension cannot be put in parentheses\n"
-            "2:18: error: a list comprehension cannot be put in parentheses\n");
+            "1:6: error: a list comprehension cannot be put in parentheses here\n"
+            "2:10: error: a list comprehension cannot be put in parentheses here\n");
   EXPECT_EQ(r.dump,
             "(= x (vec (lc-for ((= i v)) i) (lc-if c 1)))\n"
-            "(= y (vec (lc-let ((= a 1)) (lc-each a))))\n");
+            "(= y (vec 0 (lc-each a)))\n");
+}
+
+TEST(ParserComprehension, ParenthesisedComprehensionAllowedElsewhere) {
+  EXPECT_EQ(DumpE("[for (i = [1:2]) (if (i > 1) i)]"),
+            "(vec (lc-for ((= i (range 1 2))) (lc-if (> i 1) i)))");
+  EXPECT_EQ(DumpE("[for (i = v) (for (j = w) j)]"), "(vec (lc-for ((= i v)) (lc-for ((= j w)) j)))");
+  EXPECT_EQ(DumpE("[0, (for (i = v) i)]"), "(vec 0 (lc-for ((= i v)) i))");
+  EXPECT_EQ(DumpE("[let (a = 1) (each a)]"), "(vec (lc-let ((= a 1)) (lc-each a)))");
+  EXPECT_EQ(DumpE("[each (for (i = v) i)]"), "(vec (lc-each (lc-for ((= i v)) i)))");
+  EXPECT_EQ(DumpE("[if (c) (each a) else (for (i = v) i)]"),
+            "(vec (lc-if c (lc-each a) (lc-for ((= i v)) i)))");
+  EXPECT_EQ(DumpE("[for (i = [1:2]) (i)]"), "(vec (lc-for ((= i (range 1 2))) i))");
 }
 
 TEST(ParserComprehension, MixedElements) {
