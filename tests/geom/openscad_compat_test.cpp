@@ -181,6 +181,29 @@ std::map<std::string, Case3> Cases3() {
   hull("minkowski_cube_cylinder", [=] {
     return one(Minkowski(Cube({1, 1, 1}, true).value, Cylinder(1, 1, 1, false, Fn(6)).value));
   });
+  auto holed = [](double r1, double r2, FragmentParams f1, FragmentParams f2, bool squares) {
+    return [=] {
+      Polygon2d a = squares ? Must(Square({r1, r1}, true)) : Must(Circle(r1, f1));
+      Polygon2d b = squares ? Must(Square({r2, r2}, true)) : Must(Circle(r2, f2));
+      return Must(Boolean2d(Op2d::kDifference, {Translate(a, 3, 0), Translate(b, 3, 0)}));
+    };
+  };
+  m["rot_full_hole"] = Rot(holed(2, 1, {}, {}, true), rp(360, Fn(8)));
+  m["rot_polygon"] =
+      Rot([] { return Must(Polygon({{1, 0}, {2, 0}, {1.5, 1}}, std::nullopt)); }, rp(360, Fn(7)));
+  m["rot_partial_hole"] = Rot(holed(1, 0.5, Fn(8), Fn(6), false), rp(135, Fn(16)));
+  m["lin_union_circles"] = Lin(
+      [] {
+        return Must(Boolean2d(Op2d::kUnion, {Must(Circle(1, Fn(8))), Translate(Must(Circle(1, Fn(8))), 1, 0)}));
+      },
+      LinP(2, 20, 3));
+  m["lin_offset_scale"] = Lin(
+      [] {
+        OffsetParams o;
+        o.amount = 0.5, o.fp = Fn(8);
+        return Must(Offset(Must(Square({1, 1}, false)), o));
+      },
+      LinP(1, 0, 2, 0.5, 2));
   return m;
 }
 
@@ -242,6 +265,28 @@ void CompareVertex(const Vec3& ours, const Vec3& theirs, const std::string& what
         << what << " coord " << k << ": ours " << ours[k] << " openscad " << theirs[k];
 }
 
+// kCaps canonical form: vertices merged when they print alike. OpenSCAD rotates the end cap of
+// a partial rotate_extrude with a matrix, so its points can differ from the last ring's in the
+// last bit (duplicates in its OFF); we use the ring's points so the mesh is closed.
+PolyMesh MergePrinted(const PolyMesh& m) {
+  std::map<std::string, uint32_t> index;
+  std::vector<uint32_t> remap(m.vertices.size());
+  PolyMesh out;
+  for (size_t i = 0; i < m.vertices.size(); ++i) {
+    std::ostringstream s;
+    s << m.vertices[i][0] + 0.0 << ' ' << m.vertices[i][1] + 0.0 << ' ' << m.vertices[i][2] + 0.0;
+    auto [it, added] = index.try_emplace(s.str(), static_cast<uint32_t>(out.vertices.size()));
+    if (added) out.vertices.push_back(m.vertices[i]);
+    remap[i] = it->second;
+  }
+  for (const auto& f : m.faces) {
+    std::vector<uint32_t> g;
+    for (uint32_t i : f) g.push_back(remap[i]);
+    out.faces.push_back(g);
+  }
+  return out;
+}
+
 class OpenScad3d : public ::testing::TestWithParam<std::string> {};
 class OpenScad2d : public ::testing::TestWithParam<std::string> {};
 
@@ -262,8 +307,9 @@ TEST_P(OpenScad3d, SameTessellation) {
   });
   Result<PolyMesh> got = c.build();
   ASSERT_TRUE(got.Ok()) << got.error;
-  const PolyMesh& m = got.value;
-  ExpectClosed(m);
+  ExpectClosed(got.value);
+  if (c.mode == Mode::kCaps) want = MergePrinted(want);
+  const PolyMesh m = c.mode == Mode::kCaps ? MergePrinted(got.value) : got.value;
   ASSERT_EQ(m.vertices.size(), want.vertices.size());
   ASSERT_EQ(m.faces.size(), want.faces.size());
   if (c.mode == Mode::kExact) {
