@@ -212,7 +212,9 @@ std::string NodeText(const Node& n) {
            ", convexity = " + std::to_string(p.convexity);
       if (p.hasTwist) s += ", twist = " + N(p.twist);
       if (p.hasSlices) s += ", slices = " + std::to_string(p.slices);
-      s += ", scale = [" + N(p.scale2[0]) + ", " + N(p.scale2[1]) + "], " + Frag(p.frag);
+      s += ", scale = [" + N(p.scale2[0]) + ", " + N(p.scale2[1]) + "]";
+      // OpenSCAD prints the fragment variables only when they decide the slice count.
+      if (!p.hasSlices) s += ", " + Frag(p.frag);
       break;
     case NodeKind::kRotateExtrude:
       s += "angle = " + N(p.angle) + ", convexity = " + std::to_string(p.convexity) + ", " +

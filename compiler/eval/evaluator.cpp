@@ -820,7 +820,14 @@ const Node* Interpreter::ModuleCall(const ModuleCallStmt& call, const ScopePtr& 
   for (const ArgValue& a : args)
     if (a.name.IsSpecial()) child->Set(a.name, a.value);
   std::vector<const Node*> kids;
-  if (!call.children.empty()) ExecBody(call.children, child, kids);
+  // Primitives ignore (and never evaluate) their children; BuiltinModule warns.
+  static const char* const kLeaves[] = {"cube", "sphere", "cylinder", "polyhedron", "square",
+                                        "circle", "polygon", "import", "text", "surface"};
+  bool leaf = false;
+  for (const char* l : kLeaves) leaf = leaf || call.name.Str() == l;
+  if (leaf && !call.children.empty())
+    Warning(call.loc, "module " + call.name.Str() + "() does not support child modules");
+  if (!call.children.empty() && !leaf) ExecBody(call.children, child, kids);
   loc_ = call.loc;
   n = BuiltinModule(call, args, *child, std::move(kids), &known);
   if (known) return n;
@@ -977,7 +984,9 @@ const Node* Interpreter::ControlModule(const ModuleCallStmt& call, const ScopePt
     }
     for (size_t i : pick) Instantiate(*insts[i], block, nodes);
     for (auto& n : saved) moduleStack_.push_back(n);
-    if (nodes.empty() && pick.empty()) return nullptr;
+    // children(i) is the child itself; children(), children([..]) and ranges are a group
+    // (empty or not, as OpenSCAD prints them).
+    if (!args.empty() && args[0].value.IsNumber()) return nodes.empty() ? nullptr : nodes[0];
     return Group(std::move(nodes));
   }
   *known = false;

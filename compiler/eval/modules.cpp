@@ -14,6 +14,10 @@ using namespace front;
 
 namespace {
 
+// $fa and $fs below this are clamped by the primitives (OpenSCAD 2021.01: avoids runaway
+// fragment counts).
+constexpr double kMinFragmentSetting = 0.01;
+
 // Arguments matched to a builtin's parameters: positional ones fill `positional` in order,
 // named ones match any listed name. Unknown names warn (except $-names).
 class Params {
@@ -125,9 +129,15 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
   NodeParams np;
   *known = true;
   auto make = [&](NodeKind k) { return dag.Make(k, std::move(np), std::move(children)); };
+  // Primitives: OpenSCAD 2021.01 clamps $fa/$fs below 0.01 here, with a warning.
   auto leaf = [&](NodeKind k) {
-    if (!children.empty())
-      Warning(loc, "module " + name + "() does not support child modules");
+    if (k != NodeKind::kImport) {
+      Fragments f = FragmentsAt(scope);
+      if (f.fa < kMinFragmentSetting) Warning(loc, "$fa too small - clamping to 0.010000");
+      if (f.fs < kMinFragmentSetting) Warning(loc, "$fs too small - clamping to 0.010000");
+    }
+    if (np.frag.fa < kMinFragmentSetting) np.frag.fa = kMinFragmentSetting;
+    if (np.frag.fs < kMinFragmentSetting) np.frag.fs = kMinFragmentSetting;
     return dag.Make(k, std::move(np), {});
   };
 
@@ -166,7 +176,8 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     double r = 1, d;
     Num(p.Get("r"), &r);
     if (Num(p.Get("d"), &d)) {
-      if (p.Has("r")) Warning(loc, "Ignoring radius variable 'r' as diameter 'd' is set.");
+      if (p.Has("r"))
+        Warning(loc, "Ignoring radius variable 'r' as diameter 'd' is defined too.");
       r = d / 2;
     }
     np.r = r;
@@ -177,6 +188,13 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     np.frag = FragmentsAt(scope);
     double h = 1, r1 = 1, r2 = 1, v;
     Num(p.Get("h"), &h);
+    for (auto [d, r] : {std::pair{"d", "r"}, std::pair{"d1", "r1"}, std::pair{"d2", "r2"}})
+      if (p.Has(d) && p.Has(r))
+        Warning(loc, std::string("Ignoring radius variable '") + r + "' as diameter '" + d +
+                         "' is defined too.");
+    if ((p.Has("r") || p.Has("d")) &&
+        (p.Has("r1") || p.Has("r2") || p.Has("d1") || p.Has("d2")))
+      Warning(loc, "Cylinder parameters ambiguous");
     if (Num(p.Get("r"), &v)) r1 = r2 = v;
     if (Num(p.Get("d"), &v)) r1 = r2 = v / 2;
     if (Num(p.Get("r1"), &v)) r1 = v;
