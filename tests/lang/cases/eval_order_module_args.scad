@@ -1,0 +1,2 @@
+module m(a, b) echo(a, b);
+m(echo("first") 1, echo("second") 2);

@@ -1,0 +1,4 @@
+if (true) {
+  echo(v);
+  v = "late";
+}

@@ -1,0 +1,2 @@
+f = function() 0;
+echo(!f, f ? "t" : "f", !!f);
