@@ -3,6 +3,8 @@ add_executable(bspcsg
   main.cpp
   boolean_cmd.cpp
   model_cmd.cpp
+  fold.cpp
+  export.cpp
 )
 target_link_libraries(bspcsg PRIVATE bspcsg_runtime)
 foreach(lib bspcsg_front bspcsg_eval bspcsg_geom bspcsg_io bspcsg_backend)

@@ -1,5 +1,7 @@
 // cli/model_cmd.cpp — `bspcsg MODEL [-o OUT] [--dump-csg] [--dump-dag] [-D n=v] [-I dir] [-q]`:
 // parse, evaluate (echo/warnings to stderr), then dump the CSG or hand the DAG to the exporter.
+#include <cstdlib>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -119,6 +121,28 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o,
       o->dumpCsg = true;
     } else if (a == "--dump-dag") {
       o->dumpDag = true;
+    } else if (a == "--stats") {
+      o->stats = true;
+    } else if (a == "--draco") {
+      o->draco = true;
+    } else if (a == "-j" || (a.rfind("-j", 0) == 0 && a.size() > 2 && isdigit((unsigned char)a[2]))) {
+      if (!value("-j", &v)) return false;
+      o->jobs = std::atoi(v.c_str());
+    } else if (a.rfind("--export-format", 0) == 0 || a.rfind("--draco-bits", 0) == 0 ||
+               a.rfind("--camera", 0) == 0 || a.rfind("--imgsize", 0) == 0) {
+      std::string flag = a.substr(0, a.find('='));
+      if (a.find('=') != std::string::npos) {
+        v = a.substr(a.find('=') + 1);
+      } else if (i + 1 < args.size()) {
+        v = args[++i];
+      } else {
+        *error = "option " + flag + " needs a value";
+        return false;
+      }
+      if (flag == "--export-format") o->exportFormat = v;
+      else if (flag == "--draco-bits") o->dracoBits = std::atoi(v.c_str());
+      else if (flag == "--camera") o->camera = v;
+      else o->imgsize = v;
     } else if (!a.empty() && a[0] == '-' && a != "-") {
       *error = "unknown option '" + a + "'";
       return false;
@@ -162,7 +186,16 @@ int RunModel(const std::vector<std::string>& args) {
   front::SourceManager sources;
   for (const std::string& d : options.includeDirs) sources.AddIncludeDir(d);
   front::Diagnostics diags(&sources);
-  diags.SetQuiet(false);
+  // -q: only errors. The sink collects quietly; errors are printed when the run ends.
+  diags.SetQuiet(options.quiet);
+  struct PrintErrors {
+    front::Diagnostics& d;
+    ~PrintErrors() {
+      if (!d.Quiet()) return;
+      for (const auto& x : d.All())
+        if (x.severity == front::Severity::kError) std::fputs(d.Format(x).c_str(), stderr);
+    }
+  } printErrors{diags};
   std::string loadError;
   auto file = sources.LoadFile(options.input, &loadError);
   if (!file) {
@@ -170,8 +203,6 @@ int RunModel(const std::vector<std::string>& args) {
                  loadError.c_str());
     return 1;
   }
-  // -q: errors only. Warnings are dropped by a filtering stream; errors still print.
-  std::ostringstream discard;
   eval::EvalOptions eo;
   eo.defines = options.defines;
   eo.quiet = options.quiet;
@@ -179,7 +210,6 @@ int RunModel(const std::vector<std::string>& args) {
   // OpenSCAD sets $preview only for previews; exports (mesh) render with $preview = false.
   // Its .csg export and plain runs evaluate as a preview.
   eo.preview = options.output.empty() || ext == ".csg";
-  if (options.quiet) diags.SetShowSourceLine(true);
   eval::EvalResult result = eval::Evaluate(sources, diags, *file, eo);
   if (!result.ok) return 1;
   const eval::Node* root = result.dag.Root();
@@ -206,12 +236,6 @@ int RunModel(const std::vector<std::string>& args) {
     }
   }
   return rc;
-}
-
-// Placeholder until the geometry pipeline lands; the integrator replaces this definition.
-int ExportGeometry(const eval::Dag&, const ModelOptions& options, front::Diagnostics& diags) {
-  diags.Error(front::SourceLoc{}, "mesh export is not available yet (-o " + options.output + ")");
-  return 1;
 }
 
 }  // namespace bspcsg::cli

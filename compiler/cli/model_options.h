@@ -14,6 +14,13 @@ struct ModelOptions {
   bool dumpCsg = false;                  // --dump-csg: the CSG tree (OpenSCAD .csg) to stdout
   bool dumpDag = false;                  // --dump-dag: each distinct DAG node once, to stdout
   bool quiet = false;                    // -q: no ECHO/warnings, errors only
+  bool stats = false;                    // --stats: BSP sizes, LP counters, times to stderr
+  int jobs = 0;                          // -j N (0: all cores)
+  std::string exportFormat;              // --export-format FMT (else from the extension)
+  bool draco = false;                    // --draco: KHR_draco_mesh_compression in .glb/.gltf
+  int dracoBits = 14;                    // --draco-bits N: position quantization
+  std::string camera;                    // --camera=... (PNG)
+  std::string imgsize;                   // --imgsize=W,H (PNG)
 };
 
 // Parses the arguments of RunModel. On a usage error returns false with *error set.

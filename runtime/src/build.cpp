@@ -24,6 +24,21 @@ struct Builder {
   Heuristic heuristic;
   uint64_t rng;
 
+  double Area(const Poly& p) const {
+    double n[3] = {0, 0, 0};
+    const double* o = core.verts.Get(p.v[0]).x;
+    for (size_t i = 1; i + 1 < p.v.size(); ++i) {
+      const double* a = core.verts.Get(p.v[i]).x;
+      const double* b = core.verts.Get(p.v[i + 1]).x;
+      double u[3] = {a[0] - o[0], a[1] - o[1], a[2] - o[2]};
+      double w[3] = {b[0] - o[0], b[1] - o[1], b[2] - o[2]};
+      n[0] += u[1] * w[2] - u[2] * w[1];
+      n[1] += u[2] * w[0] - u[0] * w[2];
+      n[2] += u[0] * w[1] - u[1] * w[0];
+    }
+    return std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  }
+
   uint64_t Next() {
     rng ^= rng << 13, rng ^= rng >> 7, rng ^= rng << 17;
     return rng;
@@ -112,6 +127,7 @@ struct Builder {
     }
     std::vector<Poly> backs, fronts;
     Poly b, f;
+    double vote = 0;
     for (Poly& p : polys) {
       switch (SplitPoly(p, h, core.verts, &b, &f)) {
         case PolySide::kBack: backs.push_back(std::move(p)); break;
@@ -123,8 +139,9 @@ struct Builder {
           break;
         case PolySide::kCoplanar:
           // On an axis plane a face goes to the side where its solid is; on a face plane it
-          // is consumed by the node.
+          // is consumed by the node, and votes (by area) on which side its solid lies.
           if (axis) (p.support == h ? backs : fronts).push_back(std::move(p));
+          else vote += (p.support == h ? 1 : -1) * Area(p);
           break;
       }
     }
@@ -135,8 +152,11 @@ struct Builder {
     }
     polys.clear();
     polys.shrink_to_fit();
-    NodeId in = backs.empty() ? kIn : Build(backs, depth + 1);
-    NodeId out = fronts.empty() ? kOut : Build(fronts, depth + 1);
+    // An empty half-cell touches the faces on h from their outside (front) or inside (back).
+    // For a valid mesh all of them agree; snapped slivers that flipped are outvoted by area.
+    const bool frontIsOut = vote >= 0;
+    NodeId in = backs.empty() ? (frontIsOut ? kIn : kOut) : Build(backs, depth + 1);
+    NodeId out = fronts.empty() ? (frontIsOut ? kOut : kIn) : Build(fronts, depth + 1);
     return core.nodes.MakeNode(h, in, out);
   }
 };

@@ -1,0 +1,35 @@
+// cli/fold.h — folds an evaluated CSG DAG into one collapsed solid BSP and its boundary mesh.
+//
+// Two phases. Lowering: transforms are pushed down to the primitives (exactly: each leaf mesh
+// is built in world coordinates), 2D subtrees are evaluated with the 2D library and extruded,
+// hull/minkowski/projection/resize are resolved (a sub-fold where they need a 3D result); the
+// outcome is a plan of booleans over leaf meshes, each distinct (node, transform) once. Folding:
+// one Kernel over the bounding box of all leaves, leaves → BSPs, booleans bottom-up with n-ary
+// unions balanced, each plan node once.
+#pragma once
+#include <string>
+
+#include "bspcsg/kernel.h"
+#include "bspcsg/mesh.h"
+#include "eval/csg.h"
+
+namespace bspcsg::cli {
+
+struct FoldStats {
+  size_t leaves = 0, booleans = 0;
+  SolidSizes sizes;
+  KernelStats kernel;
+  double gridStep = 0;
+  double secondsLower = 0, secondsFold = 0;
+};
+
+struct FoldResult {
+  TriMesh mesh;  // closed 2-manifold, triangleMaterial indexes mesh.materials
+  int dim = 3;   // 2: the top level is 2D only (no mesh); 0: empty
+  std::string error;  // non-empty: the model could not be built
+  FoldStats stats;
+};
+
+FoldResult FoldDag(const eval::Node& root);
+
+}  // namespace bspcsg::cli
