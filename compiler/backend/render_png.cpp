@@ -17,10 +17,11 @@
 namespace bspcsg::backend {
 namespace {
 
-// OpenSCAD's fixed-function lighting: ambient 0.2 plus two white lights in eye space at
-// (-1,-1,1) and (1,1,-1); one of them faces any normal, so diffuse = |n · l|.
+// OpenSCAD's lighting: ambient 0.2 plus two opposite white lights, so diffuse = |n · l|. The
+// lights sit at (-1,-1,1) and (1,1,-1) after gluLookAt only, i.e. along (-1,1,1) in eye space.
+// Checked against OpenSCAD 2021.01's own PNG of a cube (top 1.0, front 0.57, right 0.67).
 constexpr double kAmbient = 0.2;
-constexpr double kLight[3] = {-0.57735026918962573, -0.57735026918962573, 0.57735026918962573};
+constexpr double kLight[3] = {-0.57735026918962573, 0.57735026918962573, 0.57735026918962573};
 constexpr int kMaxSupersample = 4;             // 16 samples a pixel is plenty for a preview
 constexpr size_t kMaxSamples = size_t{1} << 26;  // 16 bytes each: ~1 GiB of sample buffers
 // Two faces meet at a drawn edge unless their normals agree to this (coplanar triangles of one

@@ -14,6 +14,7 @@ add_executable(backend_tests backend_test.cpp)
 target_link_libraries(backend_tests PRIVATE bspcsg_backend backend_test_meshes TinyGLTF::TinyGLTF
                       draco::draco nlohmann_json::nlohmann_json GTest::gtest_main)
 target_include_directories(backend_tests SYSTEM PRIVATE /usr/include/stb)
+target_compile_definitions(backend_tests PRIVATE BSPCSG_BACKEND_DATA="${BSPCSG_TEST_DATA}/backend")
 gtest_discover_tests(backend_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(backend_fixture_writer fixture_writer.cpp)

@@ -600,6 +600,100 @@ TEST(BackendPng, ByteIdenticalAcrossRuns) {
   EXPECT_EQ(ReadAll(TempPath("p1.png")), ReadAll(TempPath("p2.png")));
 }
 
+// The two boxes of tests/data/backend/openscad-2021.01/two_boxes.scad, as separate closed boxes
+// (OpenSCAD's preview draws them with a z-buffer, without a union).
+TriMesh TwoBoxes() {
+  TriMesh mesh;
+  auto addBox = [&mesh](const Vec3& origin, const Vec3& size, uint32_t material) {
+    TriMesh box = TwoMaterialCube(1);
+    const uint32_t base = static_cast<uint32_t>(mesh.vertices.size());
+    for (const Vec3& v : box.vertices) {
+      mesh.vertices.push_back({origin[0] + v[0] * size[0], origin[1] + v[1] * size[1],
+                               origin[2] + v[2] * size[2]});
+    }
+    for (const auto& t : box.triangles) {
+      mesh.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+      mesh.triangleMaterial.push_back(material);
+    }
+  };
+  addBox({0, 0, 0}, {10, 10, 10}, 0);
+  addBox({10, 0, 0}, {10, 5, 3}, 1);
+  mesh.materials = {Color{0.2f, 0.4f, 0.8f, 1}, Color{0.8f, 0.1f, 0.1f, 1}};
+  return mesh;
+}
+
+// Renders TwoBoxes() like the reference and returns the share of pixels that differ by more
+// than 2 levels in some channel (silhouette pixels: OpenSCAD does not anti-alias).
+double DifferenceFromOpenScad(const std::string& reference, const RenderOptions& options) {
+  const Image expected =
+      Decode(std::string(BSPCSG_BACKEND_DATA) + "/openscad-2021.01/" + reference);
+  const std::string path = TempPath("ours_" + reference);
+  std::string error;
+  EXPECT_TRUE(RenderPng(TwoBoxes(), options, path, &error)) << error;
+  const Image actual = Decode(path);
+  EXPECT_EQ(actual.width, expected.width);
+  EXPECT_EQ(actual.height, expected.height);
+  if (actual.rgb.size() != expected.rgb.size() || expected.rgb.empty()) return 1.0;
+  size_t differing = 0;
+  for (int y = 0; y < expected.height; ++y) {
+    for (int x = 0; x < expected.width; ++x) {
+      const auto a = actual.At(x, y), e = expected.At(x, y);
+      for (int k = 0; k < 3; ++k) {
+        if (std::abs(a[k] - e[k]) > 2) {
+          ++differing;
+          break;
+        }
+      }
+    }
+  }
+  return static_cast<double>(differing) / (expected.width * expected.height);
+}
+
+RenderOptions SizedOptions(int width, int height, const char* camera) {
+  RenderOptions options;
+  options.width = width;
+  options.height = height;
+  if (camera) {
+    Camera c;
+    std::string error;
+    EXPECT_TRUE(ParseCamera(camera, &c, &error)) << error;
+    options.camera = c;
+  }
+  return options;
+}
+
+// Measured: 0.7-0.9% of the pixels differ (silhouettes only). A wrong camera, light or color
+// changes whole faces (10%+ of these images).
+constexpr double kMaxDifferingShare = 0.015;
+
+TEST(BackendPng, MatchesOpenScadDefaultView) {
+  EXPECT_LT(DifferenceFromOpenScad("default.png", SizedOptions(400, 300, nullptr)),
+            kMaxDifferingShare);
+}
+
+TEST(BackendPng, MatchesOpenScadGimbalCamera) {
+  EXPECT_LT(DifferenceFromOpenScad("gimbal.png", SizedOptions(320, 240, "5,5,5,60,0,135,80")),
+            kMaxDifferingShare);
+}
+
+TEST(BackendPng, MatchesOpenScadVectorCamera) {
+  EXPECT_LT(DifferenceFromOpenScad("vector.png", SizedOptions(320, 240, "30,-40,35,5,5,5")),
+            kMaxDifferingShare);
+}
+
+TEST(BackendPng, MatchesOpenScadOrthographic) {
+  RenderOptions options = SizedOptions(320, 240, nullptr);
+  options.orthographic = true;
+  EXPECT_LT(DifferenceFromOpenScad("ortho.png", options), kMaxDifferingShare);
+}
+
+TEST(BackendPng, MatchesOpenScadViewAllAutoCenter) {
+  RenderOptions options = SizedOptions(320, 240, "0,0,0,30,0,300,500");
+  options.viewAll = true;
+  options.autoCenter = true;
+  EXPECT_LT(DifferenceFromOpenScad("gimbal_viewall.png", options), kMaxDifferingShare);
+}
+
 TEST(BackendPng, ParseCameraForms) {
   Camera camera;
   std::string error;
