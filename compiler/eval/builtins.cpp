@@ -332,6 +332,17 @@ Value B_search(const Args& a, BuiltinHost& h) {
     if (table.IsString()) tchars = SplitUtf8(table.AsString());
     const ValueList& t = table.AsVector();
     size_t tn = table.IsString() ? tchars.size() : t.size();
+    if (!table.IsString()) {
+      // Every entry of a table must be a row with a column `col`; else nothing is searched.
+      for (size_t j = 0; j < t.size(); ++j) {
+        if (!t[j].IsVector() || t[j].AsVector().size() <= col) {
+          h.Warn("Invalid entry in search vector at index " + std::to_string(j) +
+                 ", required number of values in the entry: " + std::to_string(col + 1) +
+                 ". Invalid entry: " + t[j].ToEcho());
+          return Value::Vector(ValueList{});
+        }
+      }
+    }
     for (std::string_view c : chars) {
       unsigned count = 0;
       bool warnMiss = !table.IsString();  // OpenSCAD warns only for table searches

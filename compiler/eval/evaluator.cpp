@@ -145,10 +145,12 @@ static ScopePtr OwnerOf(const ScopePtr& self, Symbol name, bool module) {
 
 // --- expressions ---------------------------------------------------------------------------
 
+// Call arguments are evaluated last to first, as OpenSCAD 2021.01 does (visible through echo()
+// side effects in arguments).
 ArgValues Interpreter::EvalArgs(const std::vector<Argument>& args, const ScopePtr& scope) {
-  ArgValues out;
-  out.reserve(args.size());
-  for (const Argument& a : args) out.push_back({a.name, Eval(*a.value, scope), a.loc});
+  ArgValues out(args.size());
+  for (size_t i = args.size(); i-- > 0;)
+    out[i] = ArgValue{args[i].name, Eval(*args[i].value, scope), args[i].loc};
   return out;
 }
 
@@ -519,7 +521,8 @@ Value Interpreter::EvalCall(const CallExpr& e, const ScopePtr& scope) {
       if (name == sIsUndef_ && e.args.size() == 1 && e.args[0].value->kind == ExprKind::kIdent) {
         args.push_back(EvalIdent(e.args[0].value->As<IdentExpr>(), *scope, true));
       } else {
-        for (const Argument& a : e.args) args.push_back(Eval(*a.value, scope));
+        args.resize(e.args.size());
+        for (size_t i = e.args.size(); i-- > 0;) args[i] = Eval(*e.args[i].value, scope);
       }
       loc_ = e.loc;
       return f(args, *this);

@@ -94,7 +94,9 @@ std::string ExprText(const Expr& e) {
     }
     case ExprKind::kCall: {
       const auto& c = e.As<CallExpr>();
-      return ExprText(*c.callee) + "(" + ArgsText(c.args) + ")";
+      std::string callee = ExprText(*c.callee);
+      if (c.callee->kind != ExprKind::kIdent) callee = "(" + callee + ")";
+      return callee + "(" + ArgsText(c.args) + ")";
     }
     case ExprKind::kFunctionLit: {
       const auto& f = e.As<FunctionLitExpr>();
