@@ -582,7 +582,7 @@ bool Lexer::EnterInclude(const std::string& path, SourceLoc loc) {
     if (missingIncludeIsError_) {
       Error(loc, "can't open include file '" + path + "'");
     } else {
-      diags_.Warning(loc, "can't open include file '" + path + "'");
+      diags_.Warning(loc, "Can't open include file '" + path + "'.");  // OpenSCAD's text
     }
     return false;
   }

@@ -306,7 +306,7 @@ ParsedFile Parser::ParseFile() {
       if (auto id = sources_.Resolve(use.path, use.loc.file)) {
         use.fileId = *id;
       } else {
-        diags_.Warning(use.loc, "can't open library '" + use.path + "'");
+        diags_.Warning(use.loc, "Can't open library '" + use.path + "'.");  // OpenSCAD's text
       }
       uses_.push_back(std::move(use));
       Advance();

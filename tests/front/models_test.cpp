@@ -122,7 +122,7 @@ TEST(Models, RealisticModelsParseWithoutDiagnostics) {
   const Expect models[] = {
       {kBoxWithLid, 16, ""},
       {kFunctionLibrary, 27, ""},
-      {kStatements, 16, "2:1: warning: can't open library 'missing_but_irrelevant.scad'\n"}};
+      {kStatements, 16, "2:1: warning: Can't open library 'missing_but_irrelevant.scad'.\n"}};
   for (const Expect& m : models) {
     ParseResult r = ParseText(m.text);
     EXPECT_EQ(r.diags, m.diags) << m.text;

@@ -20,8 +20,8 @@ TEST(ParserFile, UseDeclsAreRecordedNotStatements) {
   EXPECT_EQ(r.dump, "(use \"a.scad\")\n(use \"b/c.scad\")\n(inst cube ())\n");
   EXPECT_EQ(r.statements, 1u);
   EXPECT_EQ(r.diags,
-            "1:1: warning: can't open library 'a.scad'\n"
-            "3:1: warning: can't open library 'b/c.scad'\n");
+            "1:1: warning: Can't open library 'a.scad'.\n"
+            "3:1: warning: Can't open library 'b/c.scad'.\n");
   EXPECT_EQ(r.errors, 0);
 }
 

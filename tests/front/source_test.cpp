@@ -191,7 +191,7 @@ TEST(Include, MissingFileAsWarningOption) {
   ParseOptions options;
   options.missingIncludeIsError = false;
   ParsedFile f = Parse(sm, *sm.LoadFile(main), d, options);
-  EXPECT_EQ(DiagLines(d), "1:1: warning: can't open include file 'nope.scad'\n");
+  EXPECT_EQ(DiagLines(d), "1:1: warning: Can't open include file 'nope.scad'.\n");
   EXPECT_EQ(f.errorCount, 0);
   EXPECT_EQ(DumpFile(f), "(= b 2)\n");
 }
@@ -263,7 +263,7 @@ TEST(Use, MissingLibraryWarns) {
   std::string main = t.Write("main.scad", "\n  use <gone.scad>\n");
   SourceManager sm;
   Loaded l = ParsePath(sm, main);
-  EXPECT_EQ(l.diags, "2:3: warning: can't open library 'gone.scad'\n");
+  EXPECT_EQ(l.diags, "2:3: warning: Can't open library 'gone.scad'.\n");
   ASSERT_EQ(l.file.uses.size(), 1u);
   EXPECT_EQ(l.file.uses[0].fileId, kNoFile);
   EXPECT_EQ(l.file.errorCount, 0);
