@@ -89,8 +89,10 @@ void AddCap(const Polygon2d& shape, const std::vector<Tri>& tris, bool reverse, 
   for (const Outline2d& o : shape.outlines)
     for (size_t i = 0; i < o.vertices.size(); ++i) flat.push_back(place(o, i));
   for (const Tri& t : tris) {
-    if (reverse) soup->push_back({flat[t[2]], flat[t[1]], flat[t[0]]});
-    else soup->push_back({flat[t[0]], flat[t[1]], flat[t[2]]});
+    if (reverse)
+      soup->push_back({flat[t[2]], flat[t[1]], flat[t[0]]});
+    else
+      soup->push_back({flat[t[0]], flat[t[1]], flat[t[2]]});
   }
 }
 
@@ -167,25 +169,32 @@ Result<PolyMesh> LinearExtrude(const Polygon2d& shape, const LinearExtrudeParams
   if (!ns.Ok()) return Result<PolyMesh>::Fail(ns.error);
   int slices = ns.value;
   if ((slices + 1.0) * VertexCount(shape) > kMaxPrimitiveVertices)
-    return Result<PolyMesh>::Fail("linear_extrude(): too many vertices (limit kMaxPrimitiveVertices)");
+    return Result<PolyMesh>::Fail(
+        "linear_extrude(): too many vertices (limit kMaxPrimitiveVertices)");
   double sx = std::max(p.scaleX, 0.0), sy = std::max(p.scaleY, 0.0);
   double h1 = p.center ? -p.height / 2.0 : 0, h2 = p.center ? p.height / 2.0 : p.height;
 
   std::vector<Tri> tris = TriangulateShape(shape);
   Soup soup;
   // Bottom: translate_PolySet adds (0, 0, h1), which turns -0 into +0 like the side rings.
-  AddCap(shape, tris, true, [&](const Outline2d& o, size_t i) {
-    return Vec3{o.vertices[i][0] + 0.0, o.vertices[i][1] + 0.0, 0.0 + h1};
-  }, &soup);
+  AddCap(
+      shape, tris, true,
+      [&](const Outline2d& o, size_t i) {
+        return Vec3{o.vertices[i][0] + 0.0, o.vertices[i][1] + 0.0, 0.0 + h1};
+      },
+      &soup);
   // Top (omitted when a scale is 0): OpenSCAD transforms by (scale, −twist) directly; we take
   // the last slice's transform so the cap shares its vertices with the walls bit for bit.
   SliceTransform topT(1 - (1 - sx) * slices / slices, 1 - (1 - sy) * slices / slices,
                       p.twist * slices / slices);
   if (sx > 0 && sy > 0) {
-    AddCap(shape, tris, false, [&](const Outline2d& o, size_t i) {
-      Vec2 q = topT(o.vertices[i]);
-      return Vec3{q[0] + 0.0, q[1] + 0.0, 0.0 + h2};
-    }, &soup);
+    AddCap(
+        shape, tris, false,
+        [&](const Outline2d& o, size_t i) {
+          Vec2 q = topT(o.vertices[i]);
+          return Vec3{q[0] + 0.0, q[1] + 0.0, 0.0 + h2};
+        },
+        &soup);
   }
   for (int j = 0; j < slices; ++j) {
     double rot1 = p.twist * j / slices, rot2 = p.twist * (j + 1) / slices;
@@ -226,7 +235,8 @@ Result<PolyMesh> LinearExtrude(const Polygon2d& shape, const LinearExtrudeParams
 
 Result<PolyMesh> RotateExtrude(const Polygon2d& shape, const RotateExtrudeParams& p) {
   double angle = p.angle;
-  if (!std::isfinite(angle)) return Result<PolyMesh>::Fail("rotate_extrude(): angle must be finite");
+  if (!std::isfinite(angle))
+    return Result<PolyMesh>::Fail("rotate_extrude(): angle must be finite");
   if (angle <= -360 || angle > 360) angle = 360;
   if (angle == 0 || shape.Empty()) return Success(PolyMesh{});
   double minX = 0, maxX = 0;
@@ -240,7 +250,8 @@ Result<PolyMesh> RotateExtrude(const Polygon2d& shape, const RotateExtrudeParams
         char buf[160];
         snprintf(buf, sizeof buf,
                  "all points for rotate_extrude() must have the same X coordinate sign (range is "
-                 "%.2f -> %.2f)", minX, maxX);
+                 "%.2f -> %.2f)",
+                 minX, maxX);
         return Result<PolyMesh>::Fail(buf);
       }
     }
@@ -248,7 +259,8 @@ Result<PolyMesh> RotateExtrude(const Polygon2d& shape, const RotateExtrudeParams
   if (!f.Ok()) return Result<PolyMesh>::Fail("rotate_extrude(): " + f.error);
   int fragments = static_cast<int>(std::fmax(f.value * std::fabs(angle) / 360, 1));
   if ((fragments + 1.0) * VertexCount(shape) > kMaxPrimitiveVertices)
-    return Result<PolyMesh>::Fail("rotate_extrude(): too many vertices (limit kMaxPrimitiveVertices)");
+    return Result<PolyMesh>::Fail(
+        "rotate_extrude(): too many vertices (limit kMaxPrimitiveVertices)");
   bool full = angle == 360;
   bool flipFaces = (minX >= 0 && angle > 0 && !full) || (minX < 0 && (angle < 0 || full));
 
@@ -264,12 +276,12 @@ Result<PolyMesh> RotateExtrude(const Polygon2d& shape, const RotateExtrudeParams
     // exact-degree matrices; the rings' own points are used so the caps share them exactly).
     std::vector<Tri> tris = TriangulateShape(shape);
     double aEnd = ringAngle(fragments);
-    AddCap(shape, tris, !flipFaces, [&](const Outline2d& o, size_t i) {
-      return ringPoint(o.vertices[i], 90);
-    }, &soup);
-    AddCap(shape, tris, flipFaces, [&](const Outline2d& o, size_t i) {
-      return ringPoint(o.vertices[i], aEnd);
-    }, &soup);
+    AddCap(
+        shape, tris, !flipFaces,
+        [&](const Outline2d& o, size_t i) { return ringPoint(o.vertices[i], 90); }, &soup);
+    AddCap(
+        shape, tris, flipFaces,
+        [&](const Outline2d& o, size_t i) { return ringPoint(o.vertices[i], aEnd); }, &soup);
   }
   for (const Outline2d& o : shape.outlines) {
     size_t n = o.vertices.size();

@@ -13,8 +13,8 @@ namespace bspcsg::geom {
 struct LinearExtrudeParams {
   double height = 100;
   bool center = false;
-  double twist = 0;            // degrees; positive turns clockwise seen from +Z
-  int slices = 0;              // > 0: given; 0: computed from twist/scale and $fn/$fa/$fs
+  double twist = 0;               // degrees; positive turns clockwise seen from +Z
+  int slices = 0;                 // > 0: given; 0: computed from twist/scale and $fn/$fa/$fs
   double scaleX = 1, scaleY = 1;  // top scale; negative values count as 0
   FragmentParams fp;
 };

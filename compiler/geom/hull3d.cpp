@@ -54,11 +54,17 @@ Result<PolyMesh> Hull3D(const std::vector<Vec3>& input) {
   // Initial tetrahedron: extreme point, a distinct one, a non-collinear one, a non-coplanar one.
   uint32_t i0 = 0, i1 = static_cast<uint32_t>(P.size() - 1), i2 = UINT32_MAX, i3 = UINT32_MAX;
   for (uint32_t i = 0; i < P.size(); ++i)
-    if (!Collinear(P[i0], P[i1], P[i])) { i2 = i; break; }
+    if (!Collinear(P[i0], P[i1], P[i])) {
+      i2 = i;
+      break;
+    }
   if (i2 == UINT32_MAX) return noVolume;
   int side = 0;
   for (uint32_t i = 0; i < P.size(); ++i)
-    if ((side = pred::Orient3d(P[i0], P[i1], P[i2], P[i])) != 0) { i3 = i; break; }
+    if ((side = pred::Orient3d(P[i0], P[i1], P[i2], P[i])) != 0) {
+      i3 = i;
+      break;
+    }
   if (i3 == UINT32_MAX) return noVolume;
   if (side > 0) std::swap(i1, i2);  // make (i0, i1, i2) face away from i3
 
@@ -82,7 +88,10 @@ Result<PolyMesh> Hull3D(const std::vector<Vec3>& input) {
   for (uint32_t i = 0; i < P.size(); ++i) {
     if (i == i0 || i == i1 || i == i2 || i == i3) continue;
     for (uint32_t f : first)
-      if (above(faces[f], i) > 0) { faces[f].outside.push_back(i); break; }
+      if (above(faces[f], i) > 0) {
+        faces[f].outside.push_back(i);
+        break;
+      }
   }
   std::vector<uint32_t> stack(first.begin(), first.end());
   std::vector<uint32_t> visible, horizonA, horizonB, orphans;
@@ -143,7 +152,10 @@ Result<PolyMesh> Hull3D(const std::vector<Vec3>& input) {
       created.push_back(addFace(horizonA[h], horizonB[h], apex));
     for (uint32_t p : orphans)
       for (uint32_t nf : created)
-        if (above(faces[nf], p) > 0) { faces[nf].outside.push_back(p); break; }
+        if (above(faces[nf], p) > 0) {
+          faces[nf].outside.push_back(p);
+          break;
+        }
     for (uint32_t nf : created) stack.push_back(nf);
   }
   // Collect live faces; renumber used vertices in order of first use.

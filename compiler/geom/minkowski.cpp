@@ -48,8 +48,9 @@ Result<std::vector<PolyMesh>> Minkowski(const PolyMesh& a, const PolyMesh& b) {
   if (a.faces.empty() || b.faces.empty()) return Success(std::vector<PolyMesh>{});
   bool ca = IsConvex(a), cb = IsConvex(b);
   if (!ca && !cb)
-    return R::Fail("minkowski(): both operands are non-convex (not supported: at least one "
-                   "operand must be convex)");
+    return R::Fail(
+        "minkowski(): both operands are non-convex (not supported: at least one "
+        "operand must be convex)");
   const PolyMesh& shape = ca ? b : a;  // the possibly non-convex one
   const PolyMesh& convex = ca ? a : b;
   auto sums = [&](const std::vector<Vec3>& pts) {  // pts ⊕ convex operand's vertices
@@ -68,8 +69,7 @@ Result<std::vector<PolyMesh>> Minkowski(const PolyMesh& a, const PolyMesh& b) {
   }
   TriMesh t = Triangulate(shape);
   for (const auto& tri : t.triangles) {
-    Result<PolyMesh> h =
-        Hull3D(sums({t.vertices[tri[0]], t.vertices[tri[1]], t.vertices[tri[2]]}));
+    Result<PolyMesh> h = Hull3D(sums({t.vertices[tri[0]], t.vertices[tri[1]], t.vertices[tri[2]]}));
     if (!h.Ok()) continue;  // flat piece (degenerate triangle and flat operand): no volume
     pieces.push_back(std::move(h.value));
   }

@@ -120,7 +120,10 @@ std::vector<Seg> SectionSegments(const TriMesh& tm, bool zeroAbove) {
       const Vec3& q = a < b ? b : a;
       double s = p[2] / (p[2] - q[2]);
       Vec2 x{p[0] + (q[0] - p[0]) * s, p[1] + (q[1] - p[1]) * s};
-      if (up[i]) start = x; else end = x;
+      if (up[i])
+        start = x;
+      else
+        end = x;
     }
     if (start != end) out.push_back({start, end});
   }
@@ -143,7 +146,10 @@ std::vector<std::vector<Vec2>> ChainSegments(const std::vector<Seg>& segs) {
       auto range = byStart.equal_range(segs[cur].second);
       size_t next = cur;
       for (auto it = range.first; it != range.second; ++it)
-        if (!used[it->second]) { next = it->second; break; }
+        if (!used[it->second]) {
+          next = it->second;
+          break;
+        }
       if (next == cur) break;
       cur = next;
     }
@@ -166,7 +172,8 @@ void RemoveCollinear(std::vector<Vec2>* loop) {
       const Vec2& c = (*loop)[(i + 1) % n];
       double dx = c[0] - a[0], dy = c[1] - a[1], len = std::hypot(dx, dy);
       double cross = dx * (b[1] - a[1]) - dy * (b[0] - a[0]);
-      double mag = 1 + std::max({std::fabs(a[0]), std::fabs(a[1]), std::fabs(c[0]), std::fabs(c[1])});
+      double mag =
+          1 + std::max({std::fabs(a[0]), std::fabs(a[1]), std::fabs(c[0]), std::fabs(c[1])});
       if (std::fabs(cross) <= kCollinearTolerance * mag * len) {
         loop->erase(loop->begin() + i);
         changed = true;

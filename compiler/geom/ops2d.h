@@ -27,12 +27,16 @@ struct OffsetParams {
 };
 Result<Polygon2d> Offset(const Polygon2d& shape, const OffsetParams& p);
 
-// Convex hull of all outline vertices of all shapes (OpenSCAD applies hull to the exact
-// vertices, then the result outline is sanitised).
+// Convex hull of all outline vertices of all shapes, exact turns, collinear points dropped;
+// one CCW outline from the lexicographically smallest point, not quantised (as OpenSCAD's
+// CGAL convex_hull_2 result).
 Result<Polygon2d> Hull2d(const std::vector<Polygon2d>& shapes);
 
-// projection(): cut=false → shadow (union of all projected faces); cut=true → the section of the
-// closed mesh with the plane z=0 (faces lying in the plane included).
+// projection(): cut=false → shadow: every face projected and turned up, unioned twice (the
+// second StrictlySimple) as OpenSCAD does; quantised. cut=true → the section of the closed mesh
+// with z=0: exact (unquantised, like OpenSCAD's Nef section; rounding-level collinear points
+// dropped) when no vertex lies on the plane, else the quantised union of the sections just
+// above and just below (so faces lying in the plane are included).
 Result<Polygon2d> Projection(const PolyMesh& mesh, bool cut);
 
 }  // namespace bspcsg::geom

@@ -1,10 +1,10 @@
 // geom/predicates.cpp — filtered exact orientation predicates (double filter, rational fallback).
 #include "geom/predicates.h"
 
-#include <boost/multiprecision/cpp_int.hpp>
-#include <cfloat>
 #include <algorithm>
 #include <array>
+#include <boost/multiprecision/cpp_int.hpp>
+#include <cfloat>
 #include <climits>
 #include <cmath>
 #include <cstdint>
@@ -33,7 +33,10 @@ bool ToCommonInts(const std::array<double, N>& v, std::array<Int, N>* out) {
   }
   if (emax - emin > kMaxSpan) return false;
   for (size_t i = 0; i < N; ++i) {
-    if (v[i] == 0) { (*out)[i] = 0; continue; }
+    if (v[i] == 0) {
+      (*out)[i] = 0;
+      continue;
+    }
     int e = std::ilogb(v[i]) - 52;
     Int m = Int(static_cast<int64_t>(std::scalbn(v[i], -e)));  // exact 53-bit integer mantissa
     (*out)[i] = m << (e - emin);
@@ -65,7 +68,7 @@ int Orient2d(const Vec2& a, const Vec2& b, const Vec2& c) {
 }
 
 int Orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  // det[b−a, c−a, d−a] = det[a−d, b−d, c−d] (same sign, as in Shewchuk with reversed convention).
+  // Evaluates det[a−d, b−d, c−d] = −det[b−a, c−a, d−a] (Shewchuk's layout); negated at the end.
   double adx = a[0] - d[0], ady = a[1] - d[1], adz = a[2] - d[2];
   double bdx = b[0] - d[0], bdy = b[1] - d[1], bdz = b[2] - d[2];
   double cdx = c[0] - d[0], cdy = c[1] - d[1], cdz = c[2] - d[2];
@@ -76,12 +79,11 @@ int Orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   double perm = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * std::fabs(adz) +
                 (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
                 (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
-  // det[a−d, b−d, c−d] = −det[b−a, c−a, d−a]·(−1)^? — fixed by the sign convention below.
   int s;
   if (std::isfinite(det) && std::fabs(det) > kOrient3Bound * perm && std::fabs(det) > 1e-290) {
     s = det > 0 ? 1 : -1;
-  } else if (std::array<Int, 12> q; ToCommonInts<12>({a[0], a[1], a[2], b[0], b[1], b[2], c[0],
-                                                         c[1], c[2], d[0], d[1], d[2]}, &q)) {
+  } else if (std::array<Int, 12> q; ToCommonInts<12>(
+                 {a[0], a[1], a[2], b[0], b[1], b[2], c[0], c[1], c[2], d[0], d[1], d[2]}, &q)) {
     Int Ax = q[0] - q[9], Ay = q[1] - q[10], Az = q[2] - q[11];
     Int Bx = q[3] - q[9], By = q[4] - q[10], Bz = q[5] - q[11];
     Int Cx = q[6] - q[9], Cy = q[7] - q[10], Cz = q[8] - q[11];

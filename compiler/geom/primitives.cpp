@@ -46,7 +46,8 @@ Result<PolyMesh> Cube(const Vec3& size, bool center) {
   static constexpr int kFaces[6][4] = {{4, 5, 7, 6}, {2, 3, 1, 0}, {0, 1, 5, 4},
                                        {1, 3, 7, 5}, {3, 2, 6, 7}, {2, 0, 4, 6}};
   Soup soup;
-  for (const auto& f : kFaces) soup.push_back({corner(f[0]), corner(f[1]), corner(f[2]), corner(f[3])});
+  for (const auto& f : kFaces)
+    soup.push_back({corner(f[0]), corner(f[1]), corner(f[2]), corner(f[3])});
   return Success(IndexSoup(soup));
 }
 

@@ -23,8 +23,7 @@ Result<Vec3> ResizeScale(const Vec3& size, const Vec3& newsize, const std::array
     if (newsize[i] > newsize[maxDim]) maxDim = i;
   double autoscale = scale[maxDim];
   Vec3 out = scale;
-  for (int i = 0; i < dims; ++i)
-    out[i] = (!autoSize[i] || newsize[i] > 0) ? scale[i] : autoscale;
+  for (int i = 0; i < dims; ++i) out[i] = (!autoSize[i] || newsize[i] > 0) ? scale[i] : autoscale;
   return Success(out);
 }
 

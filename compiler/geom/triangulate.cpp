@@ -31,8 +31,10 @@ struct Ring {
     int first = -1, last = -1;
     for (uint32_t v : ids) {
       int n = Add(v);
-      if (first < 0) first = n;
-      else next[last] = n, prev[n] = last;
+      if (first < 0)
+        first = n;
+      else
+        next[last] = n, prev[n] = last;
       last = n;
     }
     next[last] = first;
@@ -55,8 +57,8 @@ int PointInOutline(const Vec2& p, const std::vector<Vec2>& poly) {
       if (o == 0) return 0;
       // crossing to the right of p iff p is left of the upward edge
       if ((o > 0) == (b[1] > a[1])) inside = !inside;
-    } else if (a[1] == p[1] && b[1] == p[1] &&
-               std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0])) {
+    } else if (a[1] == p[1] && b[1] == p[1] && std::min(a[0], b[0]) <= p[0] &&
+               p[0] <= std::max(a[0], b[0])) {
       return 0;
     } else if (Same(a, p)) {
       return 0;
@@ -100,10 +102,14 @@ void Splice(Ring& r, int o, int h) {
   int o2 = r.Add(r.vert[o]);
   int h2 = r.Add(r.vert[h]);
   int on = r.next[o], hp = r.prev[h];
-  r.next[o] = h; r.prev[h] = o;
-  r.next[hp] = h2; r.prev[h2] = hp;
-  r.next[h2] = o2; r.prev[o2] = h2;
-  r.next[o2] = on; r.prev[on] = o2;
+  r.next[o] = h;
+  r.prev[h] = o;
+  r.next[hp] = h2;
+  r.prev[h2] = hp;
+  r.next[h2] = o2;
+  r.prev[o2] = h2;
+  r.next[o2] = on;
+  r.prev[on] = o2;
 }
 
 // Bridges the hole whose nodes are `holeNodes` (starting with its leftmost) into the ring that
@@ -111,7 +117,10 @@ void Splice(Ring& r, int o, int h) {
 void Bridge(Ring& r, int outerStart, int holeNode) {
   std::vector<int> ringNodes;
   int n = outerStart;
-  do { ringNodes.push_back(n); n = r.next[n]; } while (n != outerStart);
+  do {
+    ringNodes.push_back(n);
+    n = r.next[n];
+  } while (n != outerStart);
   const Vec2 m = r.P(holeNode);
   std::vector<int> cand = ringNodes;
   auto d2 = [&](int k) {
@@ -123,11 +132,17 @@ void Bridge(Ring& r, int outerStart, int holeNode) {
   std::vector<std::pair<int, int>> edges;
   for (int k : ringNodes) edges.push_back({k, r.next[k]});
   n = holeNode;
-  do { edges.push_back({n, r.next[n]}); n = r.next[n]; } while (n != holeNode);
+  do {
+    edges.push_back({n, r.next[n]});
+    n = r.next[n];
+  } while (n != holeNode);
   for (int c : cand) {
     const Vec2& v = r.P(c);
     if (Same(v, m)) {  // the hole touches the ring here: bridge at zero length
-      if (InWedge(r, c, r.P(r.next[holeNode]))) { Splice(r, c, holeNode); return; }
+      if (InWedge(r, c, r.P(r.next[holeNode]))) {
+        Splice(r, c, holeNode);
+        return;
+      }
       continue;
     }
     if (!InWedge(r, c, m) || !InWedge(r, holeNode, v)) continue;
@@ -148,9 +163,15 @@ void Bridge(Ring& r, int outerStart, int holeNode) {
         }
         continue;
       }
-      if (SegmentsMeet(v, m, pa, pb)) { blocked = true; break; }
+      if (SegmentsMeet(v, m, pa, pb)) {
+        blocked = true;
+        break;
+      }
     }
-    if (!blocked) { Splice(r, c, holeNode); return; }
+    if (!blocked) {
+      Splice(r, c, holeNode);
+      return;
+    }
   }
   // No visible vertex (should not happen for valid input): bridge to the nearest anyway.
   Splice(r, cand.front(), holeNode);
@@ -240,7 +261,10 @@ std::vector<Tri> TriangulateShape(const Polygon2d& shape) {
       const auto& poly = shape.outlines[o].vertices;
       bool inside = true;
       for (const Vec2& v : shape.outlines[h].vertices)
-        if (PointInOutline(v, poly) < 0) { inside = false; break; }
+        if (PointInOutline(v, poly) < 0) {
+          inside = false;
+          break;
+        }
       if (inside && (best == SIZE_MAX || area[o] < area[best])) best = o;
     }
     if (best != SIZE_MAX) holesOf[best].push_back(h);

@@ -14,7 +14,9 @@
 
 namespace geomtest {
 
-inline std::string DataPath(const std::string& name) { return std::string(BSPCSG_GEOM_DATA) + "/" + name; }
+inline std::string DataPath(const std::string& name) {
+  return std::string(BSPCSG_GEOM_DATA) + "/" + name;
+}
 
 inline std::string ReadText(const std::string& path) {
   std::ifstream in(path);
@@ -49,7 +51,8 @@ inline std::vector<bspcsg::geom::Outline2d> ReadSvg(const std::string& path) {
   if (start == std::string::npos) return out;
   std::string d = text.substr(start + 3, text.find('"', start + 3) - start - 3);
   std::regex tok("([ML])\\s*([-0-9.e+]+),([-0-9.e+]+)");
-  for (auto it = std::sregex_iterator(d.begin(), d.end(), tok); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(d.begin(), d.end(), tok); it != std::sregex_iterator();
+       ++it) {
     if ((*it)[1] == "M") out.emplace_back();
     out.back().vertices.push_back({std::stod((*it)[2]), -std::stod((*it)[3])});
   }
@@ -69,6 +72,8 @@ inline void ExpectClosed(const bspcsg::PolyMesh& m) {
                                   << " degenerate " << r.degenerateTriangles;
 }
 
-inline double Volume(const bspcsg::PolyMesh& m) { return bspcsg::SignedVolume(bspcsg::Triangulate(m)); }
+inline double Volume(const bspcsg::PolyMesh& m) {
+  return bspcsg::SignedVolume(bspcsg::Triangulate(m));
+}
 
 }  // namespace geomtest

@@ -32,7 +32,7 @@ enum class Mode { kExact, kCaps, kHull };
 struct Case3 {
   std::function<Result<PolyMesh>()> build;
   Mode mode = Mode::kExact;
-  size_t caps = 0;  // kCaps: leading cap faces (ours and OpenSCAD's)
+  size_t caps = 0;     // kCaps: leading cap faces (ours and OpenSCAD's)
   bool ridge = false;  // one zero top scale: our wall faces gain the ridge vertices
 };
 
@@ -112,24 +112,28 @@ std::map<std::string, Case3> Cases3() {
   m["lin_twist180_default"] = Lin([] { return Must(Circle(2, Fn(8))); }, LinP(10, 180));
   m["lin_twist_neg45_scale"] =
       Lin([] { return Must(Circle(3, Fn(8))); }, LinP(4, -45, 5, 0.5, 0.5));
-  m["lin_scale_xy_diag"] =
-      Lin([] { return Must(Square({2, 1}, true)); }, LinP(5, 0, 0, 2, 0.5));
+  m["lin_scale_xy_diag"] = Lin([] { return Must(Square({2, 1}, true)); }, LinP(5, 0, 0, 2, 0.5));
   m["lin_scale0_cone"] = Lin([] { return Must(Circle(1, Fn(7))); }, LinP(3, 0, 0, 0, 0));
   m["lin_scale_y0"] = Lin([] { return Must(Square({1, 2}, false)); }, LinP(2, 30, 2, 0.5, 0));
   m["lin_center_twist360"] = Lin([] { return Translate(Must(Circle(0.5, Fn(6))), 1, 0); },
                                  LinP(6, 360, 0, 1, 1, true, Fn(6)));
   m["lin_hole_twist30"] = Lin(
       [] {
-        return Must(Boolean2d(Op2d::kDifference,
-                              {Must(Square({4, 4}, true)), Must(Square({2, 2}, true))}));
+        return Must(
+            Boolean2d(Op2d::kDifference, {Must(Square({4, 4}, true)), Must(Square({2, 2}, true))}));
       },
       LinP(2, 30));
   m["lin_conical_default"] =
       Lin([] { return Must(Circle(3, kDefault)); }, LinP(5, 60, 0, 1.5, 1.5));
-  m["lin_conical_fs"] = Lin([] { return Must(Square({2, 2}, false)); },
-                            LinP(5, 100, 0, 0.4, 0.4, false, FaFs(12, 0.5)));
+  m["lin_conical_fs"] = Lin(
+      [] {
+        return Must(Square({2, 2}, false));
+      },
+      LinP(5, 100, 0, 0.4, 0.4, false, FaFs(12, 0.5)));
   m["lin_polygon_quant"] = Lin(
-      [] { return Must(Polygon({{0, 0}, {1.00001, 0}, {0.3, 0.7}, {0, 1}}, std::nullopt)); },
+      [] {
+        return Must(Polygon({{0, 0}, {1.00001, 0}, {0.3, 0.7}, {0, 1}}, std::nullopt));
+      },
       LinP(1));
   m["lin_diag_fn"] = Lin([] { return Must(Circle(1, Fn(5))); }, LinP(2, 0, 0, 1, 3, false, Fn(4)));
 
@@ -138,17 +142,35 @@ std::map<std::string, Case3> Cases3() {
     p.angle = angle, p.fp = fp;
     return p;
   };
-  m["rot_full_circle"] = Rot([] { return Translate(Must(Circle(1, Fn(8))), 2, 0); }, rp(360, Fn(12)));
-  m["rot_full_square_fn4"] =
-      Rot([] { return Translate(Must(Square({1, 2}, false)), 1, 0); }, rp(360, Fn(4)));
-  m["rot_partial90"] = Rot([] { return Translate(Must(Square({1, 2}, false)), 1, 0); }, rp(90, Fn(8)));
-  m["rot_partial_neg120"] =
-      Rot([] { return Translate(Must(Square({1, 2}, false)), 1, 0); }, rp(-120, Fn(9)));
+  m["rot_full_circle"] =
+      Rot([] { return Translate(Must(Circle(1, Fn(8))), 2, 0); }, rp(360, Fn(12)));
+  m["rot_full_square_fn4"] = Rot(
+      [] {
+        return Translate(Must(Square({1, 2}, false)), 1, 0);
+      },
+      rp(360, Fn(4)));
+  m["rot_partial90"] = Rot(
+      [] {
+        return Translate(Must(Square({1, 2}, false)), 1, 0);
+      },
+      rp(90, Fn(8)));
+  m["rot_partial_neg120"] = Rot(
+      [] {
+        return Translate(Must(Square({1, 2}, false)), 1, 0);
+      },
+      rp(-120, Fn(9)));
   m["rot_partial270_default"] =
       Rot([] { return Translate(Must(Circle(1, Fn(6))), 3, 0); }, rp(270, kDefault));
-  m["rot_negx_full"] = Rot([] { return Translate(Must(Square({1, 1}, false)), -3, 0); }, rp(360, Fn(6)));
-  m["rot_negx_partial"] =
-      Rot([] { return Translate(Must(Square({1, 1}, false)), -3, 0); }, rp(100, Fn(10)));
+  m["rot_negx_full"] = Rot(
+      [] {
+        return Translate(Must(Square({1, 1}, false)), -3, 0);
+      },
+      rp(360, Fn(6)));
+  m["rot_negx_partial"] = Rot(
+      [] {
+        return Translate(Must(Square({1, 1}, false)), -3, 0);
+      },
+      rp(100, Fn(10)));
   m["rot_axis_touch"] = Rot([] { return Must(Square({1, 1}, false)); }, rp(360, Fn(5)));
   m["rot_default_r"] =
       Rot([] { return Translate(Must(Circle(1, FaFs(12, 0.5))), 5, 0); }, rp(360, kDefault));
@@ -176,8 +198,9 @@ std::map<std::string, Case3> Cases3() {
     return Hull3D(points({Cylinder(1, 1, 1, false, Fn(6)).value,
                           moved(Cylinder(1, 0.5, 0.5, false, Fn(5)).value, {0, 3, 2})}));
   });
-  hull("minkowski_cube_sphere",
-       [=] { return one(Minkowski(Cube({2, 1, 1}, false).value, Sphere(0.5, Fn(8)).value)); });
+  hull("minkowski_cube_sphere", [=] {
+    return one(Minkowski(Cube({2, 1, 1}, false).value, Sphere(0.5, Fn(8)).value));
+  });
   hull("minkowski_cube_cylinder", [=] {
     return one(Minkowski(Cube({1, 1, 1}, true).value, Cylinder(1, 1, 1, false, Fn(6)).value));
   });
@@ -189,12 +212,16 @@ std::map<std::string, Case3> Cases3() {
     };
   };
   m["rot_full_hole"] = Rot(holed(2, 1, {}, {}, true), rp(360, Fn(8)));
-  m["rot_polygon"] =
-      Rot([] { return Must(Polygon({{1, 0}, {2, 0}, {1.5, 1}}, std::nullopt)); }, rp(360, Fn(7)));
+  m["rot_polygon"] = Rot(
+      [] {
+        return Must(Polygon({{1, 0}, {2, 0}, {1.5, 1}}, std::nullopt));
+      },
+      rp(360, Fn(7)));
   m["rot_partial_hole"] = Rot(holed(1, 0.5, Fn(8), Fn(6), false), rp(135, Fn(16)));
   m["lin_union_circles"] = Lin(
       [] {
-        return Must(Boolean2d(Op2d::kUnion, {Must(Circle(1, Fn(8))), Translate(Must(Circle(1, Fn(8))), 1, 0)}));
+        return Must(Boolean2d(Op2d::kUnion,
+                              {Must(Circle(1, Fn(8))), Translate(Must(Circle(1, Fn(8))), 1, 0)}));
       },
       LinP(2, 20, 3));
   m["lin_offset_scale"] = Lin(
@@ -218,7 +245,9 @@ std::map<std::string, std::function<Result<Polygon2d>()>> Cases2() {
     p.amount = amount, p.round = round, p.chamfer = chamfer, p.fp = fp;
     return p;
   };
-  m["2d_offset_r"] = [=] { return Offset(Must(Square({2, 2}, false)), off(1, true, false, Fn(8))); };
+  m["2d_offset_r"] = [=] {
+    return Offset(Must(Square({2, 2}, false)), off(1, true, false, Fn(8)));
+  };
   m["2d_offset_r_default"] = [=] {
     return Offset(Must(Square({3, 1}, false)), off(0.5, true, false, kDefault));
   };
@@ -229,7 +258,9 @@ std::map<std::string, std::function<Result<Polygon2d>()>> Cases2() {
   m["2d_offset_chamfer"] = [=] {
     return Offset(Must(Square({2, 2}, false)), off(0.5, false, true, kDefault));
   };
-  m["2d_offset_neg"] = [=] { return Offset(Must(Circle(2, Fn(12))), off(-0.5, true, false, Fn(12))); };
+  m["2d_offset_neg"] = [=] {
+    return Offset(Must(Circle(2, Fn(12))), off(-0.5, true, false, Fn(12)));
+  };
   m["2d_difference"] = [] {
     return Boolean2d(Op2d::kDifference, {Must(Square({4, 4}, true)), Must(Circle(1, Fn(6)))});
   };
@@ -238,9 +269,9 @@ std::map<std::string, std::function<Result<Polygon2d>()>> Cases2() {
                      {Must(Circle(1, Fn(8))), Translate(Must(Circle(1, Fn(8))), 1, 0)});
   };
   m["2d_intersection"] = [] {
-    return Boolean2d(Op2d::kIntersection, {Must(Square({2, 2}, false)),
-                                           Translate(Must(Circle(1.5, Fn(10))), 1, 1),
-                                           Must(Square({3, 1.5}, false))});
+    return Boolean2d(Op2d::kIntersection,
+                     {Must(Square({2, 2}, false)), Translate(Must(Circle(1.5, Fn(10))), 1, 1),
+                      Must(Square({3, 1.5}, false))});
   };
   m["2d_hull"] = [] {
     return Hull2d({Must(Circle(1, Fn(6))), Translate(Must(Square({1, 1}, false)), 3, 1)});
@@ -260,7 +291,8 @@ constexpr double kLooseTolerance = 1.2e-5;
 void CompareVertex(const Vec3& ours, const Vec3& theirs, const std::string& what,
                    bool loose = false) {
   for (int k = 0; k < 3; ++k)
-    EXPECT_TRUE(loose ? std::fabs(ours[k] - theirs[k]) <= kLooseTolerance * std::max(1.0, std::fabs(theirs[k]))
+    EXPECT_TRUE(loose ? std::fabs(ours[k] - theirs[k]) <=
+                            kLooseTolerance * std::max(1.0, std::fabs(theirs[k]))
                       : SamePrinted(ours[k], theirs[k]))
         << what << " coord " << k << ": ours " << ours[k] << " openscad " << theirs[k];
 }

@@ -17,7 +17,8 @@ using namespace geomtest;
 
 TEST(Hull3D, CubeCornersWithInteriorAndCoplanarPoints) {
   std::vector<Vec3> pts;
-  for (int i = 0; i < 8; ++i) pts.push_back({double(i & 1), double(i >> 1 & 1), double(i >> 2 & 1)});
+  for (int i = 0; i < 8; ++i)
+    pts.push_back({double(i & 1), double(i >> 1 & 1), double(i >> 2 & 1)});
   // face centres, edge midpoints, interior points, duplicates: none may become vertices
   pts.push_back({0.5, 0.5, 0});
   pts.push_back({0.5, 0, 0});
@@ -35,7 +36,8 @@ TEST(Hull3D, CubeCornersWithInteriorAndCoplanarPoints) {
 TEST(Hull3D, NearlyCoplanarPointsDecidedExactly) {
   // A point 1 ulp above the top face must become a vertex; one exactly on it must not.
   std::vector<Vec3> pts;
-  for (int i = 0; i < 8; ++i) pts.push_back({double(i & 1), double(i >> 1 & 1), double(i >> 2 & 1)});
+  for (int i = 0; i < 8; ++i)
+    pts.push_back({double(i & 1), double(i >> 1 & 1), double(i >> 2 & 1)});
   pts.push_back({0.3, 0.6, 1.0});
   auto on = Hull3D(pts);
   EXPECT_EQ(on.value.vertices.size(), 8u);
@@ -111,8 +113,8 @@ TEST(Minkowski, NonConvexGivesConvexPieces) {
 }
 
 TEST(Triangulate, SquareWithHoleUsesEveryVertex) {
-  auto s = Boolean2d(Op2d::kDifference,
-                     {Square({4, 4}, true).value, Square({2, 2}, true).value}).value;
+  auto s =
+      Boolean2d(Op2d::kDifference, {Square({4, 4}, true).value, Square({2, 2}, true).value}).value;
   ASSERT_EQ(s.outlines.size(), 2u);
   auto tris = TriangulateShape(s);
   EXPECT_EQ(tris.size(), 8u);  // n + 2h - 2 = 8 + 2 - 2
@@ -130,7 +132,8 @@ TEST(Triangulate, SquareWithHoleUsesEveryVertex) {
 
 TEST(Triangulate, ManyHolesAndNonConvexOuter) {
   // Comb-shaped outer with 3 holes in its body.
-  std::vector<Vec2> pts = {{0, 0}, {10, 0}, {10, 6}, {8, 6}, {8, 3}, {6, 3}, {6, 6}, {4, 6}, {4, 3}, {2, 3}, {2, 6}, {0, 6}};
+  std::vector<Vec2> pts = {{0, 0}, {10, 0}, {10, 6}, {8, 6}, {8, 3}, {6, 3},
+                           {6, 6}, {4, 6},  {4, 3},  {2, 3}, {2, 6}, {0, 6}};
   std::vector<std::vector<int64_t>> paths = {{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11}};
   for (int h = 0; h < 3; ++h) {
     int64_t b = pts.size();

@@ -1,10 +1,11 @@
 // tests/geom/primitives_test.cpp — fragments, closedness and volumes of primitives and
 // extrusions, and hostile inputs (errors, never crashes or hangs).
+#include "geom/primitives.h"
+
 #include <cmath>
 
 #include "geom/extrude.h"
 #include "geom/fragments.h"
-#include "geom/primitives.h"
 #include "geom/resize.h"
 #include "geom_test_util.h"
 
@@ -13,16 +14,16 @@ using namespace bspcsg::geom;
 using namespace geomtest;
 
 TEST(Fragments, OpenScadRules) {
-  EXPECT_EQ(Fragments(1, 0, 2, 12).value, 5);      // 2π/2 < 5 → minimum 5
-  EXPECT_EQ(Fragments(10, 0, 2, 12).value, 30);    // 360/12
-  EXPECT_EQ(Fragments(5, 0, 0.5, 5).value, 63);    // ceil(2π·5/0.5) = 63 < 72
-  EXPECT_EQ(Fragments(1, 7.9, 2, 12).value, 7);    // $fn truncated
-  EXPECT_EQ(Fragments(1, 2, 2, 12).value, 3);      // $fn ≥ 3
+  EXPECT_EQ(Fragments(1, 0, 2, 12).value, 5);    // 2π/2 < 5 → minimum 5
+  EXPECT_EQ(Fragments(10, 0, 2, 12).value, 30);  // 360/12
+  EXPECT_EQ(Fragments(5, 0, 0.5, 5).value, 63);  // ceil(2π·5/0.5) = 63 < 72
+  EXPECT_EQ(Fragments(1, 7.9, 2, 12).value, 7);  // $fn truncated
+  EXPECT_EQ(Fragments(1, 2, 2, 12).value, 3);    // $fn ≥ 3
   EXPECT_EQ(Fragments(1, 1, 2, 12).value, 3);
   EXPECT_EQ(Fragments(1e-7, 100, 2, 12).value, 3);  // r < 2^-20
   EXPECT_EQ(Fragments(1, INFINITY, 2, 12).value, 3);
   EXPECT_EQ(Fragments(1, NAN, 2, 12).value, 3);
-  EXPECT_EQ(Fragments(1, -4, 2, 12).value, 5);     // negative $fn ignored (2021.01)
+  EXPECT_EQ(Fragments(1, -4, 2, 12).value, 5);  // negative $fn ignored (2021.01)
 }
 
 TEST(Fragments, HostileFnIsAnError) {
@@ -30,7 +31,7 @@ TEST(Fragments, HostileFnIsAnError) {
   EXPECT_FALSE(r.Ok());
   EXPECT_NE(r.error.find("kMaxFragments"), std::string::npos) << r.error;
   EXPECT_TRUE(Fragments(1, kMaxFragments, 2, 12).Ok());
-  EXPECT_FALSE(Fragments(1, 0, 0, 0).Ok());      // $fa = $fs = 0: infinite
+  EXPECT_FALSE(Fragments(1, 0, 0, 0).Ok());       // $fa = $fs = 0: infinite
   EXPECT_EQ(Fragments(1, 0, NAN, NAN).value, 5);  // fmin/fmax drop NaN, as in OpenSCAD
 }
 
@@ -123,7 +124,8 @@ TEST(Polygon2dPrimitive, EmptyAndBadPolygonsAreErrors) {
   EXPECT_FALSE(Polygon({}, std::nullopt).Ok());
   EXPECT_FALSE(Polygon({{0, 0}, {1, 0}}, std::nullopt).Ok());
   EXPECT_FALSE(Polygon({{0, 0}, {1, NAN}, {0, 1}}, std::nullopt).Ok());
-  EXPECT_FALSE(Polygon({{0, 0}, {1, 0}, {0, 1}}, std::vector<std::vector<int64_t>>{{0, 1, 5}}).Ok());
+  EXPECT_FALSE(
+      Polygon({{0, 0}, {1, 0}, {0, 1}}, std::vector<std::vector<int64_t>>{{0, 1, 5}}).Ok());
   EXPECT_FALSE(Polygon({{0, 0}, {1e300, 0}, {0, 1}}, std::nullopt).Ok());  // beyond Clipper range
 }
 
