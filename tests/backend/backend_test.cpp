@@ -694,6 +694,14 @@ TEST(BackendPng, MatchesOpenScadViewAllAutoCenter) {
   EXPECT_LT(DifferenceFromOpenScad("gimbal_viewall.png", options), kMaxDifferingShare);
 }
 
+TEST(BackendPng, MatchesOpenScadViewAllKeepsTranslate) {
+  // --viewall alone refits the distance around the given center; --autocenter alone does nothing
+  // in OpenSCAD (it only acts inside viewall).
+  RenderOptions options = SizedOptions(320, 240, "5,0,0,55,0,25,140");
+  options.viewAll = true;
+  EXPECT_LT(DifferenceFromOpenScad("viewall_only.png", options), kMaxDifferingShare);
+}
+
 TEST(BackendPng, ParseCameraForms) {
   Camera camera;
   std::string error;
