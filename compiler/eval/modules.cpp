@@ -2,6 +2,7 @@
 // defaults, transforms as 4x4 matrices computed as OpenSCAD does, colours, import resolution.
 // Each call becomes one hash-consed CSG node (csg.h).
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <initializer_list>
 
@@ -250,7 +251,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     }
     Value faces = is3 ? (p.Has("faces") ? p.Or("faces") : p.Or("triangles")) : p.Or("paths");
     if (is3 && !p.Has("faces") && p.Has("triangles"))
-      Warning(loc, "DEPRECATED: polyhedron(triangles=[]) will be removed in future releases. "
+      Warning(SourceLoc{}, "DEPRECATED: polyhedron(triangles=[]) will be removed in future releases. "
                    "Use polyhedron(faces=[]) instead.");
     np.hasPaths = faces.IsVector();
     for (const Value& f : faces.AsVector()) {
@@ -395,8 +396,17 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     if (c.IsVector()) {
       const ValueList& cv = c.AsVector();
       np.rgba = {1, 1, 1, 1};
-      for (size_t i = 0; i < cv.size() && i < 4; ++i)
-        if (cv[i].IsNumber()) np.rgba[i] = cv[i].AsNumber();
+      for (size_t i = 0; i < cv.size() && i < 4; ++i) {
+        if (!cv[i].IsNumber()) continue;
+        double x = cv[i].AsNumber();
+        np.rgba[i] = x;
+        if (x < 0 || x > 1) {
+          char buf[64];
+          std::snprintf(buf, sizeof buf, "%.1f", x);
+          Warning(loc, std::string("color() expects numbers between 0.0 and 1.0. Value of ") +
+                           buf + " is out of range");
+        }
+      }
     } else if (c.IsString()) {
       if (!ParseColor(c.AsString(), &np.rgba)) {
         Warning(loc, "Unable to parse color \"" + c.AsString() + "\"");
@@ -409,14 +419,10 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
   }
   if (name == "resize") {
     Params p(*this, loc, args, {"newsize", "auto", "convexity"});
-    Value ns = p.Or("newsize");
-    if (ns.IsNumber()) {
-      np.newsize = {ns.AsNumber(), ns.AsNumber(), ns.AsNumber()};
-    } else {
-      const ValueList& v = ns.AsVector();
-      for (size_t i = 0; i < v.size() && i < 3; ++i)
-        if (v[i].IsNumber()) np.newsize[i] = v[i].AsNumber();
-    }
+    Value ns = p.Or("newsize");  // only a vector (a number leaves [0, 0, 0], as OpenSCAD)
+    const ValueList& nv = ns.AsVector();
+    for (size_t i = 0; i < nv.size() && i < 3; ++i)
+      if (nv[i].IsNumber()) np.newsize[i] = nv[i].AsNumber();
     Value au = p.Or("auto");
     if (au.IsBool()) {
       np.autosize = {au.AsBool(), au.AsBool(), au.AsBool()};
@@ -445,7 +451,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
                                     "' is not supported by OpenSCAD 2021.01, ignored");
     if (p.Or("file").IsString())
       Fail(loc, "linear_extrude(file=...) is not supported (DXF import)");
-    np.height = h;
+    np.height = h > 0 ? h : 0;  // printed (and built) as 0: empty
     const Value* c = p.Get("center");
     np.center = c && c->IsBool() && c->AsBool();
     np.convexity = Convexity(p, 1);
@@ -455,7 +461,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
       np.hasTwist = t != 0;
     }
     double sl;
-    if (Num(p.Get("slices"), &sl) && sl > 0 && std::isfinite(sl)) {
+    if (Num(p.Get("slices"), &sl) && std::isfinite(sl) && static_cast<int64_t>(sl) > 0) {
       np.slices = static_cast<int64_t>(sl);
       np.hasSlices = true;
     }

@@ -94,13 +94,30 @@ class CsgDump : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(CsgDump, ByteIdenticalToOpenScad) {
   std::string base = std::string(BSPCSG_TEST_DATA) + "/eval/" + GetParam();
-  auto r = RunScript(ReadFile(base + ".scad"));
+  auto r = testing::RunFile(base + ".scad");
   ASSERT_TRUE(r.ok) << r.diagnostics;
   EXPECT_EQ(DumpCsg(*r.result.dag.Root()), ReadFile(base + ".csg"));
 }
 
 INSTANTIATE_TEST_SUITE_P(OpenScad2021, CsgDump,
-                         ::testing::Values("primitives", "degenerate", "root_modifier"));
+                         ::testing::Values("primitives", "degenerate", "root_modifier", "arguments",
+                                           "modules", "children"));
+
+}  // namespace
+}  // namespace bspcsg::eval
+
+namespace bspcsg::eval {
+namespace {
+
+TEST(Files, UseImportsDefinitionsOnly) {
+  auto r = testing::RunFile(std::string(BSPCSG_TEST_DATA) + "/eval/modules.scad");
+  ASSERT_TRUE(r.ok);
+  // lib/util.scad's echo() never runs; its functions see its own variables (lib_var).
+  EXPECT_EQ(r.echo, "ECHO: parent = undef\nECHO: \"inner\", \"outer\", 2\n");
+  ASSERT_EQ(r.result.filesRead.size(), 2u);
+  EXPECT_NE(r.result.filesRead[0].find("modules.scad"), std::string::npos);
+  EXPECT_NE(r.result.filesRead[1].find("lib/util.scad"), std::string::npos);
+}
 
 }  // namespace
 }  // namespace bspcsg::eval

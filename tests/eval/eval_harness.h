@@ -36,4 +36,24 @@ inline Run RunScript(const std::string& text, std::vector<std::string> defines =
   return r;
 }
 
+// Runs a script file from disk (so include/use resolve next to it).
+inline Run RunFile(const std::string& path) {
+  Run r;
+  front::SourceManager sources;
+  front::Diagnostics diags(&sources);
+  std::ostringstream diagOut;
+  diags.SetStream(&diagOut);
+  std::ostringstream echo;
+  EvalOptions opts;
+  opts.echo = &echo;
+  opts.preview = true;
+  auto id = sources.LoadFile(path);
+  if (!id) return r;
+  r.result = Evaluate(sources, diags, *id, opts);
+  r.ok = r.result.ok;
+  r.echo = echo.str();
+  for (const auto& d : diags.All()) r.diagnostics += diags.FormatHeader(d) + "\n";
+  return r;
+}
+
 }  // namespace bspcsg::eval::testing
