@@ -98,6 +98,61 @@ Result<Polygon2d> Hull2d(const std::vector<Polygon2d>& shapes) {
 }
 
 namespace {
+// The raw convolution quads of closed paths `pattern` and `path` (Clipper's internal Minkowski,
+// which OpenSCAD calls without Clipper's own union): quad (i, j) joins pattern points j, j+1
+// placed at path points i, i+1, turned counter-clockwise.
+void ConvolutionQuads(const ClipperLib::Path& pattern, const ClipperLib::Path& path,
+                      ClipperLib::Paths* out) {
+  size_t m = pattern.size(), n = path.size();
+  if (m == 0 || n == 0) return;
+  auto at = [&](size_t i, size_t j) {
+    return ClipperLib::IntPoint(path[i % n].X + pattern[j % m].X, path[i % n].Y + pattern[j % m].Y);
+  };
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < m; ++j) {
+      ClipperLib::Path quad = {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
+      if (!ClipperLib::Orientation(quad)) std::reverse(quad.begin(), quad.end());
+      out->push_back(std::move(quad));
+    }
+}
+
+// Adds `a` translated by the first point of every positive path of `b`.
+void FillInsides(const ClipperLib::Paths& a, const ClipperLib::Paths& b, ClipperLib::Paths* out) {
+  for (const auto& bp : b) {
+    if (bp.empty() || !ClipperLib::Orientation(bp)) continue;
+    for (const auto& ap : a) {
+      ClipperLib::Path moved = ap;
+      for (auto& pt : moved) pt.X += bp[0].X, pt.Y += bp[0].Y;
+      out->push_back(std::move(moved));
+    }
+  }
+}
+}  // namespace
+
+Result<Polygon2d> Minkowski2d(const std::vector<Polygon2d>& shapes) {
+  if (shapes.empty()) return Success(Polygon2d{});
+  if (shapes.size() == 1) return Success(shapes[0]);
+  ClipperLib::Paths lhs;
+  if (!clip::ToPaths(shapes[0], &lhs)) return Result<Polygon2d>::Fail(kRangeError);
+  ClipperLib::Clipper c;
+  for (size_t i = 1; i < shapes.size(); ++i) {
+    ClipperLib::Paths rhs, terms;
+    if (!clip::ToPaths(shapes[i], &rhs)) return Result<Polygon2d>::Fail(kRangeError);
+    for (const auto& rp : rhs)
+      for (const auto& lp : lhs) ConvolutionQuads(lp, rp, &terms);
+    FillInsides(lhs, rhs, &terms);
+    FillInsides(rhs, lhs, &terms);
+    c.Clear();
+    c.AddPaths(terms, ClipperLib::ptSubject, true);
+    if (i + 1 != shapes.size())
+      c.Execute(ClipperLib::ctUnion, lhs, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  }
+  ClipperLib::PolyTree tree;
+  c.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  return Success(clip::FromTree(tree));
+}
+
+namespace {
 using Seg = std::pair<Vec2, Vec2>;
 
 // Directed section segments of a closed triangle mesh with the plane z = 0, vertices at z = 0

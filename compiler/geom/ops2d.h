@@ -32,6 +32,11 @@ Result<Polygon2d> Offset(const Polygon2d& shape, const OffsetParams& p);
 // CGAL convex_hull_2 result).
 Result<Polygon2d> Hull2d(const std::vector<Polygon2d>& shapes);
 
+// minkowski() of 2D shapes, folded left to right (OpenSCAD's ClipperUtils::applyMinkowski):
+// outline-by-outline convolutions, plus each shape translated by a point of every positive
+// outline of the other (to fill the insides), unioned with non-zero fill. One shape: as is.
+Result<Polygon2d> Minkowski2d(const std::vector<Polygon2d>& shapes);
+
 // projection(): cut=false → shadow: every face projected and turned up, unioned twice (the
 // second StrictlySimple) as OpenSCAD does; quantised. cut=true → the section of the closed mesh
 // with z=0: exact (unquantised, like OpenSCAD's Nef section; rounding-level collinear points

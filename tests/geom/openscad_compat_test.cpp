@@ -280,6 +280,18 @@ std::map<std::string, std::function<Result<Polygon2d>()>> Cases2() {
     return Polygon({{0, 0}, {10, 0}, {10, 10}, {0, 10}, {2, 2}, {8, 2}, {8, 8}, {2, 8}},
                    std::vector<std::vector<int64_t>>{{0, 1, 2, 3}, {4, 5, 6, 7}});
   };
+  m["2d_minkowski_square_circle"] = [] {
+    return Minkowski2d({Must(Square({3, 1}, false)), Must(Circle(0.5, Fn(8)))});
+  };
+  m["2d_minkowski_hole"] = [] {
+    return Minkowski2d({Must(Boolean2d(Op2d::kDifference,
+                                       {Must(Square({6, 6}, true)), Must(Square({4, 4}, true))})),
+                        Must(Square({0.5, 0.5}, true))});
+  };
+  m["2d_minkowski_three"] = [] {
+    return Minkowski2d({Must(Square({1, 1}, false)), Must(Circle(0.3, Fn(6))),
+                        Must(Polygon({{0, 0}, {1, 0}, {0, 1}}, std::nullopt))});
+  };
   m["2d_mirror"] = [] { return Transform(Must(Circle(1, Fn(5))), {-1, 0, 0, 0, 1, 0}); };
   return m;
 }
