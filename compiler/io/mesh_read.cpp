@@ -71,7 +71,8 @@ bool ParseInt(std::string_view tok, int64_t* v) {
 // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "'" + std::string(...).
 std::string Quote(std::string_view s) {
   std::string q(1, '\'');
-  q.append(s.substr(0, 40));
+  for (char c : s.substr(0, 40))  // control bytes (binary garbage) would garble the one line
+    q.push_back(static_cast<unsigned char>(c) < 0x20 || c == 0x7f ? '?' : c);
   if (s.size() > 40) q.append("...");
   q.push_back('\'');
   return q;
