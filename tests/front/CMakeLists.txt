@@ -13,4 +13,4 @@ target_link_libraries(front_tests PRIVATE bspcsg_front GTest::gtest_main)
 target_include_directories(front_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(front_tests PRIVATE
   BSPCSG_FRONT_MALFORMED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/malformed")
-gtest_discover_tests(front_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(front_tests TEST_PREFIX "front." DISCOVERY_TIMEOUT 60)

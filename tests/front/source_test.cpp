@@ -161,6 +161,26 @@ TEST(Include, IsTextualEvenInsideAnExpression) {
   EXPECT_EQ(l.dump, "(= x (+ 40 2))\n");
 }
 
+TEST(Include, InsideAModuleBody) {
+  TempDir t;
+  t.Write("body.scad", "cube(s);\nt = s * 2;\n");
+  std::string main = t.Write("main.scad", "module m(s) {\n  include <body.scad>\n  sphere(t);\n}\n");
+  SourceManager sm;
+  Loaded l = ParsePath(sm, main);
+  EXPECT_EQ(l.diags, "");
+  EXPECT_EQ(l.dump, "(module m (s) (inst cube (s)) (= t (* s 2)) (inst sphere (t)))\n");
+}
+
+TEST(Include, UseInsideAnIncludedModuleBodyIsAnError) {
+  TempDir t;
+  t.Write("lib.scad", "cube();\n");
+  t.Write("body.scad", "use <lib.scad>\n");
+  std::string main = t.Write("main.scad", "module m() {\n  include <body.scad>\n}\n");
+  SourceManager sm;
+  Loaded l = ParsePath(sm, main);
+  EXPECT_EQ(l.diags, "1:1: error: 'use' is only allowed at file level\n");
+}
+
 TEST(Include, SameFileTwiceIsNotACycle) {
   TempDir t;
   t.Write("a.scad", "cube();\n");
