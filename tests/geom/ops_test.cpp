@@ -1,4 +1,5 @@
 // tests/geom/ops_test.cpp — exact 3D hull, Minkowski pieces, ear clipping, projection.
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -237,4 +238,21 @@ TEST(Triangulate, RandomClipperShapesExtrudeClosed) {
       EXPECT_NEAR(Volume(m.value), SignedArea(s), 1e-9 * (1 + SignedArea(s)));
     }
   }
+}
+
+TEST(Hull3D, ShuffledGridWithInexactSteps) {
+  // 11³ points on a 0.1 grid (not exact in binary): faces full of coplanar and collinear
+  // points; only the 8 corners survive.
+  std::vector<Vec3> pts;
+  for (int i = 0; i <= 10; ++i)
+    for (int j = 0; j <= 10; ++j)
+      for (int k = 0; k <= 10; ++k) pts.push_back({i * 0.1, j * 0.1, k * 0.1});
+  std::mt19937 rng(3);
+  std::shuffle(pts.begin(), pts.end(), rng);
+  auto h = Hull3D(pts);
+  ASSERT_TRUE(h.Ok());
+  EXPECT_EQ(h.value.vertices.size(), 8u);
+  EXPECT_EQ(h.value.faces.size(), 12u);
+  ExpectClosed(h.value);
+  EXPECT_NEAR(Volume(h.value), 1.0, 1e-12);
 }
