@@ -14,7 +14,8 @@ add_dependencies(cli_tests bspcsg)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 
 # Real-mesh check against an independent implementation (PyPI manifold3d, installed into a venv
-# under the build dir by setup_python.sh): bunny ∪/−/∩ the bunny shifted by (0.3, 0.1, 0).
+# under the build dir by setup_python.sh): spot and bunny ∪/−/∩ themselves shifted by
+# (0.3, 0.1, 0). (xor is left out: A−B and B−A touch along edges, see cli_boolean_test.cpp.)
 # Needs a working kernel and network access to PyPI, so it is OFF by default.
 option(BSPCSG_REAL_MESH_TESTS "Compare bspcsg booleans of real meshes with manifold3d" OFF)
 if(BSPCSG_REAL_MESH_TESTS)
@@ -27,14 +28,17 @@ if(BSPCSG_REAL_MESH_TESTS)
     set(_venv_rc 1)
   endif()
   if(_venv_rc EQUAL 0)
-    foreach(op union difference intersection)
-      add_test(NAME CliRealMesh.Bunny_${op}
-               COMMAND ${_venv}/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/independent_volume.py
-                       --bspcsg $<TARGET_FILE:bspcsg> --op ${op}
-                       --mesh ${BSPCSG_TEST_DATA}/meshes/bunny_closed_26k.obj
-                       --shift 0.3 0.1 0 --tolerance 1e-6
-                       --workdir ${CMAKE_CURRENT_BINARY_DIR}/real_mesh_${op})
-      set_tests_properties(CliRealMesh.Bunny_${op} PROPERTIES TIMEOUT 600)
+    foreach(mesh spot bunny_closed_26k)
+      foreach(op union difference intersection)
+        set(_name CliRealMesh.${mesh}_${op})
+        add_test(NAME ${_name}
+                 COMMAND ${_venv}/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/independent_volume.py
+                         --bspcsg $<TARGET_FILE:bspcsg> --op ${op}
+                         --mesh ${BSPCSG_TEST_DATA}/meshes/${mesh}.obj
+                         --shift 0.3 0.1 0 --tolerance 1e-6
+                         --workdir ${CMAKE_CURRENT_BINARY_DIR}/real_mesh_${mesh}_${op})
+        set_tests_properties(${_name} PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "1 passed, 0 failed")
+      endforeach()
     endforeach()
   else()
     message(WARNING "BSPCSG_REAL_MESH_TESTS: python venv with manifold3d unavailable; "
