@@ -256,6 +256,8 @@ int main(int argc, char** argv) {
        pair(m.beethoven, sphereB, kBal)},
       {"Pig ∪ Mushroom", Op::kUnion, {&m.pig, &mushroomP}, pair(m.pig, mushroomP, kBal)},
       {"Bunny ∩ Knot", Op::kIntersection, {&m.bunny, &knotB}, pair(m.bunny, knotB, kBal)},
+      {"Bunny ∩ Knot (kernel default: axis-balanced)", Op::kIntersection, {&m.bunny, &knotB},
+       pair(m.bunny, knotB, Heuristic::kAxisBalanced)},
       {"Beethoven ∩ Goblet", Op::kIntersection, {&m.beethoven, &gobletB},
        pair(m.beethoven, gobletB, kBal)},
       {"(Pig ∪ Mushroom) ∩ Beethoven", Op::kIntersection, {&m.pig, &mushroomP, &beethovenP},
@@ -299,7 +301,7 @@ int main(int argc, char** argv) {
     }
   for (auto& [row, r] : results) {
     if (row->name == rows[0].name || row->name.find("Sphere") != std::string::npos ||
-        row->name.find("Goblet") != std::string::npos)
+        row->name.find("Goblet") != std::string::npos || row->name.find("default") != std::string::npos)
       continue;  // the paper's Table 1 lists only these three repeated operations
     double before = Internal(r.uncollapsed), after = InternalDistinct(r.alg2);
     std::printf("| %s | %.0f | %.0f | %.1f %% |\n", row->name.c_str(), before, after,
