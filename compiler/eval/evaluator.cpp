@@ -979,14 +979,8 @@ const Node* Interpreter::ControlModule(const ModuleCallStmt& call, const ScopePt
     Hoist(plan, *block);
     for (const BodyPlan::Assign& a : plan.assigns) block->Set(a.name, Eval(*a.value, block));
     std::vector<const Node*> nodes;
-    // Evaluate children() bodies outside the module's own frame accounting.
-    std::vector<std::string> saved;
-    if (!moduleStack_.empty()) {
-      saved.push_back(moduleStack_.back());
-      moduleStack_.pop_back();
-    }
+    // The module stays on the module stack while its children run (parent_module()).
     for (size_t i : pick) Instantiate(*insts[i], block, nodes);
-    for (auto& n : saved) moduleStack_.push_back(n);
     // children(i) is the child itself; children(), children([..]) and ranges are a group
     // (empty or not, as OpenSCAD prints them).
     if (!args.empty() && args[0].value.IsNumber()) return nodes.empty() ? nullptr : nodes[0];
