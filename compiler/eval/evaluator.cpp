@@ -867,8 +867,19 @@ const Node* Interpreter::UserModule(const ModuleDefStmt& def, const ScopePtr& de
   body->Set(sChildren_, Value::Number(static_cast<double>(frame.childCount)));
   body->Set(sParentModules_, Value::Number(static_cast<double>(moduleStack_.size())));
   BindParams(def.params, args, defScope, *body, call.loc);
+  const BodyPlan& plan = Plan(def.body);
+  for (const BodyPlan::Assign& a : plan.assigns) {
+    ExprKind k = a.value->kind;
+    bool literal = k == ExprKind::kNumber || k == ExprKind::kString || k == ExprKind::kBool ||
+                   k == ExprKind::kUndef;
+    if (!literal) continue;
+    for (const Parameter& p : def.params)
+      if (p.name == a.name)
+        Warning(a.loc, "Module " + def.name.Str() + ": Parameter " + a.name.Str() +
+                           " is overwritten with a literal");
+  }
   std::vector<const Node*> nodes;
-  ExecBody(def.body, body, nodes);
+  ExecBody(def.body, body, nodes, &plan);
   return Group(std::move(nodes));
 }
 
