@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <stdexcept>
+#include <string>
 
 #include "geom/clipper_bridge.h"
 #include "geom/predicates.h"
@@ -15,7 +17,7 @@ constexpr double kMiterLimit = 1000000.0;  // OpenSCAD's offset(delta=) miter li
 const char* kRangeError = "2D coordinates out of range (limit kMaxClipperCoord)";
 }  // namespace
 
-Result<Polygon2d> Boolean2d(Op2d op, const std::vector<Polygon2d>& shapes) {
+static Result<Polygon2d> Boolean2dImpl(Op2d op, const std::vector<Polygon2d>& shapes) {
   if (shapes.empty()) return Success(Polygon2d{});
   if (shapes.size() == 1) return Success(shapes[0]);  // OpenSCAD passes a lone child through
   std::vector<ClipperLib::Paths> all(shapes.size());
@@ -44,7 +46,7 @@ Result<Polygon2d> Boolean2d(Op2d op, const std::vector<Polygon2d>& shapes) {
   return Success(clip::FromTree(result));
 }
 
-Result<Polygon2d> Offset(const Polygon2d& shape, const OffsetParams& p) {
+static Result<Polygon2d> OffsetImpl(const Polygon2d& shape, const OffsetParams& p) {
   if (!std::isfinite(p.amount)) return Result<Polygon2d>::Fail("offset(): amount must be finite");
   if (shape.Empty()) return Success(Polygon2d{});
   ClipperLib::JoinType join = p.round     ? ClipperLib::jtRound
@@ -129,7 +131,7 @@ void FillInsides(const ClipperLib::Paths& a, const ClipperLib::Paths& b, Clipper
 }
 }  // namespace
 
-Result<Polygon2d> Minkowski2d(const std::vector<Polygon2d>& shapes) {
+static Result<Polygon2d> Minkowski2dImpl(const std::vector<Polygon2d>& shapes) {
   if (shapes.empty()) return Success(Polygon2d{});
   if (shapes.size() == 1) return Success(shapes[0]);
   ClipperLib::Paths lhs;
@@ -238,7 +240,7 @@ void RemoveCollinear(std::vector<Vec2>* loop) {
 }
 }  // namespace
 
-Result<Polygon2d> Projection(const PolyMesh& mesh, bool cut) {
+static Result<Polygon2d> ProjectionImpl(const PolyMesh& mesh, bool cut) {
   for (const Vec3& v : mesh.vertices)
     for (double c : v)
       if (!std::isfinite(c) || std::fabs(c) * kClipperScale > kMaxClipperCoord)
@@ -291,6 +293,33 @@ Result<Polygon2d> Projection(const PolyMesh& mesh, bool cut) {
     }
   c.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
   return Success(clip::FromTree(tree));
+}
+
+// Clipper throws (e.g. "Coordinate outside allowed range"); no exception leaves this library.
+template <class F>
+static Result<Polygon2d> Guarded(const char* what, F f) {
+  try {
+    return f();
+  } catch (const std::exception& e) {
+    return Result<Polygon2d>::Fail(std::string(what) + ": " + e.what());
+  } catch (...) {
+    return Result<Polygon2d>::Fail(std::string(what) + ": 2D geometry library failure");
+  }
+}
+
+Result<Polygon2d> Boolean2d(Op2d op, const std::vector<Polygon2d>& shapes) {
+  return Guarded("2D boolean", [&] { return Boolean2dImpl(op, shapes); });
+}
+Result<Polygon2d> Offset(const Polygon2d& shape, const OffsetParams& p) {
+  if (std::fabs(p.amount) * kClipperScale > kMaxClipperCoord / 4)
+    return Result<Polygon2d>::Fail("offset(): amount out of range (limit kMaxClipperCoord)");
+  return Guarded("offset()", [&] { return OffsetImpl(shape, p); });
+}
+Result<Polygon2d> Minkowski2d(const std::vector<Polygon2d>& shapes) {
+  return Guarded("minkowski()", [&] { return Minkowski2dImpl(shapes); });
+}
+Result<Polygon2d> Projection(const PolyMesh& mesh, bool cut) {
+  return Guarded("projection()", [&] { return ProjectionImpl(mesh, cut); });
 }
 
 }  // namespace bspcsg::geom

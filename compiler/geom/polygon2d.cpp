@@ -51,9 +51,15 @@ Polygon2d FromTree(const ClipperLib::PolyTree& tree) {
 }
 
 void SanitizeTree(const ClipperLib::Paths& paths, ClipperLib::PolyTree* out) {
-  ClipperLib::Clipper clipper;
-  clipper.AddPaths(paths, ClipperLib::ptSubject, true);
-  clipper.Execute(ClipperLib::ctUnion, *out, ClipperLib::pftEvenOdd);
+  // Inputs went through ToPath (range-checked), so Clipper's range exception cannot fire;
+  // guard anyway: a failed sanitise yields an empty shape, as OpenSCAD's "skipping" does.
+  try {
+    ClipperLib::Clipper clipper;
+    clipper.AddPaths(paths, ClipperLib::ptSubject, true);
+    clipper.Execute(ClipperLib::ctUnion, *out, ClipperLib::pftEvenOdd);
+  } catch (...) {
+    out->Clear();
+  }
 }
 
 bool SanitizedPaths(const Polygon2d& poly, ClipperLib::Paths* out) {

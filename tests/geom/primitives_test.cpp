@@ -6,6 +6,7 @@
 
 #include "geom/extrude.h"
 #include "geom/fragments.h"
+#include "geom/ops2d.h"
 #include "geom/resize.h"
 #include "geom_test_util.h"
 
@@ -234,4 +235,21 @@ TEST(LinearExtrude, ZeroScaleOneAxisRidgeIsClosed) {
   ASSERT_TRUE(r.Ok());
   ExpectClosed(r.value);
   EXPECT_NEAR(Volume(r.value), A * 3 / 2, 0.01 * A * 3 / 2);
+}
+
+TEST(Ops2d, HugeCoordinatesAreErrorsNotExceptions) {
+  auto sq = Square({1, 1}, false).value;
+  OffsetParams p;
+  p.amount = 1e12;
+  EXPECT_FALSE(Offset(sq, p).Ok());
+  auto big = Square({1e7, 1e7}, false).value;  // fine for Clipper
+  EXPECT_TRUE(Boolean2d(Op2d::kUnion, {big, sq}).Ok());
+  auto huge = Square({1e200, 1}, false).value;
+  EXPECT_FALSE(Boolean2d(Op2d::kUnion, {huge, sq}).Ok());
+  EXPECT_FALSE(Minkowski2d({huge, sq}).Ok());
+  auto nan = sq;
+  nan.outlines[0].vertices[0][0] = NAN;
+  EXPECT_FALSE(Boolean2d(Op2d::kDifference, {sq, nan}).Ok());
+  EXPECT_FALSE(LinearExtrude(nan, {}).Ok());
+  EXPECT_FALSE(RotateExtrude(nan, {}).Ok());
 }
