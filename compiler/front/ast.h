@@ -112,9 +112,13 @@ struct Expr {
   Expr& operator=(const Expr&) = delete;
 
   template <class T>
-  const T& As() const { return static_cast<const T&>(*this); }
+  const T& As() const {
+    return static_cast<const T&>(*this);
+  }
   template <class T>
-  T& As() { return static_cast<T&>(*this); }
+  T& As() {
+    return static_cast<T&>(*this);
+  }
   // True for the kLc* kinds (list-comprehension elements).
   bool IsComprehension() const { return kind >= ExprKind::kLcFor; }
 };
@@ -271,9 +275,13 @@ struct Stmt {
   Stmt& operator=(const Stmt&) = delete;
 
   template <class T>
-  const T& As() const { return static_cast<const T&>(*this); }
+  const T& As() const {
+    return static_cast<const T&>(*this);
+  }
   template <class T>
-  T& As() { return static_cast<T&>(*this); }
+  T& As() {
+    return static_cast<T&>(*this);
+  }
 };
 
 struct AssignmentStmt : Stmt {

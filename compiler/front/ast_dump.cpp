@@ -26,12 +26,23 @@ class Dumper {
     out += '"';
     for (char c : s) {
       switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\t': out += "\\t"; break;
-        case '\r': out += "\\r"; break;
-        default: out += c;
+        case '"':
+          out += "\\\"";
+          break;
+        case '\\':
+          out += "\\\\";
+          break;
+        case '\n':
+          out += "\\n";
+          break;
+        case '\t':
+          out += "\\t";
+          break;
+        case '\r':
+          out += "\\r";
+          break;
+        default:
+          out += c;
       }
     }
     out += '"';
@@ -75,11 +86,21 @@ class Dumper {
   }
   void Expr(const front::Expr& e) {
     switch (e.kind) {
-      case ExprKind::kNumber: Number(e.As<NumberExpr>().value); return;
-      case ExprKind::kString: String(e.As<StringExpr>().value); return;
-      case ExprKind::kBool: out += e.As<BoolExpr>().value ? "true" : "false"; return;
-      case ExprKind::kUndef: out += "undef"; return;
-      case ExprKind::kIdent: out += e.As<IdentExpr>().name.Str(); return;
+      case ExprKind::kNumber:
+        Number(e.As<NumberExpr>().value);
+        return;
+      case ExprKind::kString:
+        String(e.As<StringExpr>().value);
+        return;
+      case ExprKind::kBool:
+        out += e.As<BoolExpr>().value ? "true" : "false";
+        return;
+      case ExprKind::kUndef:
+        out += "undef";
+        return;
+      case ExprKind::kIdent:
+        out += e.As<IdentExpr>().name.Str();
+        return;
       case ExprKind::kVector: {
         out += "(vec";
         for (const ExprPtr& x : e.As<VectorExpr>().elements) Opt(x);

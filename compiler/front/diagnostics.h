@@ -41,11 +41,15 @@ class Diagnostics {
 
   // Records (and unless quiet prints) one diagnostic. Thread-safe.
   void Report(Severity severity, SourceLoc loc, std::string message);
-  void Error(SourceLoc loc, std::string message) { Report(Severity::kError, loc, std::move(message)); }
+  void Error(SourceLoc loc, std::string message) {
+    Report(Severity::kError, loc, std::move(message));
+  }
   void Warning(SourceLoc loc, std::string message) {
     Report(Severity::kWarning, loc, std::move(message));
   }
-  void Note(SourceLoc loc, std::string message) { Report(Severity::kNote, loc, std::move(message)); }
+  void Note(SourceLoc loc, std::string message) {
+    Report(Severity::kNote, loc, std::move(message));
+  }
 
   int ErrorCount() const { return errors_; }
   int WarningCount() const { return warnings_; }

@@ -1,13 +1,14 @@
 // front/lexer.cpp — the hand-written lexer (see lexer.h and grammar/bspcsg.ebnf, "Lexical").
 #include "front/lexer.h"
 
+#include <locale.h>
+
 #include <charconv>
-#include <cmath>
 #include <clocale>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <locale.h>
 
 #include "front/parser.h"  // kMaxIncludeDepth
 
@@ -100,57 +101,108 @@ constexpr Keyword kKeywords[] = {
 
 const char* TokName(Tok t) {
   switch (t) {
-    case Tok::kEof: return "end of file";
-    case Tok::kError: return "invalid token";
-    case Tok::kNumber: return "number";
-    case Tok::kString: return "string";
-    case Tok::kIdent: return "identifier";
-    case Tok::kUse: return "'use'";
-    case Tok::kModule: return "'module'";
-    case Tok::kFunction: return "'function'";
-    case Tok::kIf: return "'if'";
-    case Tok::kElse: return "'else'";
-    case Tok::kLet: return "'let'";
-    case Tok::kAssert: return "'assert'";
-    case Tok::kEcho: return "'echo'";
-    case Tok::kFor: return "'for'";
-    case Tok::kEach: return "'each'";
-    case Tok::kTrue: return "'true'";
-    case Tok::kFalse: return "'false'";
-    case Tok::kUndef: return "'undef'";
-    case Tok::kLParen: return "'('";
-    case Tok::kRParen: return "')'";
-    case Tok::kLBracket: return "'['";
-    case Tok::kRBracket: return "']'";
-    case Tok::kLBrace: return "'{'";
-    case Tok::kRBrace: return "'}'";
-    case Tok::kComma: return "','";
-    case Tok::kSemicolon: return "';'";
-    case Tok::kColon: return "':'";
-    case Tok::kQuestion: return "'?'";
-    case Tok::kAssign: return "'='";
-    case Tok::kDot: return "'.'";
-    case Tok::kPlus: return "'+'";
-    case Tok::kMinus: return "'-'";
-    case Tok::kStar: return "'*'";
-    case Tok::kSlash: return "'/'";
-    case Tok::kPercent: return "'%'";
-    case Tok::kCaret: return "'^'";
-    case Tok::kBang: return "'!'";
-    case Tok::kHash: return "'#'";
-    case Tok::kTilde: return "'~'";
-    case Tok::kLt: return "'<'";
-    case Tok::kLe: return "'<='";
-    case Tok::kGt: return "'>'";
-    case Tok::kGe: return "'>='";
-    case Tok::kEqEq: return "'=='";
-    case Tok::kNe: return "'!='";
-    case Tok::kAndAnd: return "'&&'";
-    case Tok::kOrOr: return "'||'";
-    case Tok::kAmp: return "'&'";
-    case Tok::kPipe: return "'|'";
-    case Tok::kShl: return "'<<'";
-    case Tok::kShr: return "'>>'";
+    case Tok::kEof:
+      return "end of file";
+    case Tok::kError:
+      return "invalid token";
+    case Tok::kNumber:
+      return "number";
+    case Tok::kString:
+      return "string";
+    case Tok::kIdent:
+      return "identifier";
+    case Tok::kUse:
+      return "'use'";
+    case Tok::kModule:
+      return "'module'";
+    case Tok::kFunction:
+      return "'function'";
+    case Tok::kIf:
+      return "'if'";
+    case Tok::kElse:
+      return "'else'";
+    case Tok::kLet:
+      return "'let'";
+    case Tok::kAssert:
+      return "'assert'";
+    case Tok::kEcho:
+      return "'echo'";
+    case Tok::kFor:
+      return "'for'";
+    case Tok::kEach:
+      return "'each'";
+    case Tok::kTrue:
+      return "'true'";
+    case Tok::kFalse:
+      return "'false'";
+    case Tok::kUndef:
+      return "'undef'";
+    case Tok::kLParen:
+      return "'('";
+    case Tok::kRParen:
+      return "')'";
+    case Tok::kLBracket:
+      return "'['";
+    case Tok::kRBracket:
+      return "']'";
+    case Tok::kLBrace:
+      return "'{'";
+    case Tok::kRBrace:
+      return "'}'";
+    case Tok::kComma:
+      return "','";
+    case Tok::kSemicolon:
+      return "';'";
+    case Tok::kColon:
+      return "':'";
+    case Tok::kQuestion:
+      return "'?'";
+    case Tok::kAssign:
+      return "'='";
+    case Tok::kDot:
+      return "'.'";
+    case Tok::kPlus:
+      return "'+'";
+    case Tok::kMinus:
+      return "'-'";
+    case Tok::kStar:
+      return "'*'";
+    case Tok::kSlash:
+      return "'/'";
+    case Tok::kPercent:
+      return "'%'";
+    case Tok::kCaret:
+      return "'^'";
+    case Tok::kBang:
+      return "'!'";
+    case Tok::kHash:
+      return "'#'";
+    case Tok::kTilde:
+      return "'~'";
+    case Tok::kLt:
+      return "'<'";
+    case Tok::kLe:
+      return "'<='";
+    case Tok::kGt:
+      return "'>'";
+    case Tok::kGe:
+      return "'>='";
+    case Tok::kEqEq:
+      return "'=='";
+    case Tok::kNe:
+      return "'!='";
+    case Tok::kAndAnd:
+      return "'&&'";
+    case Tok::kOrOr:
+      return "'||'";
+    case Tok::kAmp:
+      return "'&'";
+    case Tok::kPipe:
+      return "'|'";
+    case Tok::kShl:
+      return "'<<'";
+    case Tok::kShr:
+      return "'>>'";
   }
   return "token";
 }
@@ -221,9 +273,11 @@ bool Lexer::SkipSpaceAndComments() {
           break;
         }
       }
-    } else if (c == 0xC2 && f.pos + 1 < f.size && static_cast<unsigned char>(t[f.pos + 1]) == 0xA0) {
+    } else if (c == 0xC2 && f.pos + 1 < f.size &&
+               static_cast<unsigned char>(t[f.pos + 1]) == 0xA0) {
       f.pos += 2;  // U+00A0 no-break space
-    } else if (c == 0xEF && f.pos + 2 < f.size && static_cast<unsigned char>(t[f.pos + 1]) == 0xBB &&
+    } else if (c == 0xEF && f.pos + 2 < f.size &&
+               static_cast<unsigned char>(t[f.pos + 1]) == 0xBB &&
                static_cast<unsigned char>(t[f.pos + 2]) == 0xBF) {
       f.pos += 3;  // U+FEFF byte order mark
     } else if (c == 0xA0) {
@@ -290,37 +344,62 @@ Token Lexer::Next() {
       return Make(no, start, loc);
     };
     switch (c) {
-      case '(': return Make(Tok::kLParen, start, loc);
-      case ')': return Make(Tok::kRParen, start, loc);
-      case '[': return Make(Tok::kLBracket, start, loc);
-      case ']': return Make(Tok::kRBracket, start, loc);
-      case '{': return Make(Tok::kLBrace, start, loc);
-      case '}': return Make(Tok::kRBrace, start, loc);
-      case ',': return Make(Tok::kComma, start, loc);
-      case ';': return Make(Tok::kSemicolon, start, loc);
-      case ':': return Make(Tok::kColon, start, loc);
-      case '?': return Make(Tok::kQuestion, start, loc);
-      case '.': return Make(Tok::kDot, start, loc);
-      case '+': return Make(Tok::kPlus, start, loc);
-      case '-': return Make(Tok::kMinus, start, loc);
-      case '*': return Make(Tok::kStar, start, loc);
-      case '/': return Make(Tok::kSlash, start, loc);
-      case '%': return Make(Tok::kPercent, start, loc);
-      case '^': return Make(Tok::kCaret, start, loc);
-      case '#': return Make(Tok::kHash, start, loc);
-      case '~': return Make(Tok::kTilde, start, loc);
-      case '=': return two('=', Tok::kEqEq, Tok::kAssign);
-      case '!': return two('=', Tok::kNe, Tok::kBang);
-      case '&': return two('&', Tok::kAndAnd, Tok::kAmp);
-      case '|': return two('|', Tok::kOrOr, Tok::kPipe);
+      case '(':
+        return Make(Tok::kLParen, start, loc);
+      case ')':
+        return Make(Tok::kRParen, start, loc);
+      case '[':
+        return Make(Tok::kLBracket, start, loc);
+      case ']':
+        return Make(Tok::kRBracket, start, loc);
+      case '{':
+        return Make(Tok::kLBrace, start, loc);
+      case '}':
+        return Make(Tok::kRBrace, start, loc);
+      case ',':
+        return Make(Tok::kComma, start, loc);
+      case ';':
+        return Make(Tok::kSemicolon, start, loc);
+      case ':':
+        return Make(Tok::kColon, start, loc);
+      case '?':
+        return Make(Tok::kQuestion, start, loc);
+      case '.':
+        return Make(Tok::kDot, start, loc);
+      case '+':
+        return Make(Tok::kPlus, start, loc);
+      case '-':
+        return Make(Tok::kMinus, start, loc);
+      case '*':
+        return Make(Tok::kStar, start, loc);
+      case '/':
+        return Make(Tok::kSlash, start, loc);
+      case '%':
+        return Make(Tok::kPercent, start, loc);
+      case '^':
+        return Make(Tok::kCaret, start, loc);
+      case '#':
+        return Make(Tok::kHash, start, loc);
+      case '~':
+        return Make(Tok::kTilde, start, loc);
+      case '=':
+        return two('=', Tok::kEqEq, Tok::kAssign);
+      case '!':
+        return two('=', Tok::kNe, Tok::kBang);
+      case '&':
+        return two('&', Tok::kAndAnd, Tok::kAmp);
+      case '|':
+        return two('|', Tok::kOrOr, Tok::kPipe);
       case '<':
         if (Peek() == '<') return two('<', Tok::kShl, Tok::kShl);
         return two('=', Tok::kLe, Tok::kLt);
       case '>':
         if (Peek() == '>') return two('>', Tok::kShr, Tok::kShr);
         return two('=', Tok::kGe, Tok::kGt);
-      case '"': return LexString(start, loc);
-      default: break;
+      case '"':
+        return LexString(start, loc);
+      default:
+        break;
     }
     // Not a token: report and skip the character (a non-ASCII one with the rest of its word).
     --f.pos;
@@ -360,8 +439,7 @@ Token Lexer::LexInvalidWord(uint32_t start, uint32_t badPos) {
   SourceLoc badLoc{f.file, f.line, badPos - f.lineStart + 1};
   uint32_t cp = 0;
   bool valid = true;
-  DecodeUtf8(reinterpret_cast<const unsigned char*>(f.text + badPos), f.size - badPos, &cp,
-             &valid);
+  DecodeUtf8(reinterpret_cast<const unsigned char*>(f.text + badPos), f.size - badPos, &cp, &valid);
   f.pos = start;
   while (f.pos < f.size) {
     if (IsIdentChar(f.text[f.pos]) || f.text[f.pos] == '$') {
@@ -503,12 +581,28 @@ Token Lexer::LexString(uint32_t start, SourceLoc loc) {
     if (f.pos >= f.size) continue;  // reported as unterminated on the next round
     char e = t[f.pos];
     switch (e) {
-      case 'n': value += '\n'; ++f.pos; continue;
-      case 't': value += '\t'; ++f.pos; continue;
-      case 'r': value += '\r'; ++f.pos; continue;
-      case '\\': value += '\\'; ++f.pos; continue;
-      case '"': value += '"'; ++f.pos; continue;
-      default: break;
+      case 'n':
+        value += '\n';
+        ++f.pos;
+        continue;
+      case 't':
+        value += '\t';
+        ++f.pos;
+        continue;
+      case 'r':
+        value += '\r';
+        ++f.pos;
+        continue;
+      case '\\':
+        value += '\\';
+        ++f.pos;
+        continue;
+      case '"':
+        value += '"';
+        ++f.pos;
+        continue;
+      default:
+        break;
     }
     if (e == 'x' && Peek(1) >= '0' && Peek(1) <= '7' && HexValue(Peek(2)) >= 0) {
       int v = (Peek(1) - '0') * 16 + HexValue(Peek(2));
@@ -544,8 +638,8 @@ bool Lexer::LexPath(std::string* path, SourceLoc* pathEnd) {
   uint32_t p = f.pos;
   uint32_t line = f.line;
   uint32_t lineStart = f.lineStart;
-  while (p < f.size && (f.text[p] == ' ' || f.text[p] == '\t' || f.text[p] == '\r' ||
-                        f.text[p] == '\n')) {
+  while (p < f.size &&
+         (f.text[p] == ' ' || f.text[p] == '\t' || f.text[p] == '\r' || f.text[p] == '\n')) {
     if (f.text[p] == '\n') {
       ++line;
       lineStart = p + 1;
@@ -559,8 +653,8 @@ bool Lexer::LexPath(std::string* path, SourceLoc* pathEnd) {
   SourceLoc open = Here();
   ++f.pos;
   uint32_t begin = f.pos;
-  while (f.pos < f.size && f.text[f.pos] != '>' && f.text[f.pos] != '\n' &&
-         f.text[f.pos] != '\r' && f.text[f.pos] != '\t') {
+  while (f.pos < f.size && f.text[f.pos] != '>' && f.text[f.pos] != '\n' && f.text[f.pos] != '\r' &&
+         f.text[f.pos] != '\t') {
     ++f.pos;
   }
   if (f.pos >= f.size || f.text[f.pos] != '>') {

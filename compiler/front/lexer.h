@@ -24,25 +24,65 @@ enum class Tok : uint8_t {
   kIdent,   // Token::sym (also $-names)
   kUse,     // `use <path>`: Token::text = path
   // keywords
-  kModule, kFunction, kIf, kElse, kLet, kAssert, kEcho, kFor, kEach, kTrue, kFalse, kUndef,
+  kModule,
+  kFunction,
+  kIf,
+  kElse,
+  kLet,
+  kAssert,
+  kEcho,
+  kFor,
+  kEach,
+  kTrue,
+  kFalse,
+  kUndef,
   // punctuation and operators
-  kLParen, kRParen, kLBracket, kRBracket, kLBrace, kRBrace,
-  kComma, kSemicolon, kColon, kQuestion, kAssign, kDot,
-  kPlus, kMinus, kStar, kSlash, kPercent, kCaret, kBang, kHash, kTilde,
-  kLt, kLe, kGt, kGe, kEqEq, kNe, kAndAnd, kOrOr, kAmp, kPipe, kShl, kShr,
+  kLParen,
+  kRParen,
+  kLBracket,
+  kRBracket,
+  kLBrace,
+  kRBrace,
+  kComma,
+  kSemicolon,
+  kColon,
+  kQuestion,
+  kAssign,
+  kDot,
+  kPlus,
+  kMinus,
+  kStar,
+  kSlash,
+  kPercent,
+  kCaret,
+  kBang,
+  kHash,
+  kTilde,
+  kLt,
+  kLe,
+  kGt,
+  kGe,
+  kEqEq,
+  kNe,
+  kAndAnd,
+  kOrOr,
+  kAmp,
+  kPipe,
+  kShl,
+  kShr,
 };
 
 const char* TokName(Tok t);  // spelling for messages: "')'", "'module'", "number", ...
 
 struct Token {
   Tok kind = Tok::kEof;
-  SourceLoc loc;      // first character
-  SourceLoc end;      // just past the last character
+  SourceLoc loc;        // first character
+  SourceLoc end;        // just past the last character
   uint32_t offset = 0;  // byte offset of the token in its file's text
   uint32_t length = 0;  // byte length of the spelling
-  double number = 0;   // kNumber
-  Symbol sym;          // kIdent
-  std::string text;    // kString (decoded), kUse (path)
+  double number = 0;    // kNumber
+  Symbol sym;           // kIdent
+  std::string text;     // kString (decoded), kUse (path)
 };
 
 class Lexer {

@@ -81,10 +81,22 @@ class Parser {
   }
   static bool CanStartExpr(Tok t) {
     switch (t) {
-      case Tok::kNumber: case Tok::kString: case Tok::kIdent: case Tok::kTrue:
-      case Tok::kFalse: case Tok::kUndef: case Tok::kLParen: case Tok::kLBracket:
-      case Tok::kPlus: case Tok::kMinus: case Tok::kBang: case Tok::kTilde:
-      case Tok::kFunction: case Tok::kLet: case Tok::kAssert: case Tok::kEcho:
+      case Tok::kNumber:
+      case Tok::kString:
+      case Tok::kIdent:
+      case Tok::kTrue:
+      case Tok::kFalse:
+      case Tok::kUndef:
+      case Tok::kLParen:
+      case Tok::kLBracket:
+      case Tok::kPlus:
+      case Tok::kMinus:
+      case Tok::kBang:
+      case Tok::kTilde:
+      case Tok::kFunction:
+      case Tok::kLet:
+      case Tok::kAssert:
+      case Tok::kEcho:
         return true;
       default:
         return false;
@@ -155,8 +167,8 @@ class Parser {
                        " is not supported (OpenSCAD 2021.01 has no bitwise operators)");
   }
   [[gnu::noinline, gnu::cold]] void ErrorPrefixOperand(SourceLoc loc, Tok t) {
-    SoftError(loc, std::string(TokName(t)) +
-                       " expression used as an operand must be put in parentheses");
+    SoftError(
+        loc, std::string(TokName(t)) + " expression used as an operand must be put in parentheses");
   }
   [[gnu::noinline, gnu::cold]] void ErrorUnexpected() {
     if (Kind() == Tok::kEof) {
@@ -170,8 +182,7 @@ class Parser {
   }
   // True when the current token starts on a later line (or file) than the previous one ended.
   bool OnNewLine() const {
-    return prevEnd_.Valid() &&
-           (prevEnd_.file != Cur().loc.file || prevEnd_.line < Cur().loc.line);
+    return prevEnd_.Valid() && (prevEnd_.file != Cur().loc.file || prevEnd_.line < Cur().loc.line);
   }
   bool Expect(Tok t) {
     if (Match(t)) return true;
@@ -201,18 +212,22 @@ class Parser {
       // A statement ends after ';' or after its child block.
       if (prevKind_ == Tok::kSemicolon || prevKind_ == Tok::kRBrace) return;
       switch (Kind()) {
-        case Tok::kRBrace: case Tok::kModule: case Tok::kFunction: return;
+        case Tok::kRBrace:
+        case Tok::kModule:
+        case Tok::kFunction:
+          return;
         case Tok::kLBrace: {
           for (int open = 0; Kind() != Tok::kEof;) {
             if (Kind() == Tok::kLBrace) ++open;
             if (Kind() == Tok::kRBrace && --open == 0) break;
             Advance();
           }
-          Advance();  // the matching '}'
+          Advance();       // the matching '}'
           panic_ = false;  // lexical errors inside the skipped block need no recovery
           return;
         }
-        default: Advance();
+        default:
+          Advance();
       }
     }
     panic_ = false;
@@ -524,7 +539,11 @@ void Parser::ParseInstantiation(StmtList& out, bool statementLevel) {
     case Tok::kIf:
       stmt = ParseIfInstantiation();
       break;
-    case Tok::kIdent: case Tok::kFor: case Tok::kLet: case Tok::kAssert: case Tok::kEcho:
+    case Tok::kIdent:
+    case Tok::kFor:
+    case Tok::kLet:
+    case Tok::kAssert:
+    case Tok::kEcho:
     case Tok::kEach: {
       bool plainName = Kind() == Tok::kIdent;
       Symbol name = plainName ? Cur().sym : Symbol::Intern(lex_.Spelling(Cur()));
@@ -641,11 +660,15 @@ ExprPtr Parser::ParseExpr() {
   Nest nest(*this, Cur().loc);
   if (!nest.ok) return Undef();
   switch (Kind()) {
-    case Tok::kFunction: return ParseFunctionLiteral();
-    case Tok::kLet: return ParseLetExpr();
+    case Tok::kFunction:
+      return ParseFunctionLiteral();
+    case Tok::kLet:
+      return ParseLetExpr();
     case Tok::kAssert:
-    case Tok::kEcho: return ParseAssertOrEcho();
-    default: return ParseTernary();
+    case Tok::kEcho:
+      return ParseAssertOrEcho();
+    default:
+      return ParseTernary();
   }
 }
 
@@ -708,24 +731,59 @@ namespace {
 // Binary precedence levels, lowest first (0 = not a binary operator).
 int BinaryLevel(Tok t, BinaryOp* op) {
   switch (t) {
-    case Tok::kOrOr: *op = BinaryOp::kOr; return 1;
-    case Tok::kAndAnd: *op = BinaryOp::kAnd; return 2;
-    case Tok::kEqEq: *op = BinaryOp::kEq; return 3;
-    case Tok::kNe: *op = BinaryOp::kNe; return 3;
-    case Tok::kLt: *op = BinaryOp::kLt; return 4;
-    case Tok::kLe: *op = BinaryOp::kLe; return 4;
-    case Tok::kGt: *op = BinaryOp::kGt; return 4;
-    case Tok::kGe: *op = BinaryOp::kGe; return 4;
-    case Tok::kPipe: *op = BinaryOp::kBitOr; return 5;
-    case Tok::kAmp: *op = BinaryOp::kBitAnd; return 6;
-    case Tok::kShl: *op = BinaryOp::kShl; return 7;
-    case Tok::kShr: *op = BinaryOp::kShr; return 7;
-    case Tok::kPlus: *op = BinaryOp::kAdd; return 8;
-    case Tok::kMinus: *op = BinaryOp::kSub; return 8;
-    case Tok::kStar: *op = BinaryOp::kMul; return 9;
-    case Tok::kSlash: *op = BinaryOp::kDiv; return 9;
-    case Tok::kPercent: *op = BinaryOp::kMod; return 9;
-    default: return 0;
+    case Tok::kOrOr:
+      *op = BinaryOp::kOr;
+      return 1;
+    case Tok::kAndAnd:
+      *op = BinaryOp::kAnd;
+      return 2;
+    case Tok::kEqEq:
+      *op = BinaryOp::kEq;
+      return 3;
+    case Tok::kNe:
+      *op = BinaryOp::kNe;
+      return 3;
+    case Tok::kLt:
+      *op = BinaryOp::kLt;
+      return 4;
+    case Tok::kLe:
+      *op = BinaryOp::kLe;
+      return 4;
+    case Tok::kGt:
+      *op = BinaryOp::kGt;
+      return 4;
+    case Tok::kGe:
+      *op = BinaryOp::kGe;
+      return 4;
+    case Tok::kPipe:
+      *op = BinaryOp::kBitOr;
+      return 5;
+    case Tok::kAmp:
+      *op = BinaryOp::kBitAnd;
+      return 6;
+    case Tok::kShl:
+      *op = BinaryOp::kShl;
+      return 7;
+    case Tok::kShr:
+      *op = BinaryOp::kShr;
+      return 7;
+    case Tok::kPlus:
+      *op = BinaryOp::kAdd;
+      return 8;
+    case Tok::kMinus:
+      *op = BinaryOp::kSub;
+      return 8;
+    case Tok::kStar:
+      *op = BinaryOp::kMul;
+      return 9;
+    case Tok::kSlash:
+      *op = BinaryOp::kDiv;
+      return 9;
+    case Tok::kPercent:
+      *op = BinaryOp::kMod;
+      return 9;
+    default:
+      return 0;
   }
 }
 }  // namespace
@@ -761,14 +819,21 @@ ExprPtr Parser::ParseUnary() {
   UnaryOp op;
   SourceLoc loc = Cur().loc;
   switch (Kind()) {
-    case Tok::kMinus: op = UnaryOp::kNeg; break;
-    case Tok::kPlus: op = UnaryOp::kPlus; break;
-    case Tok::kBang: op = UnaryOp::kNot; break;
+    case Tok::kMinus:
+      op = UnaryOp::kNeg;
+      break;
+    case Tok::kPlus:
+      op = UnaryOp::kPlus;
+      break;
+    case Tok::kBang:
+      op = UnaryOp::kNot;
+      break;
     case Tok::kTilde:
       op = UnaryOp::kBitNot;
       ErrorUnsupportedOperator(loc, Tok::kTilde);
       break;
-    default: return ParsePower();
+    default:
+      return ParsePower();
   }
   Nest nest(*this, loc);
   if (!nest.ok) return Undef();
@@ -795,7 +860,7 @@ ExprPtr Parser::ParsePostfix() {
     Tok t = Kind();
     if (t != Tok::kLParen && t != Tok::kLBracket && t != Tok::kDot) break;
     if (!Deepen(Cur().loc)) break;
-    e = t == Tok::kLParen ? ParseCallSuffix(std::move(e))
+    e = t == Tok::kLParen     ? ParseCallSuffix(std::move(e))
         : t == Tok::kLBracket ? ParseIndexSuffix(std::move(e))
                               : ParseMemberSuffix(std::move(e));
   }
@@ -841,7 +906,11 @@ ExprPtr Parser::ParseMemberSuffix(ExprPtr object) {
 ExprPtr Parser::ParsePrimary() {
   SourceLoc loc = Cur().loc;
   switch (Kind()) {
-    case Tok::kNumber: case Tok::kString: case Tok::kIdent: case Tok::kTrue: case Tok::kFalse:
+    case Tok::kNumber:
+    case Tok::kString:
+    case Tok::kIdent:
+    case Tok::kTrue:
+    case Tok::kFalse:
     case Tok::kUndef:
       return ParseLiteral();
     case Tok::kLParen: {  // (nesting is counted by ParseExpr)
@@ -870,12 +939,24 @@ ExprPtr Parser::ParseLiteral() {
   SourceLoc loc = Cur().loc;
   ExprPtr e;
   switch (Kind()) {
-    case Tok::kNumber: e = std::make_unique<NumberExpr>(loc, Cur().number); break;
-    case Tok::kString: e = std::make_unique<StringExpr>(loc, std::move(buf_[head_].text)); break;
-    case Tok::kIdent: e = std::make_unique<IdentExpr>(loc, Cur().sym); break;
-    case Tok::kTrue: e = std::make_unique<BoolExpr>(loc, true); break;
-    case Tok::kFalse: e = std::make_unique<BoolExpr>(loc, false); break;
-    default: e = std::make_unique<UndefExpr>(loc); break;
+    case Tok::kNumber:
+      e = std::make_unique<NumberExpr>(loc, Cur().number);
+      break;
+    case Tok::kString:
+      e = std::make_unique<StringExpr>(loc, std::move(buf_[head_].text));
+      break;
+    case Tok::kIdent:
+      e = std::make_unique<IdentExpr>(loc, Cur().sym);
+      break;
+    case Tok::kTrue:
+      e = std::make_unique<BoolExpr>(loc, true);
+      break;
+    case Tok::kFalse:
+      e = std::make_unique<BoolExpr>(loc, false);
+      break;
+    default:
+      e = std::make_unique<UndefExpr>(loc);
+      break;
   }
   Advance();
   return e;

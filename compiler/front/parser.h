@@ -36,17 +36,17 @@ struct ParseOptions {
 
 // One `use <path>` of a file.
 struct UseDecl {
-  std::string path;          // as written between < >
+  std::string path;           // as written between < >
   uint32_t fileId = kNoFile;  // resolved file, kNoFile if not found (parser warned)
-  SourceLoc loc;             // of the `use` keyword
+  SourceLoc loc;              // of the `use` keyword
 };
 
 struct ParsedFile {
   uint32_t fileId = kNoFile;
-  StmtList statements;           // top-level statements, includes spliced, blocks flattened
-  std::vector<UseDecl> uses;     // in source order (including uses inside included files)
+  StmtList statements;             // top-level statements, includes spliced, blocks flattened
+  std::vector<UseDecl> uses;       // in source order (including uses inside included files)
   std::vector<uint32_t> includes;  // every file included (transitively), first-inclusion order
-  int errorCount = 0;            // syntax errors found while parsing this file
+  int errorCount = 0;              // syntax errors found while parsing this file
   bool Ok() const { return errorCount == 0; }
 };
 

@@ -52,8 +52,8 @@ const std::vector<std::string>& SourceManager::SearchDirs() const {
 uint32_t SourceManager::AddFile(std::unique_ptr<File> f) {
   const std::string& t = f->text;
   f->lineStarts.push_back(0);
-  for (const char* p = t.data(); (p = static_cast<const char*>(
-                                      std::memchr(p, '\n', t.data() + t.size() - p))) != nullptr;
+  for (const char* p = t.data();
+       (p = static_cast<const char*>(std::memchr(p, '\n', t.data() + t.size() - p))) != nullptr;
        ++p) {
     f->lineStarts.push_back(static_cast<uint32_t>(p - t.data() + 1));
   }

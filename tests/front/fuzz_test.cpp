@@ -45,15 +45,23 @@ std::string Mutate(const std::string& s, std::mt19937& rng) {
   for (int e = 0; e < edits && !m.empty(); ++e) {
     size_t pos = rng() % m.size();
     switch (rng() % 5) {
-      case 0: m.erase(pos, 1 + rng() % 3); break;
-      case 1: m.insert(pos, 1, kAlphabet[rng() % (sizeof kAlphabet - 1)]); break;
-      case 2: m[pos] = kAlphabet[rng() % (sizeof kAlphabet - 1)]; break;
+      case 0:
+        m.erase(pos, 1 + rng() % 3);
+        break;
+      case 1:
+        m.insert(pos, 1, kAlphabet[rng() % (sizeof kAlphabet - 1)]);
+        break;
+      case 2:
+        m[pos] = kAlphabet[rng() % (sizeof kAlphabet - 1)];
+        break;
       case 3: {  // duplicate a slice
         size_t len = std::min<size_t>(1 + rng() % 40, m.size() - pos);
         m.insert(rng() % m.size(), m.substr(pos, len));
         break;
       }
-      default: m.resize(pos); break;  // truncate
+      default:
+        m.resize(pos);
+        break;  // truncate
     }
   }
   return m;

@@ -95,7 +95,8 @@ TEST(Lexer, UnterminatedString) {
 
 TEST(Lexer, InvalidCharacters) {
   std::string diags;
-  EXPECT_EQ(Lex("a @ b \xC3\xA9 c \xFF d $ e `", &diags), "id:a ERR id:b ERR id:c ERR id:d ERR id:e ERR");
+  EXPECT_EQ(Lex("a @ b \xC3\xA9 c \xFF d $ e `", &diags),
+            "id:a ERR id:b ERR id:c ERR id:d ERR id:e ERR");
   EXPECT_EQ(diags,
             "1:3: error: invalid character '@'\n"
             "1:7: error: invalid character U+00E9\n"
@@ -106,7 +107,11 @@ TEST(Lexer, InvalidCharacters) {
 
 TEST(Lexer, UnicodeWhitespace) {
   // U+00A0 (no-break space), U+FEFF (BOM) and a bare A0 byte are whitespace.
-  EXPECT_EQ(Lex("\xEF\xBB\xBF" "a\xC2\xA0" "b\xA0" "c"), "id:a id:b id:c");
+  EXPECT_EQ(Lex("\xEF\xBB\xBF"
+                "a\xC2\xA0"
+                "b\xA0"
+                "c"),
+            "id:a id:b id:c");
 }
 
 TEST(Lexer, Locations) {
@@ -130,7 +135,8 @@ TEST(Lexer, UsePath) {
 }
 
 TEST(Lexer, UseAndIncludeWithoutPathAreIdentifiers) {
-  EXPECT_EQ(Lex("use = 1; include(2); use.x"), "id:use = num:1 ; id:include ( num:2 ) ; id:use . id:x");
+  EXPECT_EQ(Lex("use = 1; include(2); use.x"),
+            "id:use = num:1 ; id:include ( num:2 ) ; id:use . id:x");
 }
 
 TEST(Lexer, UnterminatedUsePath) {

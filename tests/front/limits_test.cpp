@@ -120,9 +120,8 @@ TEST(Limits, LargeGeneratedFile) {
   const int kGroups = 25000;
   for (int i = 0; i < kGroups; ++i) {
     std::string n = std::to_string(i);
-    text += "module part" + n + "(a = 1, b = [1, 2, 3]) { translate([" + n +
-            " * 0.5, sin(" + n + ") * 2, 3]) rotate([0, 0, " + n +
-            "]) cube([a, b[1], 2.5e-1], center = true); }\n";
+    text += "module part" + n + "(a = 1, b = [1, 2, 3]) { translate([" + n + " * 0.5, sin(" + n +
+            ") * 2, 3]) rotate([0, 0, " + n + "]) cube([a, b[1], 2.5e-1], center = true); }\n";
     text += "v" + n + " = [for (k = [0:10]) let (t = k * " + n +
             " / 7) [cos(t) * 10, sin(t) * 10, t ^ 2 % 5]];\n";
     text += "part" + n + "(a = " + n + ", b = [" + n + ", 1, 2]);  // comment " + n + "\n";

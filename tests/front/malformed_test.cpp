@@ -28,7 +28,8 @@ std::string ExpectedOf(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::string line, expected;
   const std::string tag = "// expect: ";
-  while (std::getline(in, line) && line.rfind(tag, 0) == 0) expected += line.substr(tag.size()) + "\n";
+  while (std::getline(in, line) && line.rfind(tag, 0) == 0)
+    expected += line.substr(tag.size()) + "\n";
   return expected;
 }
 

@@ -41,8 +41,7 @@ TEST(ParserStatement, Assignment) {
 
 TEST(ParserStatement, FunctionDefinition) {
   EXPECT_EQ(Dump1("function f() = 1;"), "(function f () 1)");
-  EXPECT_EQ(Dump1("function f(a, b = 2, $c) = a + b;"),
-            "(function f (a (= b 2) $c) (+ a b))");
+  EXPECT_EQ(Dump1("function f(a, b = 2, $c) = a + b;"), "(function f (a (= b 2) $c) (+ a b))");
 }
 
 TEST(ParserStatement, ModuleDefinition) {
@@ -93,7 +92,8 @@ TEST(ParserInstantiation, ArgsCommas) {
             "2:10: error: trailing ',' in an argument list\n"
             "3:16: error: trailing ',' in an argument list\n");
   // Reported, then accepted: the tree is complete.
-  EXPECT_EQ(r.dump, "(inst f (1 2))\n(= x (call g a))\n(inst for ((= i (range 0 1))) (inst cube ()))\n");
+  EXPECT_EQ(r.dump,
+            "(inst f (1 2))\n(= x (call g a))\n(inst for ((= i (range 0 1))) (inst cube ()))\n");
 }
 
 TEST(ParserInstantiation, Modifiers) {
@@ -101,7 +101,8 @@ TEST(ParserInstantiation, Modifiers) {
   EXPECT_EQ(Dump1("#cube();"), "(inst mods:# cube ())");
   EXPECT_EQ(Dump1("%cube();"), "(inst mods:% cube ())");
   EXPECT_EQ(Dump1("!#%cube();"), "(inst mods:!#% cube ())");
-  EXPECT_EQ(Dump1("translate([1,0,0]) #cube();"), "(inst translate ((vec 1 0 0)) (inst mods:# cube ()))");
+  EXPECT_EQ(Dump1("translate([1,0,0]) #cube();"),
+            "(inst translate ((vec 1 0 0)) (inst mods:# cube ()))");
 }
 
 TEST(ParserInstantiation, DisableModifierDropsTheWholeSubtree) {
@@ -116,8 +117,7 @@ TEST(ParserInstantiation, KeywordCallNames) {
             "(inst for ((= i (range 0 3)) (= j (vec 1 2))) (inst cube (i)))");
   EXPECT_EQ(Dump1("intersection_for (i = [1:2]) cube(i);"),
             "(inst intersection_for ((= i (range 1 2))) (inst cube (i)))");
-  EXPECT_EQ(Dump1("let (a = 1, b = a) cube(b);"),
-            "(inst let ((= a 1) (= b a)) (inst cube (b)))");
+  EXPECT_EQ(Dump1("let (a = 1, b = a) cube(b);"), "(inst let ((= a 1) (= b a)) (inst cube (b)))");
   EXPECT_EQ(Dump1("echo(\"hi\", x = 2);"), "(inst echo (\"hi\" (= x 2)))");
   EXPECT_EQ(Dump1("assert(x > 0, \"msg\") cube();"),
             "(inst assert ((> x 0) \"msg\") (inst cube ()))");
@@ -127,14 +127,12 @@ TEST(ParserInstantiation, KeywordCallNames) {
 TEST(ParserInstantiation, IfElse) {
   EXPECT_EQ(Dump1("if (a) cube();"), "(if a ((inst cube ())))");
   EXPECT_EQ(Dump1("if (a) cube(); else sphere();"), "(if a ((inst cube ())) ((inst sphere ())))");
-  EXPECT_EQ(Dump1("if (a) { b = 1; cube(b); } else { }"),
-            "(if a ((= b 1) (inst cube (b))) ())");
+  EXPECT_EQ(Dump1("if (a) { b = 1; cube(b); } else { }"), "(if a ((= b 1) (inst cube (b))) ())");
   EXPECT_EQ(Dump1("if (a) ; else ;"), "(if a () ())");
 }
 
 TEST(ParserInstantiation, ElseBindsToNearestIf) {
-  EXPECT_EQ(Dump1("if (a) if (b) x(); else y();"),
-            "(if a ((if b ((inst x ())) ((inst y ())))))");
+  EXPECT_EQ(Dump1("if (a) if (b) x(); else y();"), "(if a ((if b ((inst x ())) ((inst y ())))))");
   EXPECT_EQ(Dump1("if (a) { if (b) x(); } else y();"),
             "(if a ((if b ((inst x ())))) ((inst y ())))");
   EXPECT_EQ(Dump1("if (a) x(); else if (b) y(); else z();"),
@@ -160,11 +158,9 @@ TEST(ParserExpr, FunctionLiteral) {
 }
 
 TEST(ParserExpr, LetExpression) {
-  EXPECT_EQ(DumpE("let(a = 1, b = a * 2) a + b"),
-            "(let ((= a 1) (= b (* a 2))) (+ a b))");
+  EXPECT_EQ(DumpE("let(a = 1, b = a * 2) a + b"), "(let ((= a 1) (= b (* a 2))) (+ a b))");
   EXPECT_EQ(DumpE("let() 1"), "(let () 1)");
-  EXPECT_EQ(DumpE("let(a = 1) let(b = 2) a ? b : 0"),
-            "(let ((= a 1)) (let ((= b 2)) (? a b 0)))");
+  EXPECT_EQ(DumpE("let(a = 1) let(b = 2) a ? b : 0"), "(let ((= a 1)) (let ((= b 2)) (? a b 0)))");
 }
 
 TEST(ParserExpr, AssertAndEchoExpressions) {
@@ -178,8 +174,7 @@ TEST(ParserExpr, AssertAndEchoExpressions) {
 }
 
 TEST(ParserExpr, PrefixFormsInTernaryBranches) {
-  EXPECT_EQ(DumpE("c ? let(a = 1) a : function(x) x"),
-            "(? c (let ((= a 1)) a) (function (x) x))");
+  EXPECT_EQ(DumpE("c ? let(a = 1) a : function(x) x"), "(? c (let ((= a 1)) a) (function (x) x))");
 }
 
 // ---- expr: operators ---------------------------------------------------------------------------
@@ -209,12 +204,13 @@ TEST(ParserExpr, BitwiseOperatorsAreReportedButParsed) {
   // Newer OpenSCAD's | & << >> ~ (between comparison and +/-): an error in 2021.01 syntax;
   // the tree is still built with their precedence so recovery is exact.
   ParseResult r = ParseText("x = a < b | c & d << e >> f + g;\ny = ~a;");
-  EXPECT_EQ(r.diags,
-            "1:11: error: operator '|' is not supported (OpenSCAD 2021.01 has no bitwise operators)\n"
-            "1:15: error: operator '&' is not supported (OpenSCAD 2021.01 has no bitwise operators)\n"
-            "1:19: error: operator '<<' is not supported (OpenSCAD 2021.01 has no bitwise operators)\n"
-            "1:24: error: operator '>>' is not supported (OpenSCAD 2021.01 has no bitwise operators)\n"
-            "2:5: error: operator '~' is not supported (OpenSCAD 2021.01 has no bitwise operators)\n");
+  EXPECT_EQ(
+      r.diags,
+      "1:11: error: operator '|' is not supported (OpenSCAD 2021.01 has no bitwise operators)\n"
+      "1:15: error: operator '&' is not supported (OpenSCAD 2021.01 has no bitwise operators)\n"
+      "1:19: error: operator '<<' is not supported (OpenSCAD 2021.01 has no bitwise operators)\n"
+      "1:24: error: operator '>>' is not supported (OpenSCAD 2021.01 has no bitwise operators)\n"
+      "2:5: error: operator '~' is not supported (OpenSCAD 2021.01 has no bitwise operators)\n");
   EXPECT_EQ(r.dump, "(= x (< a (| b (& c (>> (<< d e) (+ f g))))))\n(= y (bitnot a))\n");
 }
 
@@ -291,8 +287,7 @@ TEST(ParserExpr, Ranges) {
 
 TEST(ParserComprehension, For) {
   EXPECT_EQ(DumpE("[for (i = [0:3]) i * i]"), "(vec (lc-for ((= i (range 0 3))) (* i i)))");
-  EXPECT_EQ(DumpE("[for (i = a, j = b) [i, j]]"),
-            "(vec (lc-for ((= i a) (= j b)) (vec i j)))");
+  EXPECT_EQ(DumpE("[for (i = a, j = b) [i, j]]"), "(vec (lc-for ((= i a) (= j b)) (vec i j)))");
 }
 
 TEST(ParserComprehension, CStyleFor) {
@@ -343,7 +338,8 @@ TEST(ParserComprehension, ParenthesisedComprehensionIsNot2021Syntax) {
 TEST(ParserComprehension, ParenthesisedComprehensionAllowedElsewhere) {
   EXPECT_EQ(DumpE("[for (i = [1:2]) (if (i > 1) i)]"),
             "(vec (lc-for ((= i (range 1 2))) (lc-if (> i 1) i)))");
-  EXPECT_EQ(DumpE("[for (i = v) (for (j = w) j)]"), "(vec (lc-for ((= i v)) (lc-for ((= j w)) j)))");
+  EXPECT_EQ(DumpE("[for (i = v) (for (j = w) j)]"),
+            "(vec (lc-for ((= i v)) (lc-for ((= j w)) j)))");
   EXPECT_EQ(DumpE("[0, (for (i = v) i)]"), "(vec 0 (lc-for ((= i v)) i))");
   EXPECT_EQ(DumpE("[let (a = 1) (each a)]"), "(vec (lc-let ((= a 1)) (lc-each a)))");
   EXPECT_EQ(DumpE("[each (for (i = v) i)]"), "(vec (lc-each (lc-for ((= i v)) i)))");

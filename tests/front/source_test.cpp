@@ -117,16 +117,15 @@ TEST(Source, ResolveOrder) {
   unsetenv("BSPCSG_PATH");
   sm.AddIncludeDir(t.Path("inc1"));
   sm.AddIncludeDir(t.Path("inc2"));
-  EXPECT_EQ(sm.SearchDirs(),
-            (std::vector<std::string>{t.Path("inc1"), t.Path("inc2"), t.Path("nowhere"),
-                                      t.Path("env")}));
+  EXPECT_EQ(sm.SearchDirs(), (std::vector<std::string>{t.Path("inc1"), t.Path("inc2"),
+                                                       t.Path("nowhere"), t.Path("env")}));
   uint32_t main = *sm.LoadFile(mainPath);
   auto text = [&](std::string_view p) {
     auto id = sm.Resolve(p, main);
     return id ? std::string(sm.Text(*id)) : std::string("none");
   };
-  EXPECT_EQ(text("lib.scad"), "x = \"local\";");  // the including file's directory first
-  EXPECT_EQ(text("only1.scad"), "x = \"only1\";");  // then -I dirs in order
+  EXPECT_EQ(text("lib.scad"), "x = \"local\";");     // the including file's directory first
+  EXPECT_EQ(text("only1.scad"), "x = \"only1\";");   // then -I dirs in order
   EXPECT_EQ(text("only_env.scad"), "x = \"env\";");  // then BSPCSG_PATH
   EXPECT_EQ(text("missing.scad"), "none");
   EXPECT_EQ(text(t.Path("inc2/only1.scad")), "x = \"inc2\";");  // absolute
@@ -164,7 +163,8 @@ TEST(Include, IsTextualEvenInsideAnExpression) {
 TEST(Include, InsideAModuleBody) {
   TempDir t;
   t.Write("body.scad", "cube(s);\nt = s * 2;\n");
-  std::string main = t.Write("main.scad", "module m(s) {\n  include <body.scad>\n  sphere(t);\n}\n");
+  std::string main =
+      t.Write("main.scad", "module m(s) {\n  include <body.scad>\n  sphere(t);\n}\n");
   SourceManager sm;
   Loaded l = ParsePath(sm, main);
   EXPECT_EQ(l.diags, "");
@@ -236,7 +236,8 @@ TEST(Include, ErrorInIncludedFileNamesThatFile) {
   std::ostringstream out;
   d.SetStream(&out);
   ParsedFile f = Parse(sm, *sm.LoadFile(main), d);
-  EXPECT_EQ(t.Strip(out.str()), "bad.scad:1:5: error: expected expression before ';'\nx = ;\n    ^\n");
+  EXPECT_EQ(t.Strip(out.str()),
+            "bad.scad:1:5: error: expected expression before ';'\nx = ;\n    ^\n");
   EXPECT_EQ(f.statements.size(), 2u);
 }
 
@@ -257,7 +258,8 @@ TEST(Use, RecordedWithResolvedFile) {
   TempDir t;
   t.Write("lib/shapes.scad", "module blob() sphere(); function f() = 1; cube();");
   t.Write("lib/more.scad", "use <shapes.scad>\n");
-  std::string main = t.Write("main.scad", "use <lib/shapes.scad>\ninclude <lib/more.scad>\nblob();\n");
+  std::string main =
+      t.Write("main.scad", "use <lib/shapes.scad>\ninclude <lib/more.scad>\nblob();\n");
   SourceManager sm;
   Loaded l = ParsePath(sm, main);
   EXPECT_EQ(l.diags, "");
@@ -272,7 +274,8 @@ TEST(Use, RecordedWithResolvedFile) {
   Diagnostics d(&sm);
   ParseCache cache(sm, d);
   const ParsedFile& used = cache.Get(l.file.uses[0].fileId);
-  EXPECT_EQ(DumpFile(used), "(module blob () (inst sphere ()))\n(function f () 1)\n(inst cube ())\n");
+  EXPECT_EQ(DumpFile(used),
+            "(module blob () (inst sphere ()))\n(function f () 1)\n(inst cube ())\n");
   EXPECT_EQ(&cache.Get(l.file.uses[1].fileId), &used);  // parsed once
   EXPECT_EQ(cache.GetByPath("lib/shapes.scad", l.file.fileId), &used);
   EXPECT_EQ(cache.GetByPath("nothing.scad", l.file.fileId), nullptr);

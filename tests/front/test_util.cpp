@@ -59,7 +59,9 @@ std::string Lex(const std::string& text, std::string* diags) {
     if (t.kind == Tok::kEof) break;
     if (!out.empty()) out += ' ';
     switch (t.kind) {
-      case Tok::kIdent: out += "id:" + t.sym.Str(); break;
+      case Tok::kIdent:
+        out += "id:" + t.sym.Str();
+        break;
       case Tok::kNumber: {
         char buf[32];
         auto r = std::to_chars(buf, buf + sizeof buf, t.number);
@@ -69,19 +71,30 @@ std::string Lex(const std::string& text, std::string* diags) {
       case Tok::kString: {
         out += "str:\"";
         for (char c : t.text) {
-          if (c == '\n') out += "\\n";
-          else if (c == '\t') out += "\\t";
-          else if (c == '\r') out += "\\r";
-          else if (c == '"') out += "\\\"";
-          else if (c == '\\') out += "\\\\";
-          else out += c;
+          if (c == '\n')
+            out += "\\n";
+          else if (c == '\t')
+            out += "\\t";
+          else if (c == '\r')
+            out += "\\r";
+          else if (c == '"')
+            out += "\\\"";
+          else if (c == '\\')
+            out += "\\\\";
+          else
+            out += c;
         }
         out += '"';
         break;
       }
-      case Tok::kUse: out += "use:<" + t.text + ">"; break;
-      case Tok::kError: out += "ERR"; break;
-      default: out += std::string(lex.Spelling(t));
+      case Tok::kUse:
+        out += "use:<" + t.text + ">";
+        break;
+      case Tok::kError:
+        out += "ERR";
+        break;
+      default:
+        out += std::string(lex.Spelling(t));
     }
   }
   if (diags) *diags = DiagLines(d);

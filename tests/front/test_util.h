@@ -12,9 +12,9 @@
 namespace bspcsg::front::testing {
 
 struct ParseResult {
-  std::string dump;    // DumpFile()
-  std::string diags;   // one "line:col: severity: message" per line
-  int errors = 0;      // ParsedFile::errorCount
+  std::string dump;   // DumpFile()
+  std::string diags;  // one "line:col: severity: message" per line
+  int errors = 0;     // ParsedFile::errorCount
   size_t statements = 0;
 };
 
