@@ -172,6 +172,34 @@ TEST(CliBoolean, EmptyResultWarns) {
   EXPECT_EQ(ReadText(out), "OFF\n0 0 0\n");
 }
 
+// Coplanar contact: two unit cubes sharing the face x = 1 fuse into one 2x1x1 box.
+TEST(CliBoolean, UnionSharingAFace) {
+  TempDir dir;
+  std::string a = dir / "a.off", b = dir / "b.off", out = dir / "out.off";
+  WriteText(a, OffText(Cube({0, 0, 0})));
+  WriteText(b, OffText(Cube({1, 0, 0})));
+  RunResult r = RunBspcsg(dir, {"boolean", "union", a, b, "-o", out});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_DOUBLE_EQ(ClosedVolume(out), 2);
+  r = RunBspcsg(dir, {"diff", out, a});
+  EXPECT_EQ(r.exitCode, 3);
+  EXPECT_EQ(r.out,
+            "{\"volume_a\":2,\"volume_b\":1,\"a_minus_b\":1,\"b_minus_a\":0,"
+            "\"symmetric_difference\":1,\"relative\":0.5,\"tolerance\":1e-06,"
+            "\"within_tolerance\":false}\n");
+}
+
+TEST(CliBoolean, SelfDifferenceIsEmpty) {
+  CubePair p;
+  std::string out = p.dir / "out.stl";
+  RunResult r = RunBspcsg(p.dir, {"boolean", "difference", p.a, p.a, "-o", out});
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.err, "bspcsg: warning: the result of 'difference' is empty; " + out +
+                       " has no triangles\n");
+  EXPECT_EQ(ReadText(out).size(), 84u);  // binary STL header + count 0
+}
+
 TEST(CliBoolean, UnwritableOutputLeavesNothing) {
   CubePair p;
   std::string out = p.dir / "missing/out.stl";
