@@ -1,6 +1,7 @@
 // front/diagnostics.cpp — formatting and collecting diagnostics.
 #include "front/diagnostics.h"
 
+#include <algorithm>
 #include <iostream>
 
 namespace bspcsg::front {
@@ -34,6 +35,15 @@ std::string Diagnostics::FormatHeader(const Diagnostic& d) const {
   return s;
 }
 
+namespace {
+// Source lines longer than this are shown as a window around the column (generated or minified
+// files can have megabyte-long lines).
+constexpr size_t kMaxShownLineBytes = 160;
+constexpr size_t kShownContextBytes = 70;  // bytes kept on each side of the column
+
+bool IsContinuationByte(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
+}  // namespace
+
 std::string Diagnostics::Format(const Diagnostic& d) const {
   std::string s = FormatHeader(d);
   s += '\n';
@@ -42,15 +52,29 @@ std::string Diagnostics::Format(const Diagnostic& d) const {
   }
   std::string_view line = sources_->LineText(d.loc);
   if (line.empty() && d.loc.col > 1) return s;
+  size_t col = d.loc.col - 1;  // 0-based byte offset of the caret
+  std::string prefix, suffix;
+  if (line.size() > kMaxShownLineBytes) {
+    size_t begin = col > kShownContextBytes ? col - kShownContextBytes : 0;
+    size_t end = std::min(line.size(), col + kShownContextBytes);
+    while (begin > 0 && begin < line.size() && IsContinuationByte(line[begin])) --begin;
+    while (end < line.size() && IsContinuationByte(line[end])) ++end;
+    if (begin > 0) prefix = "...";
+    if (end < line.size()) suffix = "...";
+    line = line.substr(begin, end - begin);
+    col -= std::min(col, begin);
+  }
+  s += prefix;
   s += line;
+  s += suffix;
   s += '\n';
   // Caret under byte column `col`: tabs copied so the caret lines up, UTF-8 continuation bytes
   // skipped so a multi-byte character takes one column on screen.
-  for (uint32_t i = 0; i + 1 < d.loc.col && i < line.size(); ++i) {
-    unsigned char c = static_cast<unsigned char>(line[i]);
-    if (c == '\t') {
+  s.append(prefix.size(), ' ');
+  for (size_t i = 0; i < col && i < line.size(); ++i) {
+    if (line[i] == '\t') {
       s += '\t';
-    } else if ((c & 0xC0) != 0x80) {
+    } else if (!IsContinuationByte(line[i])) {
       s += ' ';
     }
   }

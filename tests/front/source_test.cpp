@@ -321,6 +321,20 @@ TEST(Diagnostics, PrintedForms) {
   EXPECT_EQ(d.FormatHeader(d.All()[0]), "m.scad:1:5: warning: w");
 }
 
+TEST(Diagnostics, LongLinesShowAWindowAroundTheColumn) {
+  SourceManager sm;
+  std::string line = std::string(500, 'a') + "@" + std::string(500, 'b');
+  uint32_t id = sm.AddString("m.scad", line + "\nshort");
+  Diagnostics d(&sm);
+  std::ostringstream out;
+  d.SetStream(&out);
+  d.Error({id, 1, 501}, "e");
+  d.Error({id, 1, 3}, "start");
+  EXPECT_EQ(out.str(), "m.scad:1:501: error: e\n..." + std::string(70, 'a') + "@" +
+                           std::string(69, 'b') + "...\n" + std::string(73, ' ') + "^\n" +
+                           "m.scad:1:3: error: start\n" + std::string(72, 'a') + "...\n  ^\n");
+}
+
 TEST(Diagnostics, QuietCollectsWithoutPrinting) {
   SourceManager sm;
   uint32_t id = sm.AddString("m.scad", "x");
