@@ -507,7 +507,7 @@ Value Interpreter::EvalCall(const CallExpr& e, const ScopePtr& scope) {
     if (held && held->IsFunction()) {
       ClosurePtr c = held->AsFunction();
       ArgValues args = EvalArgs(e.args, scope);
-      return CallUser(nullptr, c.get(), c->scope, std::move(args), scope, e.loc);
+      return CallUser(nullptr, c.get(), c->scope, std::move(args), scope, e.loc, name);
     }
     ScopePtr where;
     if (const FunctionDefStmt* def = FindFunction(*scope, name, &where)) {
@@ -580,10 +580,12 @@ void Interpreter::BindParams(const std::vector<Parameter>& params, const ArgValu
 }
 
 Value Interpreter::CallUser(const FunctionDefStmt* def, const Closure* closure, ScopePtr defScope,
-                            ArgValues args, const ScopePtr& caller, SourceLoc loc) {
+                            ArgValues args, const ScopePtr& caller, SourceLoc loc,
+                            Symbol calleeName) {
   if (++depth_ > kMaxCallDepth) {
     --depth_;
-    std::string name = def ? def->name.Str() : "function literal";
+    std::string name = def ? def->name.Str()
+                           : calleeName.Empty() ? "function literal" : calleeName.Str();
     Fail(loc, "Recursion detected calling function '" + name + "' (call depth exceeds " +
                   "kMaxCallDepth = " + std::to_string(kMaxCallDepth) + ")");
   }
@@ -657,7 +659,10 @@ Value Interpreter::CallUser(const FunctionDefStmt* def, const Closure* closure, 
     }
     if (!nextDef && !nextClosure) return Eval(*body, cur);
     if (++tailCalls > kMaxTailCalls) {
-      std::string name = nextDef ? nextDef->name.Str() : "function literal";
+      std::string name = nextDef ? nextDef->name.Str()
+                         : call.callee->kind == ExprKind::kIdent
+                             ? call.callee->As<IdentExpr>().name.Str()
+                             : "function literal";
       Fail(call.loc, "Recursion detected calling function '" + name +
                          "' (tail calls exceed kMaxTailCalls = " +
                          std::to_string(kMaxTailCalls) + ")");

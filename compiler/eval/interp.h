@@ -136,7 +136,8 @@ class Interpreter : public BuiltinHost {
   ArgValues EvalArgs(const std::vector<front::Argument>& args, const ScopePtr& scope);
   // Calls user function (def or closure) with the tail-call loop.
   Value CallUser(const front::FunctionDefStmt* def, const Closure* closure, ScopePtr defScope,
-                 ArgValues args, const ScopePtr& caller, front::SourceLoc loc);
+                 ArgValues args, const ScopePtr& caller, front::SourceLoc loc,
+                 Symbol calleeName = Symbol());
   void BindParams(const std::vector<front::Parameter>& params, const ArgValues& args,
                   const ScopePtr& defScope, Scope& body, front::SourceLoc loc);
   const front::FunctionDefStmt* FindFunction(const Scope& scope, Symbol name, ScopePtr* where);
