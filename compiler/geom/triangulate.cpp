@@ -112,31 +112,34 @@ void Splice(Ring& r, int o, int h) {
   r.prev[on] = o2;
 }
 
-// Bridges the hole whose nodes are `holeNodes` (starting with its leftmost) into the ring that
-// contains `outerStart`: the nearest ring vertex visible from the hole vertex.
-void Bridge(Ring& r, int outerStart, int holeNode) {
-  std::vector<int> ringNodes;
+// Bridges the hole starting at `holeNode` (its leftmost vertex m) into the ring containing
+// `outerStart`: the nearest ring vertex v with v.x ≤ m.x whose segment to m crosses no edge.
+// Holes are bridged in order of their leftmost vertex, so every hole not yet bridged lies at
+// x ≥ m.x and cannot be crossed (those touching x = m.x are passed in `pending` and checked).
+void Bridge(Ring& r, int outerStart, int holeNode, const std::vector<int>& pending) {
+  const Vec2 m = r.P(holeNode);
+  std::vector<std::pair<int, int>> edges;  // every edge that could block the bridge
+  std::vector<std::pair<double, int>> cand;
   int n = outerStart;
   do {
-    ringNodes.push_back(n);
+    edges.push_back({n, r.next[n]});
+    const Vec2& p = r.P(n);
+    if (p[0] <= m[0]) {
+      double dx = p[0] - m[0], dy = p[1] - m[1];
+      cand.push_back({dx * dx + dy * dy, n});
+    }
     n = r.next[n];
   } while (n != outerStart);
-  const Vec2 m = r.P(holeNode);
-  std::vector<int> cand = ringNodes;
-  auto d2 = [&](int k) {
-    double dx = r.P(k)[0] - m[0], dy = r.P(k)[1] - m[1];
-    return dx * dx + dy * dy;
-  };
-  std::stable_sort(cand.begin(), cand.end(), [&](int a, int b) { return d2(a) < d2(b); });
-  // Every edge that could block: the ring's and the hole's.
-  std::vector<std::pair<int, int>> edges;
-  for (int k : ringNodes) edges.push_back({k, r.next[k]});
-  n = holeNode;
-  do {
-    edges.push_back({n, r.next[n]});
-    n = r.next[n];
-  } while (n != holeNode);
-  for (int c : cand) {
+  for (int start : pending) {
+    n = start;
+    do {
+      edges.push_back({n, r.next[n]});
+      n = r.next[n];
+    } while (n != start);
+  }
+  std::stable_sort(cand.begin(), cand.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [dist, c] : cand) {
     const Vec2& v = r.P(c);
     if (Same(v, m)) {  // the hole touches the ring here: bridge at zero length
       if (InWedge(r, c, r.P(r.next[holeNode]))) {
@@ -146,35 +149,51 @@ void Bridge(Ring& r, int outerStart, int holeNode) {
       continue;
     }
     if (!InWedge(r, c, m) || !InWedge(r, holeNode, v)) continue;
+    double loX = std::min(v[0], m[0]), hiX = std::max(v[0], m[0]);
+    double loY = std::min(v[1], m[1]), hiY = std::max(v[1], m[1]);
     bool blocked = false;
-    for (auto [a, b] : edges) {
+    auto blocks = [&](int a, int b) {
       const Vec2& pa = r.P(a);
       const Vec2& pb = r.P(b);
+      if (std::max(pa[0], pb[0]) < loX || std::min(pa[0], pb[0]) > hiX ||
+          std::max(pa[1], pb[1]) < loY || std::min(pa[1], pb[1]) > hiY)
+        return false;
       bool touchesV = Same(pa, v) || Same(pb, v), touchesM = Same(pa, m) || Same(pb, m);
+      if (touchesV && touchesM) return false;  // an edge from v to m: the bridge runs along it
       if (touchesV || touchesM) {
         // Edges at an end point block only if they run along the bridge.
         const Vec2& other = touchesV ? (Same(pa, v) ? pb : pa) : (Same(pa, m) ? pb : pa);
-        if (touchesV && touchesM) continue;  // an edge from v to m: the bridge runs along it
-        if (pred::Orient2d(v, m, other) == 0 &&
-            (other[0] - v[0]) * (m[0] - v[0]) + (other[1] - v[1]) * (m[1] - v[1]) > 0 &&
-            (other[0] - m[0]) * (v[0] - m[0]) + (other[1] - m[1]) * (v[1] - m[1]) > 0) {
-          blocked = true;
-          break;
-        }
-        continue;
+        return pred::Orient2d(v, m, other) == 0 &&
+               (other[0] - v[0]) * (m[0] - v[0]) + (other[1] - v[1]) * (m[1] - v[1]) > 0 &&
+               (other[0] - m[0]) * (v[0] - m[0]) + (other[1] - m[1]) * (v[1] - m[1]) > 0;
       }
-      if (SegmentsMeet(v, m, pa, pb)) {
+      return SegmentsMeet(v, m, pa, pb);
+    };
+    for (auto [a, b] : edges)
+      if (blocks(a, b)) {
         blocked = true;
         break;
       }
+    for (int k = holeNode; !blocked;) {  // the hole's own edges
+      if (blocks(k, r.next[k])) blocked = true;
+      k = r.next[k];
+      if (k == holeNode) break;
     }
     if (!blocked) {
       Splice(r, c, holeNode);
       return;
     }
   }
-  // No visible vertex (should not happen for valid input): bridge to the nearest anyway.
-  Splice(r, cand.front(), holeNode);
+  // No visible vertex (invalid input, e.g. a hole outside its outer): nearest one anyway.
+  int nearest = outerStart;
+  double best = INFINITY;
+  n = outerStart;
+  do {
+    double dx = r.P(n)[0] - m[0], dy = r.P(n)[1] - m[1];
+    if (dx * dx + dy * dy < best) best = dx * dx + dy * dy, nearest = n;
+    n = r.next[n];
+  } while (n != outerStart);
+  Splice(r, nearest, holeNode);
 }
 
 bool InTriangle(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& p) {
@@ -193,13 +212,21 @@ void ClipEars(Ring& r, int start, std::vector<Tri>* out) {
     if (turn(n) <= 0) reflex.push_back(n);
     n = r.next[n];
   } while (n != start);
+  // Sorted by x, so an ear test only visits the reflex nodes inside its x-range.
+  std::sort(reflex.begin(), reflex.end(), [&](int u, int v) { return r.P(u) < r.P(v); });
   auto isEar = [&](int b) {
     int a = r.prev[b], c = r.next[b];
     const Vec2 &pa = r.P(a), &pb = r.P(b), &pc = r.P(c);
     if (pred::Orient2d(pa, pb, pc) <= 0) return false;
-    for (int p : reflex) {
+    double minX = std::min({pa[0], pb[0], pc[0]}), maxX = std::max({pa[0], pb[0], pc[0]});
+    double minY = std::min({pa[1], pb[1], pc[1]}), maxY = std::max({pa[1], pb[1], pc[1]});
+    auto first = std::lower_bound(reflex.begin(), reflex.end(), minX,
+                                  [&](int u, double x) { return r.P(u)[0] < x; });
+    for (auto it = first; it != reflex.end() && r.P(*it)[0] <= maxX; ++it) {
+      int p = *it;
       if (removed[p] || p == a || p == b || p == c) continue;
       const Vec2& pp = r.P(p);
+      if (pp[1] < minY || pp[1] > maxY) continue;
       if (Same(pp, pa) || Same(pp, pb) || Same(pp, pc)) continue;
       if (InTriangle(pa, pb, pc, pp)) return false;
     }
@@ -285,7 +312,12 @@ std::vector<Tri> TriangulateShape(const Polygon2d& shape) {
     }
     std::stable_sort(hs.begin(), hs.end(),
                      [](const auto& a, const auto& b) { return a.second < b.second; });
-    for (const auto& [node, p] : hs) Bridge(r, start, node);
+    for (size_t k = 0; k < hs.size(); ++k) {
+      std::vector<int> pending;  // later holes whose leftmost vertex ties with this one's x
+      for (size_t l = k + 1; l < hs.size() && hs[l].second[0] == hs[k].second[0]; ++l)
+        pending.push_back(hs[l].first);
+      Bridge(r, start, hs[k].first, pending);
+    }
     ClipEars(r, start, &out);
   }
   return out;

@@ -225,7 +225,9 @@ TEST(Triangulate, RandomClipperShapesExtrudeClosed) {
     double area = 0;
     for (const auto& t : tris) {
       const Vec2 &a = flat[t[0]], &b = flat[t[1]], &c = flat[t[2]];
-      area += ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2;
+      double ar = ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2;
+      EXPECT_GT(ar, 0) << "iteration " << iter;  // no flipped or flat triangle: no overlap
+      area += ar;
     }
     EXPECT_NEAR(area, SignedArea(s), 1e-9 * (1 + std::fabs(SignedArea(s)))) << "iteration " << iter;
     LinearExtrudeParams p;
@@ -238,6 +240,31 @@ TEST(Triangulate, RandomClipperShapesExtrudeClosed) {
       EXPECT_NEAR(Volume(m.value), SignedArea(s), 1e-9 * (1 + SignedArea(s)));
     }
   }
+}
+
+TEST(Triangulate, GridOfHoles) {
+  // 20×20 octagonal holes in a square: every bridge must avoid the holes not yet bridged.
+  std::vector<Polygon2d> shapes = {Square({20, 20}, false).value};
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 20; ++j)
+      shapes.push_back(
+          Transform(Circle(0.3, {8, 2, 12}).value, {1, 0, i + 0.5, 0, 1, j + 0.5}).value);
+  auto s = Boolean2d(Op2d::kDifference, shapes).value;
+  ASSERT_EQ(s.outlines.size(), 401u);
+  auto tris = TriangulateShape(s);
+  EXPECT_EQ(tris.size(), 4 + 400 * 8 + 2 * 400 - 2u);
+  std::vector<Vec2> flat;
+  for (const auto& o : s.outlines) flat.insert(flat.end(), o.vertices.begin(), o.vertices.end());
+  double area = 0;
+  size_t flipped = 0;
+  for (const auto& t : tris) {
+    const Vec2 &a = flat[t[0]], &b = flat[t[1]], &c = flat[t[2]];
+    double ar = ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2;
+    flipped += ar <= 0;
+    area += ar;
+  }
+  EXPECT_EQ(flipped, 0u);
+  EXPECT_NEAR(area, SignedArea(s), 1e-9);
 }
 
 TEST(Hull3D, ShuffledGridWithInexactSteps) {
