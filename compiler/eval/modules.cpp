@@ -34,6 +34,7 @@ class Params {
         ++k;
       }
     }
+    if (k > pos.size()) in.Warning(loc, "Too many unnamed arguments supplied");
     for (const ArgValue& a : args) {
       if (a.name.Empty() || a.name.IsSpecial()) continue;
       bool known = false;
