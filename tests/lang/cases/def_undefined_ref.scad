@@ -1,0 +1,2 @@
+// args: -D y=nosuch
+echo(y);

@@ -1,0 +1,2 @@
+// args: -D x=[1,
+echo("body");
