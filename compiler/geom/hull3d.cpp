@@ -95,7 +95,10 @@ Result<PolyMesh> Hull3D(const std::vector<Vec3>& input) {
   }
   std::vector<uint32_t> stack(first.begin(), first.end());
   std::vector<uint32_t> visible, horizonA, horizonB, orphans;
-  std::vector<char> mark;
+  // Per-iteration marks by generation stamp (no O(faces) reset per apex): visible = 2g+1,
+  // known hidden = 2g+2.
+  std::vector<uint64_t> mark;
+  uint64_t gen = 0;
   while (!stack.empty()) {
     uint32_t fi = stack.back();
     stack.pop_back();
@@ -108,20 +111,22 @@ Result<PolyMesh> Hull3D(const std::vector<Vec3>& input) {
       if (h > best) best = h, apex = p;
     }
     // Weakly visible region: flood from fi over faces with the apex above or in their plane.
-    mark.assign(faces.size(), 0);
+    ++gen;
+    const uint64_t kVisible = 2 * gen + 1, kHidden = 2 * gen + 2;
+    mark.resize(faces.size(), 0);
     visible.clear();
     visible.push_back(fi);
-    mark[fi] = 1;
+    mark[fi] = kVisible;
     for (size_t k = 0; k < visible.size(); ++k) {
       const Face& f = faces[visible[k]];
       for (int e = 0; e < 3; ++e) {
         uint32_t nb = edgeFace[EdgeKey(f.v[(e + 1) % 3], f.v[e])];
-        if (mark[nb]) continue;
+        if (mark[nb] == kVisible || mark[nb] == kHidden) continue;
         if (above(faces[nb], apex) >= 0) {
-          mark[nb] = 1;
+          mark[nb] = kVisible;
           visible.push_back(nb);
         } else {
-          mark[nb] = 2;  // known hidden (may be re-tested from another edge: same answer)
+          mark[nb] = kHidden;
         }
       }
     }
@@ -133,7 +138,7 @@ Result<PolyMesh> Hull3D(const std::vector<Vec3>& input) {
       for (int e = 0; e < 3; ++e) {
         uint32_t a = f.v[e], b = f.v[(e + 1) % 3];
         uint32_t nb = edgeFace[EdgeKey(b, a)];
-        if (mark[nb] != 1) horizonA.push_back(a), horizonB.push_back(b);
+        if (mark[nb] != kVisible) horizonA.push_back(a), horizonB.push_back(b);
       }
       for (uint32_t p : f.outside)
         if (p != apex) orphans.push_back(p);
