@@ -44,10 +44,14 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 }
 
 bool ParseHeuristic(const std::string& s, Heuristic* h) {
-  if (s == "fewest") *h = Heuristic::kFewestSplits;
-  else if (s == "balanced") *h = Heuristic::kBalanced;
-  else if (s == "axis") *h = Heuristic::kAxisBalanced;
-  else return false;
+  if (s == "fewest")
+    *h = Heuristic::kFewestSplits;
+  else if (s == "balanced")
+    *h = Heuristic::kBalanced;
+  else if (s == "axis")
+    *h = Heuristic::kAxisBalanced;
+  else
+    return false;
   return true;
 }
 
@@ -180,14 +184,19 @@ int RunBoolean(const std::vector<std::string>& args) {
   }
   Op op;
   if (opName.empty()) return Usage(kBooleanUsage, "missing operation");
-  if (opName == "union") op = Op::kUnion;
-  else if (opName == "intersection") op = Op::kIntersection;
-  else if (opName == "difference") op = Op::kDifference;
-  else if (opName == "xor") op = Op::kXor;
+  if (opName == "union")
+    op = Op::kUnion;
+  else if (opName == "intersection")
+    op = Op::kIntersection;
+  else if (opName == "difference")
+    op = Op::kDifference;
+  else if (opName == "xor")
+    op = Op::kXor;
   else
     return Usage(kBooleanUsage, "unknown operation '" + opName +
                                     "' (expected union, intersection, difference or xor)");
-  if (inputPaths.size() < 2) return Usage(kBooleanUsage, "'" + opName + "' needs at least two input files");
+  if (inputPaths.size() < 2)
+    return Usage(kBooleanUsage, "'" + opName + "' needs at least two input files");
   if (outPath.empty()) return Usage(kBooleanUsage, "missing output file (-o OUT)");
   std::string error;
   if (!io::CheckMeshExtension(outPath, &error)) {
@@ -278,7 +287,8 @@ int RunDiff(const std::vector<std::string>& args) {
     } else if (OptionValue(args, &i, "--tolerance", &value, &missing)) {
       char* end = nullptr;
       if (!missing) tolerance = std::strtod(value.c_str(), &end);
-      if (missing || value.empty() || *end != '\0' || !(tolerance >= 0) || !std::isfinite(tolerance))
+      if (missing || value.empty() || *end != '\0' || !(tolerance >= 0) ||
+          !std::isfinite(tolerance))
         return Usage(kDiffUsage, "--tolerance expects a non-negative number");
     } else if (OptionValue(args, &i, "--heuristic", &value, &missing)) {
       if (missing || !ParseHeuristic(value, &kernelOptions.heuristic))

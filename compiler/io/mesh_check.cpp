@@ -97,8 +97,8 @@ bool ValidateClosedMesh(const PolyMesh& mesh, std::string* problem, bool* inside
     return false;
   }
   if (r.boundaryEdges > 0) {
-    *problem = "mesh is not closed: " + Count(r.boundaryEdges, "boundary edge") + " (" +
-               r.example + ")";
+    *problem =
+        "mesh is not closed: " + Count(r.boundaryEdges, "boundary edge") + " (" + r.example + ")";
     return false;
   }
   if (r.misorientedEdges > 0) {

@@ -27,8 +27,8 @@ namespace bspcsg::io {
 bool ReadMesh(const std::string& path, PolyMesh* out, std::string* error);
 
 struct WriteOptions {
-  bool asciiStl = false;   // .stl: ASCII instead of binary (binary rounds coordinates to float)
-  bool asciiPly = false;   // .ply: ASCII instead of binary little-endian (both exact)
+  bool asciiStl = false;  // .stl: ASCII instead of binary (binary rounds coordinates to float)
+  bool asciiPly = false;  // .ply: ASCII instead of binary little-endian (both exact)
 };
 
 // True when `path` has an extension WriteMesh knows; otherwise sets *error like ReadMesh.

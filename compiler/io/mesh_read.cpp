@@ -35,7 +35,9 @@ struct ParseError {
 
 // --- text helpers -------------------------------------------------------------------------------
 
-bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f'; }
+bool IsSpace(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
+}
 
 // Splits a line into whitespace-separated tokens.
 void Tokenize(std::string_view line, std::vector<std::string_view>* tokens) {
@@ -159,7 +161,8 @@ void ParseOff(std::string_view text, PolyMesh* mesh) {
     face.reserve(size_t(n));
     for (int64_t k = 0; k < n; ++k) {
       int64_t idx = 0;
-      if (!ParseInt(t[size_t(k) + 1], &idx)) Fail(lines.Line(), "invalid index " + Quote(t[size_t(k) + 1]));
+      if (!ParseInt(t[size_t(k) + 1], &idx))
+        Fail(lines.Line(), "invalid index " + Quote(t[size_t(k) + 1]));
       if (idx < 0 || idx >= nv)
         Fail(lines.Line(), "face index " + std::to_string(idx) + " out of range (" +
                                std::to_string(nv) + " vertices)");
@@ -191,7 +194,8 @@ void ParseObj(std::string_view text, PolyMesh* mesh) {
       for (size_t k = 1; k < t.size(); ++k) {
         std::string_view tok = t[k].substr(0, t[k].find('/'));
         int64_t idx = 0;
-        if (!ParseInt(tok, &idx) || idx == 0) Fail(lines.Line(), "invalid face index " + Quote(t[k]));
+        if (!ParseInt(tok, &idx) || idx == 0)
+          Fail(lines.Line(), "invalid face index " + Quote(t[k]));
         int64_t zeroBased = idx > 0 ? idx - 1 : nv + idx;
         if (zeroBased < 0 || zeroBased >= nv)
           Fail(lines.Line(), "face index " + std::to_string(idx) + " out of range (" +
@@ -235,7 +239,9 @@ void CheckFiniteCorner(const Vec3& p, size_t corner) {
     Fail(0, "non-finite vertex coordinate (vertex " + std::to_string(corner) + ")");
 }
 
-uint32_t LoadU32(const unsigned char* p) { return p[0] | p[1] << 8 | p[2] << 16 | uint32_t(p[3]) << 24; }
+uint32_t LoadU32(const unsigned char* p) {
+  return p[0] | p[1] << 8 | p[2] << 16 | uint32_t(p[3]) << 24;
+}
 
 float LoadF32(const unsigned char* p) { return std::bit_cast<float>(LoadU32(p)); }
 
@@ -322,15 +328,24 @@ void ParseStl(std::string_view data, PolyMesh* mesh) {
 
 // --- PLY ----------------------------------------------------------------------------------------
 
-enum class PlyType : uint8_t { kInt8, kUint8, kInt16, kUint16, kInt32, kUint32, kFloat32, kFloat64 };
+enum class PlyType : uint8_t {
+  kInt8,
+  kUint8,
+  kInt16,
+  kUint16,
+  kInt32,
+  kUint32,
+  kFloat32,
+  kFloat64
+};
 
 bool ParsePlyType(std::string_view s, PlyType* t) {
   static const std::pair<std::string_view, PlyType> kNames[] = {
-      {"char", PlyType::kInt8},     {"int8", PlyType::kInt8},      {"uchar", PlyType::kUint8},
-      {"uint8", PlyType::kUint8},   {"short", PlyType::kInt16},    {"int16", PlyType::kInt16},
-      {"ushort", PlyType::kUint16}, {"uint16", PlyType::kUint16},  {"int", PlyType::kInt32},
-      {"int32", PlyType::kInt32},   {"uint", PlyType::kUint32},    {"uint32", PlyType::kUint32},
-      {"float", PlyType::kFloat32}, {"float32", PlyType::kFloat32}, {"double", PlyType::kFloat64},
+      {"char", PlyType::kInt8},      {"int8", PlyType::kInt8},       {"uchar", PlyType::kUint8},
+      {"uint8", PlyType::kUint8},    {"short", PlyType::kInt16},     {"int16", PlyType::kInt16},
+      {"ushort", PlyType::kUint16},  {"uint16", PlyType::kUint16},   {"int", PlyType::kInt32},
+      {"int32", PlyType::kInt32},    {"uint", PlyType::kUint32},     {"uint32", PlyType::kUint32},
+      {"float", PlyType::kFloat32},  {"float32", PlyType::kFloat32}, {"double", PlyType::kFloat64},
       {"float64", PlyType::kFloat64}};
   for (const auto& [name, type] : kNames)
     if (s == name) {
@@ -342,10 +357,18 @@ bool ParsePlyType(std::string_view s, PlyType* t) {
 
 size_t PlySize(PlyType t) {
   switch (t) {
-    case PlyType::kInt8: case PlyType::kUint8: return 1;
-    case PlyType::kInt16: case PlyType::kUint16: return 2;
-    case PlyType::kInt32: case PlyType::kUint32: case PlyType::kFloat32: return 4;
-    case PlyType::kFloat64: return 8;
+    case PlyType::kInt8:
+    case PlyType::kUint8:
+      return 1;
+    case PlyType::kInt16:
+    case PlyType::kUint16:
+      return 2;
+    case PlyType::kInt32:
+    case PlyType::kUint32:
+    case PlyType::kFloat32:
+      return 4;
+    case PlyType::kFloat64:
+      return 8;
   }
   return 0;
 }
@@ -366,7 +389,8 @@ struct PlyElement {
 // Reads scalars of the body: ASCII tokens or binary values of either byte order.
 class PlyBody {
  public:
-  PlyBody(std::string_view data, int format, size_t line) : data_(data), format_(format), line_(line) {}
+  PlyBody(std::string_view data, int format, size_t line)
+      : data_(data), format_(format), line_(line) {}
   // format: 0 ascii, 1 binary little endian, 2 binary big endian
   double Read(PlyType t) {
     if (format_ == 0) return ReadAscii();
@@ -377,14 +401,40 @@ class PlyBody {
     pos_ += n;
     if ((format_ == 2) == (std::endian::native == std::endian::little)) std::reverse(b, b + n);
     switch (t) {
-      case PlyType::kInt8: return double(int8_t(b[0]));
-      case PlyType::kUint8: return double(b[0]);
-      case PlyType::kInt16: { int16_t v; std::memcpy(&v, b, 2); return v; }
-      case PlyType::kUint16: { uint16_t v; std::memcpy(&v, b, 2); return v; }
-      case PlyType::kInt32: { int32_t v; std::memcpy(&v, b, 4); return v; }
-      case PlyType::kUint32: { uint32_t v; std::memcpy(&v, b, 4); return v; }
-      case PlyType::kFloat32: { float v; std::memcpy(&v, b, 4); return v; }
-      case PlyType::kFloat64: { double v; std::memcpy(&v, b, 8); return v; }
+      case PlyType::kInt8:
+        return double(int8_t(b[0]));
+      case PlyType::kUint8:
+        return double(b[0]);
+      case PlyType::kInt16: {
+        int16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case PlyType::kUint16: {
+        uint16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case PlyType::kInt32: {
+        int32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case PlyType::kUint32: {
+        uint32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case PlyType::kFloat32: {
+        float v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case PlyType::kFloat64: {
+        double v;
+        std::memcpy(&v, b, 8);
+        return v;
+      }
     }
     return 0;
   }
@@ -431,13 +481,18 @@ void ParsePly(std::string_view data, PolyMesh* mesh) {
     if (t.empty() || t[0] == "comment" || t[0] == "obj_info") continue;
     if (t[0] == "format") {
       if (t.size() < 2) Fail(line, "expected PLY format");
-      if (t[1] == "ascii") format = 0;
-      else if (t[1] == "binary_little_endian") format = 1;
-      else if (t[1] == "binary_big_endian") format = 2;
-      else Fail(line, "unknown PLY format " + Quote(t[1]));
+      if (t[1] == "ascii")
+        format = 0;
+      else if (t[1] == "binary_little_endian")
+        format = 1;
+      else if (t[1] == "binary_big_endian")
+        format = 2;
+      else
+        Fail(line, "unknown PLY format " + Quote(t[1]));
     } else if (t[0] == "element") {
       int64_t n = 0;
-      if (t.size() != 3 || !ParseInt(t[2], &n) || n < 0) Fail(line, "expected 'element NAME COUNT'");
+      if (t.size() != 3 || !ParseInt(t[2], &n) || n < 0)
+        Fail(line, "expected 'element NAME COUNT'");
       if (uint64_t(n) > data.size()) Fail(line, "element count larger than the file");
       elements.push_back({std::string(t[1]), uint64_t(n), {}});
     } else if (t[0] == "property") {
@@ -510,8 +565,8 @@ void ParsePly(std::string_view data, PolyMesh* mesh) {
   for (size_t f = 0; f < mesh->faces.size(); ++f)
     for (uint32_t idx : mesh->faces[f])
       if (idx >= mesh->vertices.size())
-        Fail(0, "face " + std::to_string(f) + ": index " + std::to_string(idx) +
-                    " out of range (" + std::to_string(mesh->vertices.size()) + " vertices)");
+        Fail(0, "face " + std::to_string(f) + ": index " + std::to_string(idx) + " out of range (" +
+                    std::to_string(mesh->vertices.size()) + " vertices)");
 }
 
 // --- common -------------------------------------------------------------------------------------
@@ -601,11 +656,20 @@ bool ReadMesh(const std::string& path, PolyMesh* out, std::string* error) {
   PolyMesh mesh;
   try {
     switch (format) {
-      case MeshFormat::kStl: ParseStl(text, &mesh); break;
-      case MeshFormat::kOff: ParseOff(text, &mesh); break;
-      case MeshFormat::kObj: ParseObj(text, &mesh); break;
-      case MeshFormat::kPly: ParsePly(text, &mesh); break;
-      case MeshFormat::kUnknown: break;
+      case MeshFormat::kStl:
+        ParseStl(text, &mesh);
+        break;
+      case MeshFormat::kOff:
+        ParseOff(text, &mesh);
+        break;
+      case MeshFormat::kObj:
+        ParseObj(text, &mesh);
+        break;
+      case MeshFormat::kPly:
+        ParsePly(text, &mesh);
+        break;
+      case MeshFormat::kUnknown:
+        break;
     }
     for (size_t i = 0; i < mesh.vertices.size(); ++i) CheckFiniteCorner(mesh.vertices[i], i);
   } catch (const ParseError& e) {

@@ -170,13 +170,22 @@ bool EncodeMesh(const std::string& path, const TriMesh& mesh, std::string* bytes
   bytes->clear();
   switch (format) {
     case MeshFormat::kStl:
-      if (options.asciiStl) EncodeAsciiStl(mesh, bytes);
-      else EncodeBinaryStl(mesh, bytes);
+      if (options.asciiStl)
+        EncodeAsciiStl(mesh, bytes);
+      else
+        EncodeBinaryStl(mesh, bytes);
       return true;
-    case MeshFormat::kOff: EncodeOff(mesh, bytes); return true;
-    case MeshFormat::kObj: EncodeObj(mesh, bytes); return true;
-    case MeshFormat::kPly: EncodePly(mesh, options.asciiPly, bytes); return true;
-    case MeshFormat::kUnknown: break;
+    case MeshFormat::kOff:
+      EncodeOff(mesh, bytes);
+      return true;
+    case MeshFormat::kObj:
+      EncodeObj(mesh, bytes);
+      return true;
+    case MeshFormat::kPly:
+      EncodePly(mesh, options.asciiPly, bytes);
+      return true;
+    case MeshFormat::kUnknown:
+      break;
   }
   *error = path + ": error: " + UnknownFormatProblem(ext);
   return false;

@@ -53,7 +53,8 @@ double ClosedVolume(const std::string& path) {
 
 TEST(CliBoolean, OverlappingCubesEveryOpEveryFormat) {
   CubePair p;
-  const std::pair<const char*, double> ops[] = {{"union", 15}, {"intersection", 1}, {"difference", 7}};
+  const std::pair<const char*, double> ops[] = {
+      {"union", 15}, {"intersection", 1}, {"difference", 7}};
   for (const auto& [op, volume] : ops)
     for (const char* ext : {".stl", ".off", ".obj", ".ply"}) {
       SCOPED_TRACE(std::string(op) + ext);
@@ -109,8 +110,8 @@ TEST(CliBoolean, AsciiStlAndHeuristics) {
   for (const char* h : {"fewest", "balanced", "axis"}) {
     SCOPED_TRACE(h);
     std::string out = p.dir / (std::string(h) + ".stl");
-    RunResult r = RunBspcsg(p.dir, {"boolean", "difference", p.a, p.b, "-o", out, "--ascii-stl",
-                                    "--heuristic", h});
+    RunResult r = RunBspcsg(
+        p.dir, {"boolean", "difference", p.a, p.b, "-o", out, "--ascii-stl", "--heuristic", h});
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_EQ(ReadText(out).substr(0, 13), "solid bspcsg\n");
     EXPECT_DOUBLE_EQ(ClosedVolume(out), 7);
@@ -138,7 +139,8 @@ TEST(CliBoolean, InsideOutInputIsReversedWithWarning) {
   WriteText(inv, OffText(m));
   RunResult r = RunBspcsg(p.dir, {"boolean", "intersection", p.a, inv, "-o", out});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_EQ(r.err, inv + ": warning: mesh is inside out (negative volume); its faces were reversed\n");
+  EXPECT_EQ(r.err,
+            inv + ": warning: mesh is inside out (negative volume); its faces were reversed\n");
   EXPECT_DOUBLE_EQ(ClosedVolume(out), 1);
 }
 
@@ -195,8 +197,8 @@ TEST(CliBoolean, SelfDifferenceIsEmpty) {
   std::string out = p.dir / "out.stl";
   RunResult r = RunBspcsg(p.dir, {"boolean", "difference", p.a, p.a, "-o", out});
   EXPECT_EQ(r.exitCode, 0);
-  EXPECT_EQ(r.err, "bspcsg: warning: the result of 'difference' is empty; " + out +
-                       " has no triangles\n");
+  EXPECT_EQ(r.err,
+            "bspcsg: warning: the result of 'difference' is empty; " + out + " has no triangles\n");
   EXPECT_EQ(ReadText(out).size(), 84u);  // binary STL header + count 0
 }
 

@@ -56,7 +56,8 @@ TEST(CliBoolean, Help) {
 
 TEST(CliDiff, UsageErrors) {
   TempDir dir;
-  ExpectUsage(dir, {"diff", "a.off"}, "bspcsg: error: diff needs exactly two input files", kDiffUsage);
+  ExpectUsage(dir, {"diff", "a.off"}, "bspcsg: error: diff needs exactly two input files",
+              kDiffUsage);
   ExpectUsage(dir, {"diff", "a.off", "b.off", "--tolerance", "-1"},
               "bspcsg: error: --tolerance expects a non-negative number", kDiffUsage);
   ExpectUsage(dir, {"diff", "a.off", "b.off", "--tolerance=x"},
@@ -69,9 +70,11 @@ class CliBadInput : public ::testing::Test {
   void Expect(const std::string& name, const std::string& content, const std::string& problem) {
     SCOPED_TRACE(name);
     WriteText(dir_ / "good.off", OffText(Cube()));
-    if (!content.empty() || name.find("empty") != std::string::npos) WriteText(dir_ / name, content);
+    if (!content.empty() || name.find("empty") != std::string::npos)
+      WriteText(dir_ / name, content);
     for (const char* op : {"union", "difference"}) {
-      RunResult r = RunBspcsg(dir_, {"boolean", op, dir_ / "good.off", dir_ / name, "-o", dir_ / "out.off"});
+      RunResult r =
+          RunBspcsg(dir_, {"boolean", op, dir_ / "good.off", dir_ / name, "-o", dir_ / "out.off"});
       EXPECT_EQ(r.exitCode, 1);
       EXPECT_EQ(r.err, dir_ / name + problem + "\n");
     }
@@ -104,30 +107,34 @@ TEST_F(CliBadInput, NaNCoordinate) {
 TEST_F(CliBadInput, OpenMesh) {
   PolyMesh m = Cube();
   m.faces.pop_back();
-  Expect("open.off", OffText(m), ": error: mesh is not closed: 4 boundary edges (between vertices 1 and 3)");
+  Expect("open.off", OffText(m),
+         ": error: mesh is not closed: 4 boundary edges (between vertices 1 and 3)");
 }
 
 TEST_F(CliBadInput, NonManifoldSharedEdge) {
-  Expect("twocubes.off", OffText(Concat(Cube(), Cube({1, 1, 0}))),
-         ": error: mesh is not manifold: 1 edge in more than two faces (between vertices 3 and 7, in "
-         "4 faces)");
+  Expect(
+      "twocubes.off", OffText(Concat(Cube(), Cube({1, 1, 0}))),
+      ": error: mesh is not manifold: 1 edge in more than two faces (between vertices 3 and 7, in "
+      "4 faces)");
 }
 
 TEST_F(CliBadInput, NonManifoldFin) {
   PolyMesh m = Cube();
   m.vertices.push_back({0.5, -1, 0});
   m.faces.push_back({0, 1, 8});
-  Expect("fin.off", OffText(m),
-         ": error: mesh is not manifold: 1 edge in more than two faces (between vertices 0 and 1, in "
-         "3 faces)");
+  Expect(
+      "fin.off", OffText(m),
+      ": error: mesh is not manifold: 1 edge in more than two faces (between vertices 0 and 1, in "
+      "3 faces)");
 }
 
 TEST_F(CliBadInput, InconsistentOrientation) {
   PolyMesh m = Cube();
   std::reverse(m.faces[2].begin(), m.faces[2].end());
-  Expect("flip.off", OffText(m),
-         ": error: inconsistent face orientation: 4 edges used twice in the same direction (between "
-         "vertices 0 and 1)");
+  Expect(
+      "flip.off", OffText(m),
+      ": error: inconsistent face orientation: 4 edges used twice in the same direction (between "
+      "vertices 0 and 1)");
 }
 
 TEST_F(CliBadInput, SyntaxErrorWithLine) {

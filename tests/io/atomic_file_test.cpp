@@ -1,14 +1,14 @@
 // tests/io/atomic_file_test.cpp — WriteFileAtomically: content, replacement, and no leftovers
 // (neither the output nor the temporary) when the writer fails or throws.
-#include <gtest/gtest.h>
+#include "atomic_file.h"
 
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <stdexcept>
 
-#include "atomic_file.h"
 #include "io/io_test_util.h"
 
 namespace bspcsg::io {

@@ -1,9 +1,10 @@
 // tests/io/mesh_check_test.cpp — ValidateClosedMesh / ReadClosedMesh on generated bad meshes:
 // open, non-manifold (shared edge, fin), misoriented, inside out, flat.
+#include "mesh_check.h"
+
 #include <gtest/gtest.h>
 
 #include "io/io_test_util.h"
-#include "mesh_check.h"
 #include "mesh_io.h"
 
 namespace bspcsg::io {
@@ -46,8 +47,9 @@ TEST(MeshCheck, NonManifoldTwoCubesSharingAnEdge) {
   ClosedMeshReport r = CheckClosedMesh(m);
   EXPECT_EQ(r.nonManifoldEdges, 1u);
   EXPECT_EQ(r.boundaryEdges, 0u);
-  EXPECT_EQ(Problem(m), "mesh is not manifold: 1 edge in more than two faces (between vertices 3 "
-                        "and 7, in 4 faces)");
+  EXPECT_EQ(Problem(m),
+            "mesh is not manifold: 1 edge in more than two faces (between vertices 3 "
+            "and 7, in 4 faces)");
 }
 
 // A fin: a third face on the cube's edge 0-1.
@@ -64,8 +66,9 @@ TEST(MeshCheck, InconsistentOrientation) {
   PolyMesh m = Cube();
   std::reverse(m.faces[0].begin(), m.faces[0].end());
   EXPECT_EQ(CheckClosedMesh(m).misorientedEdges, 4u);
-  EXPECT_EQ(Problem(m), "inconsistent face orientation: 4 edges used twice in the same direction "
-                        "(between vertices 0 and 1)");
+  EXPECT_EQ(Problem(m),
+            "inconsistent face orientation: 4 edges used twice in the same direction "
+            "(between vertices 0 and 1)");
 }
 
 TEST(MeshCheck, NoFacesAndFlat) {
@@ -88,7 +91,9 @@ TEST(MeshCheck, InsideOutIsReversedWithWarning) {
   PolyMesh back;
   std::string error, warning;
   ASSERT_TRUE(ReadClosedMesh(dir / "inv.off", &back, &error, &warning)) << error;
-  EXPECT_EQ(warning, dir / "inv.off: warning: mesh is inside out (negative volume); its faces were reversed");
+  EXPECT_EQ(
+      warning,
+      dir / "inv.off: warning: mesh is inside out (negative volume); its faces were reversed");
   EXPECT_DOUBLE_EQ(CheckClosedMesh(back).signedVolume, 1.0);
   EXPECT_EQ(back.faces, Cube().faces);
 }
@@ -101,7 +106,9 @@ TEST(MeshCheck, ReadClosedMeshNamesTheFile) {
   PolyMesh back;
   std::string error, warning;
   EXPECT_FALSE(ReadClosedMesh(dir / "open.off", &back, &error, &warning));
-  EXPECT_EQ(error, dir / "open.off: error: mesh is not closed: 4 boundary edges (between vertices 1 and 3)");
+  EXPECT_EQ(
+      error,
+      dir / "open.off: error: mesh is not closed: 4 boundary edges (between vertices 1 and 3)");
   EXPECT_FALSE(ReadClosedMesh(dir / "gone.off", &back, &error, &warning));
   EXPECT_EQ(error, dir / "gone.off: error: cannot open file");
 }

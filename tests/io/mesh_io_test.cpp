@@ -1,5 +1,7 @@
 // tests/io/mesh_io_test.cpp — ReadMesh/WriteMesh: round trips of every format, STL welding,
 // OFF/OBJ/PLY dialects, and the exact error line of every bad input.
+#include "mesh_io.h"
+
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -8,7 +10,6 @@
 
 #include "io/io_test_util.h"
 #include "mesh_check.h"
-#include "mesh_io.h"
 
 namespace bspcsg::io {
 namespace {
@@ -33,7 +34,8 @@ TriMesh AwkwardTetra() {
 
 void ExpectSameBits(const Vec3& a, const Vec3& b) {
   for (int k = 0; k < 3; ++k)
-    EXPECT_EQ(std::bit_cast<uint64_t>(a[k]), std::bit_cast<uint64_t>(b[k])) << a[k] << " vs " << b[k];
+    EXPECT_EQ(std::bit_cast<uint64_t>(a[k]), std::bit_cast<uint64_t>(b[k]))
+        << a[k] << " vs " << b[k];
 }
 
 // Every text format (and binary PLY) gives back the same doubles, bit for bit, and the same
@@ -60,7 +62,8 @@ TEST(MeshIo, RoundTripBitExact) {
     for (size_t f = 0; f < m.triangles.size(); ++f) {
       ASSERT_EQ(back.faces[f].size(), 3u);
       for (int k = 0; k < 3; ++k)
-        ExpectSameBits(back.vertices[back.faces[f][size_t(k)]], m.vertices[m.triangles[f][size_t(k)]]);
+        ExpectSameBits(back.vertices[back.faces[f][size_t(k)]],
+                       m.vertices[m.triangles[f][size_t(k)]]);
     }
   }
 }
@@ -104,8 +107,10 @@ TEST(MeshIo, StlWeldsExactlyEqualCorners) {
   auto corner = [&](uint32_t v, bool negZero) {
     Vec3 p = cube.vertices[v];
     std::ostringstream s;
-    if (v == 0) s << (negZero ? "-0 0 -0" : "0 -0 0");
-    else s << p[0] << " " << p[1] << " " << p[2];
+    if (v == 0)
+      s << (negZero ? "-0 0 -0" : "0 -0 0");
+    else
+      s << p[0] << " " << p[1] << " " << p[2];
     return s.str();
   };
   int n = 0;
@@ -214,7 +219,8 @@ TEST(MeshIo, PlyBinaryBothEndiansWithExtraProperties) {
   const int tris[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
   for (bool big : {false, true}) {
     SCOPED_TRACE(big ? "big endian" : "little endian");
-    std::string s = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+    std::string s = std::string("ply\nformat ") +
+                    (big ? "binary_big_endian" : "binary_little_endian") +
                     " 1.0\ncomment x\nelement vertex 4\nproperty float x\nproperty float y\n"
                     "property float z\nproperty uchar red\nelement face 4\n"
                     "property uchar flags\nproperty list uchar int vertex_indices\n"
@@ -293,22 +299,27 @@ TEST(MeshIoError, EmptyFiles) {
 
 TEST(MeshIoError, NonFiniteCoordinate) {
   TempDir dir;
-  WriteText(dir / "nan.off", "OFF\n4 4\n0 0 0\n1 0 0\n0 1 0\n0 0 nan\n3 0 2 1\n3 0 1 3\n"
-                             "3 0 3 2\n3 1 2 3\n");
-  EXPECT_EQ(ReadError(dir / "nan.off"), dir / "nan.off: error: non-finite vertex coordinate (vertex 3)");
+  WriteText(dir / "nan.off",
+            "OFF\n4 4\n0 0 0\n1 0 0\n0 1 0\n0 0 nan\n3 0 2 1\n3 0 1 3\n"
+            "3 0 3 2\n3 1 2 3\n");
+  EXPECT_EQ(ReadError(dir / "nan.off"),
+            dir / "nan.off: error: non-finite vertex coordinate (vertex 3)");
   WriteText(dir / "inf.obj", "v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n");
-  EXPECT_EQ(ReadError(dir / "inf.obj"), dir / "inf.obj: error: non-finite vertex coordinate (vertex 1)");
+  EXPECT_EQ(ReadError(dir / "inf.obj"),
+            dir / "inf.obj: error: non-finite vertex coordinate (vertex 1)");
   TriMesh t = AwkwardTetra();
   std::string bytes, error;
   ASSERT_TRUE(EncodeMesh("x.stl", t, &bytes, &error));  // 1e300 → float inf in triangle 1
   WriteText(dir / "inf.stl", bytes);
-  EXPECT_EQ(ReadError(dir / "inf.stl"), dir / "inf.stl: error: non-finite vertex coordinate (vertex 5)");
+  EXPECT_EQ(ReadError(dir / "inf.stl"),
+            dir / "inf.stl: error: non-finite vertex coordinate (vertex 5)");
 }
 
 TEST(MeshIoError, SyntaxErrorsNameTheLine) {
   TempDir dir;
   WriteText(dir / "a.off", "OFF\n3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
-  EXPECT_EQ(ReadError(dir / "a.off"), dir / "a.off:6: error: face index 7 out of range (3 vertices)");
+  EXPECT_EQ(ReadError(dir / "a.off"),
+            dir / "a.off:6: error: face index 7 out of range (3 vertices)");
   WriteText(dir / "b.off", "OFF\n3 1\n0 0 0\n1 x 0\n");
   EXPECT_EQ(ReadError(dir / "b.off"), dir / "b.off:4: error: invalid number 'x'");
   WriteText(dir / "c.off", "OFF\n3 2\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
@@ -319,8 +330,10 @@ TEST(MeshIoError, SyntaxErrorsNameTheLine) {
             dir / "d.obj:3: error: face index 3 out of range (2 vertices so far)");
   WriteText(dir / "e.stl", "solid x\nfacet normal 0 0 0\nouter loop\nvertex 0 0\n");
   EXPECT_EQ(ReadError(dir / "e.stl"), dir / "e.stl:4: error: expected 3 vertex coordinates");
-  WriteText(dir / "f.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n");
-  EXPECT_EQ(ReadError(dir / "f.ply"), dir / "f.ply: error: PLY vertex element lacks an x, y or z property");
+  WriteText(dir / "f.ply",
+            "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n1\n");
+  EXPECT_EQ(ReadError(dir / "f.ply"),
+            dir / "f.ply: error: PLY vertex element lacks an x, y or z property");
   WriteText(dir / "g.off", "\xEF\xBB\xBFOFF BINARY\n");
   EXPECT_EQ(ReadError(dir / "g.off"), dir / "g.off:1: error: binary OFF files are not supported");
 }
@@ -331,8 +344,9 @@ TEST(MeshIoError, TruncatedBinaryStl) {
   bytes[80] = 2;
   WriteText(dir / "cut.stl", bytes);
   EXPECT_EQ(ReadError(dir / "cut.stl"),
-            dir / "cut.stl: error: binary STL size mismatch: header says 2 triangles (184 bytes), "
-                  "file has 177 bytes");
+            dir /
+                "cut.stl: error: binary STL size mismatch: header says 2 triangles (184 bytes), "
+                "file has 177 bytes");
   WriteText(dir / "tiny.stl", "abc");
   EXPECT_EQ(ReadError(dir / "tiny.stl"),
             dir / "tiny.stl: error: truncated binary STL: 3 bytes, header needs 84");
@@ -342,7 +356,8 @@ TEST(MeshIoError, WriteUnknownExtensionLeavesNothing) {
   TempDir dir;
   std::string error;
   EXPECT_FALSE(WriteMesh(dir / "out.foo", AwkwardTetra(), &error));
-  EXPECT_EQ(error, dir / "out.foo: error: unknown mesh format '.foo' (expected .stl .off .obj .ply)");
+  EXPECT_EQ(error,
+            dir / "out.foo: error: unknown mesh format '.foo' (expected .stl .off .obj .ply)");
   EXPECT_TRUE(dir.List().empty());
   EXPECT_FALSE(CheckMeshExtension("a.gltf", &error));
   EXPECT_TRUE(CheckMeshExtension("A.OBJ", &error));
@@ -352,7 +367,9 @@ TEST(MeshIoError, WriteIntoMissingFolder) {
   TempDir dir;
   std::string error;
   EXPECT_FALSE(WriteMesh(dir / "no/such/out.off", AwkwardTetra(), &error));
-  EXPECT_EQ(error, dir / "no/such/out.off: error: cannot create temporary file: No such file or directory");
+  EXPECT_EQ(
+      error,
+      dir / "no/such/out.off: error: cannot create temporary file: No such file or directory");
 }
 
 }  // namespace
