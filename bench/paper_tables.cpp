@@ -13,7 +13,7 @@
 // Every rep builds the input trees (untimed) in a fresh core per algorithm, so neither merge
 // finds the other's result nodes already in the hash-consed arena.
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -32,9 +32,12 @@ using kernel::NodeId;
 
 namespace {
 
+// CPU time of this thread: the merges are single-threaded, and on a shared machine wall time
+// measures the other jobs (a load of 10 on 2 cores made wall times 5-13x the CPU time).
 double Now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 double Median(std::vector<double> v) {
@@ -271,7 +274,8 @@ int main(int argc, char** argv) {
   std::printf("# Tables 1 and 2 of \"Improved BSP Merging\" on bspcsg\n\n");
   std::printf("Machine: %u hardware threads (nproc), CPU %s, load average %s. ", std::thread::hardware_concurrency(),
               CpuModel().c_str(), LoadAverage().c_str());
-  std::printf("Median of %d reps per algorithm (baseline: fewer when its runs exceed %.0f s).\n\n",
+  std::printf("Times are thread CPU seconds, median of %d reps per algorithm (baseline: fewer "
+              "when its runs exceed %.0f s).\n\n",
               o.reps, o.naylorBudget);
   std::printf("Inputs: %s.\n\n", m.note.c_str());
 

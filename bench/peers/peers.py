@@ -330,9 +330,10 @@ def read_stl(path):
 
 # ----------------------------------------------------------------------------- the tools
 def run_tool(tool, op, inputs, out, a, scad=None):
-    """Returns (wall seconds, compute seconds or None, error or None). Wall: one process that
-    reads the inputs, computes and writes the output. Compute: the tool's own time from parsed
-    arrays to the output mesh (bspcsg: build + merge + boundary + mesh from --stats)."""
+    """Returns (process seconds, compute seconds or None, error or None). Process: CPU time of
+    one process that starts, reads the inputs, computes and writes the output. Compute: the
+    tool's own timer from parsed arrays to the output mesh (bspcsg: its --stats phases; these are
+    wall clocks inside the tool, so they include waiting for a CPU on a loaded machine)."""
     if tool == "bspcsg":
         cmd = [a.bspcsg, "boolean", op] + inputs + ["-o", out, "--stats"]
     elif tool == "openscad":
@@ -356,17 +357,30 @@ def run_tool(tool, op, inputs, out, a, scad=None):
     else:
         return 0, "unknown tool"
     env = dict(os.environ, NODE_PATH=os.path.join(a.cache, "npm", "node_modules"))
+    # CPU seconds (user + sys) of the tool's process, from wait4: on a shared machine the wall
+    # time mostly measures the other jobs. The timeout is on wall time.
+    errf = open(out + ".stderr", "w+")
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=errf, env=env)
     t0 = time.monotonic()
-    try:
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=a.timeout, env=env)
-    except subprocess.TimeoutExpired:
-        return a.timeout, None, "timeout (%.0f s)" % a.timeout
-    dt = time.monotonic() - t0
-    if p.returncode != 0 or not os.path.exists(out):
-        msg = (p.stderr.strip().splitlines() or ["exit %d" % p.returncode])[-1]
+    while True:
+        pid, status, ru = os.wait4(p.pid, os.WNOHANG)
+        if pid:
+            break
+        if time.monotonic() - t0 > a.timeout:
+            p.kill()
+            os.wait4(p.pid, 0)
+            return a.timeout, None, "timeout (%.0f s wall)" % a.timeout
+        time.sleep(0.01)
+    dt = ru.ru_utime + ru.ru_stime
+    errf.seek(0)
+    stderr = errf.read()
+    errf.close()
+    code = os.waitstatus_to_exitcode(status)
+    if code != 0 or not os.path.exists(out):
+        msg = (stderr.strip().splitlines() or ["exit %d" % code])[-1]
         return dt, None, "failed: " + msg[:120]
     compute = None
-    for line in p.stderr.splitlines():
+    for line in stderr.splitlines():
         if line.startswith("PEER_COMPUTE "):
             compute = float(line.split()[1])
         m = re.search(r"time: read [\d.]+ s, build ([\d.]+) s, merge ([\d.]+) s, boundary ([\d.]+) s, "
@@ -425,7 +439,7 @@ def main():
             if tool == "bspcsg":
                 base = (dt, comp)
         rows.append((name, op, results, base))
-    print("| Case | Tool | Wall (s) | Wall / bspcsg | Compute (s) | Compute / bspcsg | Triangles | "
+    print("| Case | Tool | CPU (s) | CPU / bspcsg | Compute (s) | Compute / bspcsg | Triangles | "
           "Closed | Manifold | Volume |")
     print("|---|---|---:|---:|---:|---:|---:|---|---|---:|")
     fmt = lambda x: "–" if x is None else "%.3f" % x
