@@ -8,6 +8,7 @@
 #include "geom/fragments.h"
 #include "geom/ops2d.h"
 #include "geom/resize.h"
+#include "geom/soup.h"
 #include "geom_test_util.h"
 
 using namespace bspcsg;
@@ -252,4 +253,31 @@ TEST(Ops2d, HugeCoordinatesAreErrorsNotExceptions) {
   EXPECT_FALSE(Boolean2d(Op2d::kDifference, {sq, nan}).Ok());
   EXPECT_FALSE(LinearExtrude(nan, {}).Ok());
   EXPECT_FALSE(RotateExtrude(nan, {}).Ok());
+}
+
+TEST(IndexSoup, MergesSignedZerosAndDropsDegenerateFaces) {
+  Soup soup = {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}},
+               {{-0.0, 0, 0}, {0, -0.0, 0}, {1, 0, 0}},  // collapses to an edge: dropped
+               {{0, 1, 0}, {1, 0, 0}, {0, 0, 1}}};
+  PolyMesh m = IndexSoup(soup);
+  EXPECT_EQ(m.vertices.size(), 4u);
+  ASSERT_EQ(m.faces.size(), 2u);
+  EXPECT_EQ(m.faces[0], (std::vector<uint32_t>{0, 1, 2}));
+  EXPECT_EQ(m.faces[1], (std::vector<uint32_t>{2, 1, 3}));
+  EXPECT_FALSE(std::signbit(m.vertices[0][0]));  // first occurrence's bits are kept
+}
+
+TEST(Transform2d, ZeroDeterminantEmptiesNegativeResanitises) {
+  auto c = Circle(1, {5, 2, 12}).value;
+  EXPECT_TRUE(Transform(c, {1, 0, 0, 2, 0, 0}).value.Empty());  // rank 1
+  auto m = Transform(c, {-1, 0, 0, 0, 1, 0}).value;             // mirror: quantised, CCW
+  ASSERT_EQ(m.outlines.size(), 1u);
+  EXPECT_TRUE(m.sanitized);
+  EXPECT_GT(SignedArea(m), 0);
+  for (const Vec2& v : m.outlines[0].vertices)
+    for (double x : v) EXPECT_EQ(x * 65536, std::trunc(x * 65536));
+  auto moved = Transform(c, {1, 0, 0.5, 0, 1, 0}).value;  // det > 0: stays exact
+  EXPECT_FALSE(moved.sanitized);
+  EXPECT_EQ(moved.outlines[0].vertices[0][0], 1.5);
+  EXPECT_FALSE(Transform(c, {NAN, 0, 0, 0, 1, 0}).Ok());
 }
