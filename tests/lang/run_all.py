@@ -42,9 +42,6 @@ def main():
                 print(p.stdout.decode("utf-8", "replace"))
     total = len([j for j in jobs if not names or j[0] in names or
                  os.path.basename(j[0]) in names])
-    print("passed %d / %d" % (total - len(failed), total))
-    for f in failed:
-        print("FAIL", f)
     if write and not names:
         with open(os.path.join(HERE, "xfail.txt"), "w") as f:
             f.write("# Language scripts bspcsg does not pass yet (registered DISABLED in CTest).\n"
@@ -52,6 +49,9 @@ def main():
                     " --write-xfail\n")
             for name in failed:
                 f.write(name + "\n")
+    print("passed %d / %d" % (total - len(failed), total))
+    for f in failed:
+        print("FAIL", f)
     return 0
 
 
