@@ -9,7 +9,8 @@
 //   --small            generated shapes at smoke-test size (no mesh files needed)
 //   --meshes DIR       mesh folder (default /work/shared/meshes; generated stand-ins if absent)
 //   --filter TEXT      only rows whose name contains TEXT
-//   --naylor-budget S  stop repeating the baseline once its runs have used S seconds (default 60)
+//   --naylor-budget S  stop repeating the baseline once its runs have used S seconds (default 60;
+//                      negative: no baseline at all, e.g. to profile Alg. 2 alone)
 // Every rep builds the input trees (untimed) in a fresh core per algorithm, so neither merge
 // finds the other's result nodes already in the hash-consed arena.
 #include <algorithm>
@@ -156,7 +157,7 @@ Result RunRow(const Row& row, const Options& o) {
       ta.push_back(Now() - t0);
       if (rep == 0) r.alg2 = TreeSizes(c.Core(), res), r.lp = st;
     }
-    if (rep == 0 || naylorSpent < o.naylorBudget) {
+    if (o.naylorBudget >= 0 && (rep == 0 || naylorSpent < o.naylorBudget)) {
       BenchCore c(box);
       auto [a, b] = row.build(c);
       NaylorStats st;
