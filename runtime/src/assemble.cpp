@@ -3,7 +3,10 @@
 //      coordinates are a function of the exact rational point, so equal points meet);
 //   2. T-junctions: an edge whose twin is missing gets the vertices of the neighbouring
 //      fragments that lie exactly on it (exact on-line test, ordered along the edge);
-//   3. triangulate each convex fragment by ear clipping that never cuts a degenerate ear.
+//   3. triangulate each convex fragment by ear clipping that never cuts a degenerate ear;
+//   4. sheets: where the solid touches itself along an edge or at a vertex, pair the faces
+//      around each such edge by angle (the solid lies between a face and its twin) and give
+//      each fan of faces around a vertex its own copy of the vertex, as Manifold does.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -33,6 +36,123 @@ struct OutPoly {
 };
 
 inline uint64_t EdgeKey(uint32_t a, uint32_t b) { return uint64_t(a) << 32 | b; }
+}  // namespace
+
+namespace {
+// Union-find over triangle corners (3 * triangle + corner).
+struct Dsu {
+  std::vector<uint32_t> parent;
+  explicit Dsu(size_t n) : parent(n) {
+    for (size_t i = 0; i < n; ++i) parent[i] = uint32_t(i);
+  }
+  uint32_t Find(uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void Join(uint32_t a, uint32_t b) { parent[Find(a)] = Find(b); }
+};
+
+void SplitSheets(TriMesh* mesh) {
+  const size_t nt = mesh->triangles.size();
+  auto from = [&](uint32_t h) { return mesh->triangles[h / 3][h % 3]; };
+  auto to = [&](uint32_t h) { return mesh->triangles[h / 3][(h % 3 + 1) % 3]; };
+  auto apex = [&](uint32_t h) { return mesh->triangles[h / 3][(h % 3 + 2) % 3]; };
+  std::unordered_map<uint64_t, std::vector<uint32_t>> byEdge;
+  byEdge.reserve(nt * 2);
+  for (uint32_t h = 0; h < nt * 3; ++h) {
+    uint32_t a = from(h), b = to(h);
+    byEdge[a < b ? EdgeKey(a, b) : EdgeKey(b, a)].push_back(h);
+  }
+  std::vector<uint32_t> twin(nt * 3, UINT32_MAX);
+  bool nonManifold = false;
+  for (auto& [key, hs] : byEdge) {
+    if (hs.size() == 2 && from(hs[0]) == to(hs[1]) && to(hs[0]) == from(hs[1])) {
+      twin[hs[0]] = hs[1], twin[hs[1]] = hs[0];
+      continue;
+    }
+    nonManifold = true;
+    if (hs.size() % 2) continue;  // cannot pair: leave as is
+    // Angles of the faces around the axis a → b (a < b).
+    uint32_t a = uint32_t(key >> 32), b = uint32_t(key);
+    const Vec3& A = mesh->vertices[a];
+    const Vec3& B = mesh->vertices[b];
+    double ax[3] = {B[0] - A[0], B[1] - A[1], B[2] - A[2]};
+    double len = std::sqrt(ax[0] * ax[0] + ax[1] * ax[1] + ax[2] * ax[2]);
+    for (double& x : ax) x /= len;
+    double ref[3] = {1, 0, 0};
+    if (std::fabs(ax[0]) > 0.9) ref[0] = 0, ref[1] = 1;
+    double dd = ref[0] * ax[0] + ref[1] * ax[1] + ref[2] * ax[2];
+    double u[3] = {ref[0] - dd * ax[0], ref[1] - dd * ax[1], ref[2] - dd * ax[2]};
+    double ul = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    for (double& x : u) x /= ul;
+    double w[3] = {ax[1] * u[2] - ax[2] * u[1], ax[2] * u[0] - ax[0] * u[2],
+                   ax[0] * u[1] - ax[1] * u[0]};
+    std::vector<std::pair<double, uint32_t>> around;
+    for (uint32_t h : hs) {
+      const Vec3& P = mesh->vertices[apex(h)];
+      double d[3] = {P[0] - A[0], P[1] - A[1], P[2] - A[2]};
+      around.push_back({std::atan2(d[0] * w[0] + d[1] * w[1] + d[2] * w[2],
+                                   d[0] * u[0] + d[1] * u[1] + d[2] * u[2]),
+                        h});
+    }
+    std::sort(around.begin(), around.end());
+    // A face running b → a has the solid on its +angle side, one running a → b on its −angle
+    // side: each backward face pairs with the next face counter-clockwise.
+    const size_t n = around.size();
+    size_t start = n;
+    for (size_t i = 0; i < n && start == n; ++i)
+      if (from(around[i].second) == b) start = i;
+    bool ok = start < n;
+    for (size_t k = 0; ok && k < n; k += 2) {
+      uint32_t back = around[(start + k) % n].second, fwd = around[(start + k + 1) % n].second;
+      if (from(back) != b || from(fwd) != a) ok = false;
+    }
+    if (!ok) {
+      // Faces at equal angles (or a broken alternation): still pair every backward face with
+      // a forward one, in angular order, so no edge is left open.
+      std::vector<uint32_t> fw, bw;
+      for (auto& [ang, h] : around) (from(h) == a ? fw : bw).push_back(h);
+      if (fw.size() != bw.size()) continue;
+      for (size_t k = 0; k < fw.size(); ++k) twin[bw[k]] = fw[k], twin[fw[k]] = bw[k];
+      continue;
+    }
+    for (size_t k = 0; k < n; k += 2) {
+      uint32_t back = around[(start + k) % n].second, fwd = around[(start + k + 1) % n].second;
+      twin[back] = fwd, twin[fwd] = back;
+    }
+  }
+  // Corners around each vertex joined across paired edges; a vertex with several fans is
+  // non-manifold even when its edges are not.
+  Dsu dsu(nt * 3);
+  for (uint32_t h = 0; h < nt * 3; ++h) {
+    uint32_t t = twin[h];
+    if (t == UINT32_MAX) continue;
+    // Corner at from(h) in h's triangle joins the corner at to(t) (= from(h)) in t's triangle.
+    dsu.Join(h, (t / 3) * 3 + (t % 3 + 1) % 3);
+  }
+  std::vector<uint32_t> firstClass(mesh->vertices.size(), UINT32_MAX);
+  std::unordered_map<uint32_t, uint32_t> copyOf;  // corner class → vertex id
+  bool split = false;
+  for (uint32_t c = 0; c < nt * 3; ++c) {
+    uint32_t v = mesh->triangles[c / 3][c % 3];
+    uint32_t cls = dsu.Find(c);
+    if (firstClass[v] == UINT32_MAX) firstClass[v] = cls;
+    if (firstClass[v] == cls) continue;
+    auto it = copyOf.find(cls);
+    uint32_t nv;
+    if (it != copyOf.end()) {
+      nv = it->second;
+    } else {
+      nv = uint32_t(mesh->vertices.size());
+      mesh->vertices.push_back(mesh->vertices[v]);
+      copyOf.emplace(cls, nv);
+    }
+    mesh->triangles[c / 3][c % 3] = nv;
+    split = true;
+  }
+  (void)nonManifold;
+  (void)split;
+}
 }  // namespace
 
 TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep) {
@@ -181,6 +301,7 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
       mesh.triangleMaterial.push_back(p.tag);
     }
   }
+  SplitSheets(&mesh);
   return mesh;
 }
 

@@ -49,7 +49,7 @@ TEST(Boolean, OverlappingBoxesAllOps) {
     Solid r = p.k->Boolean(c.op, p.a, p.b);
     TriMesh t = p.k->ToMesh(r);
     SCOPED_TRACE(int(c.op));
-    if (c.op != Op::kXor) ExpectClosedManifold(t);
+    ExpectClosedManifold(t);  // xor touches itself along two edges: sheets are kept apart
     EXPECT_DOUBLE_EQ(SignedVolume(t), c.volume);
   }
 }
@@ -113,4 +113,22 @@ TEST(CellVolume, MatchesMeshVolumeForBoxesAndOctahedra) {
     EXPECT_NEAR(mesh, cells, 1e-9 * std::max(1.0, std::fabs(mesh))) << int(op);
   }
   EXPECT_NEAR(p.k->CellVolume(p.a), 4.0 / 3.0 * 1.5 * 1.0 * 2.0, 1e-9);
+}
+
+TEST(Sheets, CubesSharingAnEdgeStayManifold) {
+  Pair p = MakePair(BoxMesh({0, 0, 0}, {1, 1, 1}), BoxMesh({1, 1, 0}, {2, 2, 1}));
+  TriMesh t = p.k->ToMesh(p.k->Boolean(Op::kUnion, p.a, p.b));
+  ExpectClosedManifold(t);
+  EXPECT_DOUBLE_EQ(SignedVolume(t), 2.0);
+  // The shared edge x = y = 1 has two copies of each end vertex.
+  int atCorner = 0;
+  for (const Vec3& v : t.vertices) atCorner += v[0] == 1 && v[1] == 1 && v[2] == 0;
+  EXPECT_EQ(atCorner, 2);
+}
+
+TEST(Sheets, CubesSharingAVertexStayManifold) {
+  Pair p = MakePair(BoxMesh({0, 0, 0}, {1, 1, 1}), BoxMesh({1, 1, 1}, {2, 2, 2}));
+  TriMesh t = p.k->ToMesh(p.k->Boolean(Op::kUnion, p.a, p.b));
+  ExpectClosedManifold(t);
+  EXPECT_DOUBLE_EQ(SignedVolume(t), 2.0);
 }

@@ -231,6 +231,15 @@ TEST_P(Differential, MembershipMatchesReference) {
     }
     ASSERT_EQ(stack.size(), 1u);
     Solid result = stack[0];
+    {  // every result mesh is a closed 2-manifold whose volume is the BSP's IN-cell volume
+      TriMesh tm = k.ToMesh(result);
+      EdgeReport er = CheckEdges(tm);
+      EXPECT_TRUE(er.ClosedManifold())
+          << "scenario " << s << ": open " << er.boundaryEdges << " non-manifold "
+          << er.nonManifoldEdges << " misoriented " << er.misorientedEdges;
+      double mv = SignedVolume(tm), cv = k.CellVolume(result);
+      EXPECT_NEAR(mv, cv, 1e-6 * std::max(1.0, std::fabs(cv))) << "scenario " << s;
+    }
     G lo = k.ToGrid(box.min), hi = k.ToGrid(box.max);
     for (int i = 0; i < kPoints; ++i) {
       G p;
