@@ -71,7 +71,8 @@ struct RenderOptions {
   int width = 800;   // --imgsize=W,H
   int height = 600;
   // nullopt: OpenSCAD's default view (rotate 55,0,25, centered on and fitted to the bounding
-  // box). With a camera, viewAll/autoCenter behave as OpenSCAD's --viewall/--autocenter.
+  // box). With a camera, viewAll/autoCenter behave as OpenSCAD's --viewall/--autocenter
+  // (autoCenter acts only together with viewAll, as in OpenSCAD 2021.01).
   std::optional<Camera> camera;
   bool viewAll = false;
   bool autoCenter = false;
