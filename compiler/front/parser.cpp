@@ -79,6 +79,24 @@ class Parser {
     Advance();
     return true;
   }
+  static bool CanStartInstantiation(Tok t) {
+    switch (t) {
+      case Tok::kIdent:
+      case Tok::kFor:
+      case Tok::kLet:
+      case Tok::kAssert:
+      case Tok::kEcho:
+      case Tok::kEach:
+      case Tok::kIf:
+      case Tok::kBang:
+      case Tok::kHash:
+      case Tok::kPercent:
+      case Tok::kStar:
+        return true;
+      default:
+        return false;
+    }
+  }
   static bool CanStartExpr(Tok t) {
     switch (t) {
       case Tok::kNumber:
@@ -484,6 +502,10 @@ void Parser::ParseChild(StmtList& out) {
       return;
     default:
       break;
+  }
+  if (!CanStartInstantiation(Kind())) {
+    ErrorExpected("';'");  // `cube() }`: the child is missing, most likely its ';'
+    return;
   }
   ParseInstantiation(out, /*statementLevel=*/false);
 }
