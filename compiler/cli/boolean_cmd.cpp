@@ -95,7 +95,6 @@ bool ReadInputs(const std::vector<std::string>& paths, std::vector<Input>* input
   return true;
 }
 
-#if BSPCSG_HAVE_KERNEL
 // Bounding box of the vertices the faces use (unreferenced vertices don't count).
 Box BoundsOf(const std::vector<Input>& inputs) {
   Box box;
@@ -143,7 +142,6 @@ void PrintSizes(Kernel& kernel, const std::string& what, const Solid& s) {
                what.c_str(), static_cast<unsigned long long>(z.treeSize),
                static_cast<unsigned long long>(z.collapsedSize), reduced, z.height);
 }
-#endif
 
 }  // namespace
 
@@ -209,7 +207,6 @@ int RunBoolean(const std::vector<std::string>& args) {
   if (!ReadInputs(inputPaths, &inputs)) return 1;
   double tRead = Seconds(start);
 
-#if BSPCSG_HAVE_KERNEL
   auto t0 = std::chrono::steady_clock::now();
   Kernel kernel(BoundsOf(inputs), kernelOptions);
   std::vector<Solid> solids;
@@ -267,10 +264,6 @@ int RunBoolean(const std::vector<std::string>& args) {
                  tRead, tBuild, tMerge, k.secondsBoundary, tMesh, tWrite, Seconds(start));
   }
   return 0;
-#else
-  (void)op, (void)stats, (void)tRead;
-  return InputError("bspcsg: error: this build has no geometry kernel (bspcsg_runtime lacks it)");
-#endif
 }
 
 int RunDiff(const std::vector<std::string>& args) {
@@ -303,7 +296,6 @@ int RunDiff(const std::vector<std::string>& args) {
   std::vector<Input> inputs;
   if (!ReadInputs(inputPaths, &inputs)) return 1;
 
-#if BSPCSG_HAVE_KERNEL
   Kernel kernel(BoundsOf(inputs), kernelOptions);
   std::vector<Solid> solids;
   if (!BuildSolids(kernel, inputs, &solids)) return 1;
@@ -324,10 +316,6 @@ int RunDiff(const std::vector<std::string>& args) {
       JsonNumber(bma).c_str(), JsonNumber(sym).c_str(), JsonNumber(relative).c_str(),
       JsonNumber(tolerance).c_str(), same ? "true" : "false");
   return same ? 0 : 3;
-#else
-  (void)tolerance;
-  return InputError("bspcsg: error: this build has no geometry kernel (bspcsg_runtime lacks it)");
-#endif
 }
 
 }  // namespace bspcsg::cli

@@ -1,12 +1,9 @@
 # tests/cli: runs the `bspcsg` binary for `boolean` and `diff` (target cli_tests).
-# cli_io_test: usage and input errors (no kernel needed). cli_boolean_test: booleans through the
-# kernel, built only once bspcsg_runtime implements it (see compiler/io/CMakeLists.txt).
-get_property(_bspcsg_have_kernel GLOBAL PROPERTY BSPCSG_HAVE_KERNEL)
-set(_cli_sources cli_io_test.cpp)
-if(_bspcsg_have_kernel)
-  list(APPEND _cli_sources cli_boolean_test.cpp)
-endif()
-add_executable(cli_tests ${_cli_sources})
+# cli_io_test: usage and input errors. cli_boolean_test: booleans through the kernel.
+add_executable(cli_tests
+  cli_boolean_test.cpp
+  cli_io_test.cpp
+)
 target_link_libraries(cli_tests PRIVATE bspcsg_io GTest::gtest_main)
 target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(cli_tests PRIVATE BSPCSG_EXE="$<TARGET_FILE:bspcsg>")

@@ -1,6 +1,6 @@
-// tests/cli/cli_boolean_test.cpp — `bspcsg boolean` and `bspcsg diff` through the kernel (built
-// only when bspcsg_runtime implements it): two overlapping cubes, every operation into every
-// format; outputs closed manifold with the analytic volume; diff exit codes and JSON.
+// tests/cli/cli_boolean_test.cpp — `bspcsg boolean` and `bspcsg diff` through the kernel: two
+// overlapping cubes, every operation into every format; outputs closed manifold with the
+// analytic volume; diff exit codes and JSON.
 #include <gtest/gtest.h>
 
 #include "cli/cli_test_util.h"
