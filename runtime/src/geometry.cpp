@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <numeric>
 
 namespace bspcsg::kernel {
 
@@ -12,15 +13,25 @@ using exact::Int256;
 namespace {
 constexpr double kEps = 1.1102230246251565e-16;  // 2^-53
 
+// Binary GCD (no 128-bit divisions: they dominate plane interning otherwise).
 Int128 Gcd(Int128 a, Int128 b) {
-  if (a < 0) a = -a;
-  if (b < 0) b = -b;
-  while (b != 0) {
-    Int128 t = a % b;
-    a = b;
-    b = t;
-  }
-  return a;
+  using U = unsigned __int128;
+  U x = a < 0 ? U(-a) : U(a), y = b < 0 ? U(-b) : U(b);
+  if (x == 0) return Int128(y);
+  if (y == 0) return Int128(x);
+  if ((x >> 64) == 0 && (y >> 64) == 0) return Int128(std::gcd(uint64_t(x), uint64_t(y)));
+  auto ctz = [](U v) {
+    uint64_t lo = uint64_t(v);
+    return lo ? __builtin_ctzll(lo) : 64 + __builtin_ctzll(uint64_t(v >> 64));
+  };
+  int shift = ctz(x | y);
+  x >>= ctz(x);
+  do {
+    y >>= ctz(y);
+    if (x > y) std::swap(x, y);
+    y -= x;
+  } while (y != 0);
+  return Int128(x << shift);
 }
 }  // namespace
 
