@@ -19,7 +19,8 @@ if(BSPCSG_REAL_MESH_TESTS)
   find_package(Python3 COMPONENTS Interpreter)
   set(_venv ${CMAKE_BINARY_DIR}/pyvenv)
   if(Python3_Interpreter_FOUND)
-    execute_process(COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/setup_python.sh ${_venv}
+    execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHON=${Python3_EXECUTABLE}
+                            bash ${CMAKE_CURRENT_SOURCE_DIR}/setup_python.sh ${_venv}
                     RESULT_VARIABLE _venv_rc OUTPUT_QUIET ERROR_VARIABLE _venv_err)
   else()
     set(_venv_rc 1)
