@@ -46,12 +46,24 @@ Interpreter::Interpreter(SourceManager& sources, Diagnostics& diags, const EvalO
 }
 
 void Interpreter::Warning(SourceLoc loc, const std::string& message) {
+  if (unwinding_) return;
   diags_.Warning(loc, message);
 }
 
 void Interpreter::Fail(SourceLoc loc, const std::string& message) {
-  diags_.Error(loc, message);
+  if (!unwinding_) diags_.Error(loc, message);
   throw EvalAbort{};
+}
+
+// The recursion limit is reported at the innermost call, then every pending call returns
+// undef at once (no output, no warnings) down to kUnwindThrowDepth, where an exception ends
+// the run: exceptions are not thrown across thousands of frames (sanitizers mishandle that).
+void Interpreter::StartUnwinding(SourceLoc loc, const std::string& message) {
+  diags_.Error(loc, message);
+  unwinding_ = true;
+}
+void Interpreter::CheckUnwind() const {
+  if (unwinding_ && depth_ < kUnwindThrowDepth) throw EvalAbort{};
 }
 
 const std::string* Interpreter::ParentModuleName(size_t n) const {
@@ -182,7 +194,7 @@ void Interpreter::DoEcho(const std::vector<Argument>& args, const ScopePtr& scop
     AppendValue(line, v, true);
   }
   line += '\n';
-  if (!opts_.quiet) {
+  if (!opts_.quiet && !unwinding_) {
     *echo_ << line;
     echo_->flush();
   }
@@ -203,7 +215,7 @@ void Interpreter::DoAssert(const std::vector<Argument>& args, const ScopePtr& sc
     if (n.empty()) ++positional;
   }
   Value c = cond ? Eval(*cond, scope) : Value();
-  if (c.Truthy()) return;
+  if (c.Truthy() || unwinding_) return;
   std::string text = "Assertion '" + (cond ? ExprText(*cond) : std::string()) + "' failed";
   if (message) {
     Value m = Eval(*message, scope);
@@ -582,12 +594,24 @@ void Interpreter::BindParams(const std::vector<Parameter>& params, const ArgValu
 Value Interpreter::CallUser(const FunctionDefStmt* def, const Closure* closure, ScopePtr defScope,
                             ArgValues args, const ScopePtr& caller, SourceLoc loc,
                             Symbol calleeName) {
+  if (unwinding_) return Value();
+  Value v = CallUserBody(def, closure, std::move(defScope), std::move(args), caller, loc,
+                         calleeName);
+  CheckUnwind();
+  return v;
+}
+
+Value Interpreter::CallUserBody(const FunctionDefStmt* def, const Closure* closure,
+                                ScopePtr defScope, ArgValues args, const ScopePtr& caller,
+                                SourceLoc loc, Symbol calleeName) {
   if (++depth_ > kMaxCallDepth) {
     --depth_;
     std::string name = def ? def->name.Str()
                            : calleeName.Empty() ? "function literal" : calleeName.Str();
-    Fail(loc, "Recursion detected calling function '" + name + "' (call depth exceeds " +
-                  "kMaxCallDepth = " + std::to_string(kMaxCallDepth) + ")");
+    StartUnwinding(loc, "Recursion detected calling function '" + name +
+                            "' (call depth exceeds kMaxCallDepth = " +
+                            std::to_string(kMaxCallDepth) + ")");
+    return Value();
   }
   struct DepthGuard {
     int& d;
@@ -597,6 +621,7 @@ Value Interpreter::CallUser(const FunctionDefStmt* def, const Closure* closure, 
   ClosurePtr keepClosure;
   int tailCalls = 0;
   for (;;) {
+    if (unwinding_) return Value();
     const std::vector<Parameter>& params = def ? def->params : closure->lit->params;
     const Expr* body = def ? def->body.get() : closure->lit->body.get();
     auto scope = std::make_shared<Scope>();
@@ -756,9 +781,13 @@ void Interpreter::ExecBody(const StmtList& body, const ScopePtr& scope,
   Hoist(*plan, *scope);
   for (const BodyPlan::Assign& a : plan->assigns) {
     Value v = Eval(*a.value, scope);
+    CheckUnwind();
     scope->Set(a.name, std::move(v));
   }
-  for (const Stmt* s : plan->instantiations) Instantiate(*s, scope, out);
+  for (const Stmt* s : plan->instantiations) {
+    Instantiate(*s, scope, out);
+    CheckUnwind();
+  }
 }
 
 const Node* Interpreter::Group(std::vector<const Node*> nodes) {
@@ -846,12 +875,14 @@ const Node* Interpreter::ModuleCall(const ModuleCallStmt& call, const ScopePtr& 
 const Node* Interpreter::UserModule(const ModuleDefStmt& def, const ScopePtr& defScope,
                                     const ModuleCallStmt& call, const ArgValues& args,
                                     const ScopePtr& scope) {
-  if (++depth_ > kMaxCallDepth) {
-    --depth_;
-    Fail(call.loc, "Recursion detected calling module '" + def.name.Str() +
-                       "' (call depth exceeds kMaxCallDepth = " + std::to_string(kMaxCallDepth) +
-                       ")");
+  if (unwinding_) return nullptr;
+  if (depth_ + 1 > kMaxCallDepth) {
+    StartUnwinding(call.loc, "Recursion detected calling module '" + def.name.Str() +
+                                 "' (call depth exceeds kMaxCallDepth = " +
+                                 std::to_string(kMaxCallDepth) + ")");
+    return nullptr;
   }
+  ++depth_;
   struct Guard {
     Interpreter& in;
     ~Guard() {
@@ -885,6 +916,7 @@ const Node* Interpreter::UserModule(const ModuleDefStmt& def, const ScopePtr& de
   }
   std::vector<const Node*> nodes;
   ExecBody(def.body, body, nodes, &plan);
+  if (unwinding_) return nullptr;
   return Group(std::move(nodes));
 }
 

@@ -92,6 +92,8 @@ struct BodyPlan {
 };
 
 struct EvalAbort {};  // thrown after an error has been reported: evaluation stops
+// Depth below which a pending recursion-limit abort is thrown (see StartUnwinding).
+inline constexpr int kUnwindThrowDepth = 32;
 
 class Interpreter : public BuiltinHost {
  public:
@@ -106,6 +108,8 @@ class Interpreter : public BuiltinHost {
   std::mt19937& Random() override { return rng_; }
 
   void Warning(front::SourceLoc loc, const std::string& message);
+  void StartUnwinding(front::SourceLoc loc, const std::string& message);
+  void CheckUnwind() const;
   [[noreturn]] void Fail(front::SourceLoc loc, const std::string& message);
 
   // --- used by modules.cpp ---
@@ -138,6 +142,9 @@ class Interpreter : public BuiltinHost {
   Value CallUser(const front::FunctionDefStmt* def, const Closure* closure, ScopePtr defScope,
                  ArgValues args, const ScopePtr& caller, front::SourceLoc loc,
                  Symbol calleeName = Symbol());
+  Value CallUserBody(const front::FunctionDefStmt* def, const Closure* closure,
+                     ScopePtr defScope, ArgValues args, const ScopePtr& caller,
+                     front::SourceLoc loc, Symbol calleeName);
   void BindParams(const std::vector<front::Parameter>& params, const ArgValues& args,
                   const ScopePtr& defScope, Scope& body, front::SourceLoc loc);
   const front::FunctionDefStmt* FindFunction(const Scope& scope, Symbol name, ScopePtr* where);
@@ -174,6 +181,7 @@ class Interpreter : public BuiltinHost {
   front::SourceLoc loc_;
   uint32_t mainFile_ = front::kNoFile;
   int depth_ = 0;
+  bool unwinding_ = false;  // the recursion limit was hit: return undef up to the throw depth
   std::vector<std::string> moduleStack_;
   std::mt19937 rng_{kDefaultRandomSeed};
   std::unordered_map<const front::StmtList*, BodyPlan> plans_;
