@@ -13,15 +13,11 @@
 namespace bspcsg::kernel {
 
 namespace {
-constexpr int kAxisMaxDepth = 16;      // octree-aligned splits at most this deep
-constexpr size_t kAxisMinPolys = 64;   // ... and only for cells with at least this many faces
+constexpr int kAxisMaxDepth = 10;      // axis-aligned median splits at most this deep
+constexpr size_t kAxisMinPolys = 48;   // ... and only for cells with at least this many faces
 constexpr int kBalancedLevels = 4;     // then this many levels of balanced random splits
-constexpr int kCandidates = 5;         // splitting-plane candidates scored per node
-constexpr size_t kScoreSample = 48;    // faces sampled to score a candidate
-
-struct Cell {
-  int64_t lo[3], hi[3];
-};
+constexpr int kCandidates = 6;         // splitting-plane candidates scored per node
+constexpr size_t kScoreSample = 160;   // faces sampled to score a candidate
 
 struct Builder {
   Core& core;
@@ -64,37 +60,39 @@ struct Builder {
     }
   }
 
-  // Octree-aligned split: the midplane of the cell box (the kernel's box halved at each level,
-  // so two solids of one kernel share these planes and their merges stay local). While the
-  // faces' bounding box lies on one side of the midplane, the cell shrinks to that half.
-  bool AxisSplit(const std::vector<Poly>& polys, Cell* cell, HalfSpace* out, int* axisOut,
-                 int64_t* at) {
+  bool AxisSplit(const std::vector<Poly>& polys, HalfSpace* out) {
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    for (const Poly& p : polys)
+    std::vector<double> cent[3];
+    for (auto& c : cent) c.reserve(polys.size());
+    for (const Poly& p : polys) {
+      double c[3] = {0, 0, 0};
       for (VertexId v : p.v) {
         const double* x = core.verts.Get(v).x;
-        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], x[k]), hi[k] = std::max(hi[k], x[k]);
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = std::min(lo[k], x[k]);
+          hi[k] = std::max(hi[k], x[k]);
+          c[k] += x[k];
+        }
       }
-    for (int guard = 0; guard < 64; ++guard) {
-      int k = 0;
-      for (int a = 1; a < 3; ++a)
-        if (cell->hi[a] - cell->lo[a] > cell->hi[k] - cell->lo[k]) k = a;
-      if (cell->hi[k] - cell->lo[k] < 2) return false;
-      int64_t m = cell->lo[k] + (cell->hi[k] - cell->lo[k]) / 2;
-      if (hi[k] <= double(m)) {
-        cell->hi[k] = m;
-        continue;
-      }
-      if (lo[k] >= double(m)) {
-        cell->lo[k] = m;
-        continue;
-      }
+      for (int k = 0; k < 3; ++k) cent[k].push_back(c[k] / double(p.v.size()));
+    }
+    int order[3] = {0, 1, 2};
+    std::sort(order, order + 3, [&](int a, int b) { return hi[a] - lo[a] > hi[b] - lo[b]; });
+    for (int k : order) {
+      auto& c = cent[k];
+      std::nth_element(c.begin(), c.begin() + c.size() / 2, c.end());
+      double m = std::floor(c[c.size() / 2]);
+      if (!(m > lo[k] && m < hi[k])) m = std::floor((lo[k] + hi[k]) / 2);
+      if (!(m > lo[k] && m < hi[k])) continue;
       int64_t n[3] = {0, 0, 0};
       n[k] = 1;
-      *out = core.planes.Intern(n, -exact::Int128(m));
-      *axisOut = k;
-      *at = m;
-      return true;
+      HalfSpace h = core.planes.Intern(n, -exact::Int128(int64_t(m)));
+      int s, f, b;
+      Score(polys, h, &s, &f, &b);
+      if (f + s > 0 && b + s > 0) {
+        *out = h;
+        return true;
+      }
     }
     return false;
   }
@@ -113,13 +111,13 @@ struct Builder {
     return best;
   }
 
-  NodeId Build(std::vector<Poly>& polys, int depth, Cell cell, bool allowAxis = true) {
+  NodeId BuildFace(std::vector<Poly>& polys, int depth) { return Build(polys, depth, false); }
+
+  NodeId Build(std::vector<Poly>& polys, int depth, bool allowAxis = true) {
     HalfSpace h;
     bool axis = false;
-    int axisK = 0;
-    int64_t axisAt = 0;
     if (allowAxis && heuristic == Heuristic::kAxisBalanced && depth < kAxisMaxDepth &&
-        polys.size() >= kAxisMinPolys && AxisSplit(polys, &cell, &h, &axisK, &axisAt)) {
+        polys.size() >= kAxisMinPolys && AxisSplit(polys, &h)) {
       axis = true;
     } else {
       int balancedUntil = heuristic == Heuristic::kFewestSplits ? 0
@@ -150,17 +148,15 @@ struct Builder {
     if (axis && (backs.empty() || fronts.empty())) {
       // The sampled score missed: both sides must keep faces. Fall back to a face plane.
       polys = std::move(backs.empty() ? fronts : backs);
-      return Build(polys, depth, cell, false);
+      return BuildFace(polys, depth);
     }
     polys.clear();
     polys.shrink_to_fit();
     // An empty half-cell touches the faces on h from their outside (front) or inside (back).
     // For a valid mesh all of them agree; snapped slivers that flipped are outvoted by area.
     const bool frontIsOut = vote >= 0;
-    Cell backCell = cell, frontCell = cell;
-    if (axis) backCell.hi[axisK] = axisAt, frontCell.lo[axisK] = axisAt;
-    NodeId in = backs.empty() ? (frontIsOut ? kIn : kOut) : Build(backs, depth + 1, backCell);
-    NodeId out = fronts.empty() ? (frontIsOut ? kOut : kIn) : Build(fronts, depth + 1, frontCell);
+    NodeId in = backs.empty() ? (frontIsOut ? kIn : kOut) : Build(backs, depth + 1);
+    NodeId out = fronts.empty() ? (frontIsOut ? kOut : kIn) : Build(fronts, depth + 1);
     return core.nodes.MakeNode(h, in, out);
   }
 };
@@ -169,12 +165,7 @@ struct Builder {
 NodeId BuildBsp(Core& core, std::vector<Poly> polys, Heuristic heuristic, uint64_t seed) {
   if (polys.empty()) return kOut;
   Builder b{core, heuristic, seed | 1};
-  Cell cell;
-  for (int k = 0; k < 3; ++k) {
-    cell.hi[k] = int64_t(-core.planes.Get(PlaneOf(core.box[2 * k])).d);
-    cell.lo[k] = int64_t(-core.planes.Get(PlaneOf(core.box[2 * k + 1])).d);
-  }
-  return b.Build(polys, 0, cell);
+  return b.Build(polys, 0);
 }
 
 }  // namespace bspcsg::kernel
