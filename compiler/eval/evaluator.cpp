@@ -3,6 +3,7 @@
 // geometry modules are in modules.cpp, builtin functions in builtins.cpp.
 #include <pthread.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -69,6 +70,14 @@ void Interpreter::CheckUnwind() const {
 const std::string* Interpreter::ParentModuleName(size_t n) const {
   if (n >= moduleStack_.size()) return nullptr;
   return &moduleStack_[moduleStack_.size() - 1 - n];
+}
+
+// A closure stored in the scope it captured is a reference cycle (scope → value → closure →
+// scope); once the run is over every closure drops its scope, which frees all of them.
+void Interpreter::ReleaseClosures() {
+  for (auto& w : closures_)
+    if (auto c = w.lock()) c->scope.reset();
+  closures_.clear();
 }
 
 void Interpreter::NoteFileRead(const std::string& path) {
@@ -485,6 +494,11 @@ Value Interpreter::Eval(const Expr& e, const ScopePtr& scope) {
       auto c = std::make_shared<Closure>();
       c->lit = &e.As<FunctionLitExpr>();
       c->scope = scope;
+      if (closures_.size() >= closureSweepAt_) {  // forget the dead ones now and then
+        std::erase_if(closures_, [](const std::weak_ptr<Closure>& w) { return w.expired(); });
+        closureSweepAt_ = std::max<size_t>(1024, 2 * closures_.size());
+      }
+      closures_.push_back(c);
       return Value::Function(std::move(c));
     }
     case ExprKind::kLet: {
@@ -1140,6 +1154,7 @@ void* RunThread(void* p) {
   } catch (const EvalAbort&) {
     a->ok = false;
   }
+  a->in->ReleaseClosures();
   return nullptr;
 }
 

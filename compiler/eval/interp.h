@@ -100,6 +100,7 @@ class Interpreter : public BuiltinHost {
   Interpreter(front::SourceManager& sources, front::Diagnostics& diags, const EvalOptions& opts,
               EvalResult& result);
   void Run(uint32_t mainFile);
+  void ReleaseClosures();
 
   // BuiltinHost
   void Warn(const std::string& message) override { Warning(loc_, message); }
@@ -181,7 +182,9 @@ class Interpreter : public BuiltinHost {
   front::SourceLoc loc_;
   uint32_t mainFile_ = front::kNoFile;
   int depth_ = 0;
-  bool unwinding_ = false;  // the recursion limit was hit: return undef up to the throw depth
+  bool unwinding_ = false;
+  std::vector<std::weak_ptr<Closure>> closures_;  // every function literal value made
+  size_t closureSweepAt_ = 1024;  // the recursion limit was hit: return undef up to the throw depth
   std::vector<std::string> moduleStack_;
   std::mt19937 rng_{kDefaultRandomSeed};
   std::unordered_map<const front::StmtList*, BodyPlan> plans_;
