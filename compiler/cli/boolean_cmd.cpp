@@ -5,6 +5,7 @@
 // a usage line), 3 diff outside tolerance. The output file is written atomically: a failed run
 // never leaves it behind (nor half written).
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -308,7 +309,14 @@ int RunDiff(const std::vector<std::string>& args) {
   double sym = amb + bma;
   // Relative to A's volume; with an empty A only an empty difference counts as equal.
   double relative = va != 0 ? sym / std::fabs(va) : (sym == 0 ? 0 : HUGE_VAL);
-  bool same = relative <= tolerance;
+  // A negative part is not a volume: the booleans failed (inputs that self-intersect after
+  // snapping to the grid). Never call that a match.
+  const double slack = tolerance * std::max(std::fabs(va), std::fabs(vb));
+  bool valid = amb >= -slack && bma >= -slack;
+  if (!valid)
+    std::fprintf(stderr, "bspcsg: warning: A-B or B-A has negative volume; the inputs may "
+                         "self-intersect once snapped to the grid\n");
+  bool same = valid && std::fabs(relative) <= tolerance;
   std::printf(
       "{\"volume_a\":%s,\"volume_b\":%s,\"a_minus_b\":%s,\"b_minus_a\":%s,"
       "\"symmetric_difference\":%s,\"relative\":%s,\"tolerance\":%s,\"within_tolerance\":%s}\n",

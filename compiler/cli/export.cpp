@@ -24,7 +24,11 @@ int ExportGeometry(const eval::Dag& dag, const ModelOptions& options, front::Dia
   }
   FoldResult r = FoldDag(*dag.Root());
   if (!r.error.empty()) {
-    diags.Error(front::SourceLoc{}, r.error);
+    if (r.error.find(": error: ") != std::string::npos) {
+      std::fprintf(stderr, "%s\n", r.error.c_str());  // already names its file
+    } else {
+      diags.Error(front::SourceLoc{}, r.error);
+    }
     return 1;
   }
   if (r.dim == 0) {

@@ -30,6 +30,7 @@ double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
+constexpr int kMaxSnapRepairPasses = 8;  // folded slivers rarely cascade further
 constexpr int64_t kGridLimit = (int64_t(1) << (Kernel::kGridBits - 1)) - 8;  // box margin
 }  // namespace
 
@@ -161,6 +162,53 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
     for (int k = 0; k < 3; ++k)
       if (grid[i][k] <= impl_->lo[k] || grid[i][k] >= impl_->hi[k])
         return fail(Status::kOutOfRange, "vertex " + std::to_string(i) + " lies outside the model bounds");
+  }
+  // Snapping can fold a sliver triangle over (its grid orientation opposes its float one) or
+  // flatten it; a folded face makes the mesh self-intersecting. Collapse the shortest edge of
+  // each such triangle (its ends become one grid point) until none is left: edge collapses
+  // keep the surface closed.
+  {
+    std::vector<uint32_t> rep(grid.size());
+    for (size_t i = 0; i < rep.size(); ++i) rep[i] = uint32_t(i);
+    auto find = [&](uint32_t x) {
+      while (rep[x] != x) x = rep[x] = rep[rep[x]];
+      return x;
+    };
+    for (int pass = 0; pass < kMaxSnapRepairPasses; ++pass) {
+      bool changed = false;
+      for (const auto& f : mesh.faces) {
+        if (f.size() != 3) continue;
+        uint32_t a = find(f[0]), b = find(f[1]), c = find(f[2]);
+        if (a == b || b == c || c == a) continue;
+        const GridPoint &A = grid[a], &B = grid[b], &C = grid[c];
+        exact::Int128 u[3], w[3];
+        for (int k = 0; k < 3; ++k) u[k] = B[k] - A[k], w[k] = C[k] - A[k];
+        exact::Int128 n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                              u[0] * w[1] - u[1] * w[0]};
+        const Vec3 &x = mesh.vertices[f[0]], &y = mesh.vertices[f[1]], &z = mesh.vertices[f[2]];
+        double p[3] = {y[0] - x[0], y[1] - x[1], y[2] - x[2]};
+        double q[3] = {z[0] - x[0], z[1] - x[1], z[2] - x[2]};
+        double m[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]};
+        double dot = double(n[0]) * m[0] + double(n[1]) * m[1] + double(n[2]) * m[2];
+        bool flat = n[0] == 0 && n[1] == 0 && n[2] == 0;
+        if (flat || !(dot > 0)) {
+          if (flat) continue;  // a flat triangle is dropped below; nothing folds
+          // Collapse the shortest edge (in grid units).
+          auto len2 = [&](uint32_t i, uint32_t j) {
+            double s = 0;
+            for (int k = 0; k < 3; ++k) s += double(grid[i][k] - grid[j][k]) * double(grid[i][k] - grid[j][k]);
+            return s;
+          };
+          double ab = len2(a, b), bc = len2(b, c), ca = len2(c, a);
+          if (ab <= bc && ab <= ca) rep[b] = a;
+          else if (bc <= ca) rep[c] = b;
+          else rep[a] = c;
+          changed = true;
+        }
+      }
+      if (!changed) break;
+    }
+    for (size_t i = 0; i < grid.size(); ++i) grid[i] = grid[find(uint32_t(i))];
   }
   // Faces → convex planar polygons (or triangles), on grid vertex ids.
   struct Face {

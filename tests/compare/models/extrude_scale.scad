@@ -1,0 +1,1 @@
+linear_extrude(height=6, scale=[0.5,2]) circle(r=2, $fn=12);

@@ -1,0 +1,1 @@
+scale(3) import("tetra.off");
