@@ -14,7 +14,7 @@ gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 # under the build dir by setup_python.sh): spot and bunny ∪/−/∩ themselves shifted by
 # (0.3, 0.1, 0). (xor is left out: A−B and B−A touch along edges, see cli_boolean_test.cpp.)
 # Needs a working kernel and network access to PyPI, so it is OFF by default.
-option(BSPCSG_REAL_MESH_TESTS "Compare bspcsg booleans of real meshes with manifold3d" OFF)
+option(BSPCSG_REAL_MESH_TESTS "Compare bspcsg booleans of real meshes with manifold3d" ON)
 if(BSPCSG_REAL_MESH_TESTS)
   find_package(Python3 COMPONENTS Interpreter)
   set(_venv ${CMAKE_BINARY_DIR}/pyvenv)

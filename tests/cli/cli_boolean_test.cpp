@@ -68,8 +68,8 @@ TEST(CliBoolean, OverlappingCubesEveryOpEveryFormat) {
 
 // A xor B of overlapping solids: A−B and B−A touch along the curves where the two boundaries
 // cross (here 6 edges of [1,2]^3), so the point set itself is not edge-manifold there. Checked:
-// volume, closed, consistently oriented; the 4-face edges are the kernel's to split (see
-// DISABLED_XorOverlappingCubesIsEdgeManifold).
+// volume, closed, consistently oriented; the kernel keeps the sheets apart there (see
+// XorOverlappingCubesIsEdgeManifold).
 TEST(CliBoolean, XorOverlappingCubesEveryFormat) {
   CubePair p;
   for (const char* ext : {".stl", ".off", ".obj", ".ply"}) {
@@ -86,7 +86,7 @@ TEST(CliBoolean, XorOverlappingCubesEveryFormat) {
   }
 }
 
-TEST(CliBoolean, DISABLED_XorOverlappingCubesIsEdgeManifold) {
+TEST(CliBoolean, XorOverlappingCubesIsEdgeManifold) {
   CubePair p;
   std::string out = p.dir / "xor.off";
   RunResult r = RunBspcsg(p.dir, {"boolean", "xor", p.a, p.b, "-o", out});
