@@ -5,6 +5,7 @@ add_executable(bspcsg
   model_cmd.cpp
   fold.cpp
   export.cpp
+  build_cmd.cpp
 )
 target_link_libraries(bspcsg PRIVATE bspcsg_runtime)
 foreach(lib bspcsg_front bspcsg_eval bspcsg_geom bspcsg_io bspcsg_backend)

@@ -9,5 +9,6 @@ namespace bspcsg::cli {
 int RunBoolean(const std::vector<std::string>& args);  // bspcsg boolean OP A B ... -o OUT
 int RunDiff(const std::vector<std::string>& args);     // bspcsg diff A B [--tolerance T]
 int RunModel(const std::vector<std::string>& args);    // bspcsg MODEL [-o OUT ...] [options]
+int RunBuild(const std::vector<std::string>& args);    // bspcsg build MODEL... --out-dir DIR
 
 }  // namespace bspcsg::cli

@@ -21,5 +21,6 @@ int main(int argc, char** argv) {
   std::vector<std::string> rest(args.begin() + 1, args.end());
   if (first == "boolean") return bspcsg::cli::RunBoolean(rest);
   if (first == "diff") return bspcsg::cli::RunDiff(rest);
+  if (first == "build") return bspcsg::cli::RunBuild(rest);
   return bspcsg::cli::RunModel(args);
 }

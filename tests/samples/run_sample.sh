@@ -7,7 +7,7 @@ mkdir -p "$out"
 name=$(basename "$sample" .bspcsg)
 shift 3
 "$bin" "$sample" -o "$out/$name.off" "$@"
-"$bin" "$sample" -o "$out/$name.2.off" "$@"
+"$bin" "$sample" -o "$out/$name.2.off" -j 2 "$@"
 cmp "$out/$name.off" "$out/$name.2.off"
 python3 "$(dirname "$0")/check_off.py" "$out/$name.off"
 "$bin" "$sample" -o "$out/$name.glb" "$@"
