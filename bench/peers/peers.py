@@ -15,7 +15,6 @@ of the paper tables (each mesh normalised to the unit box).
 import argparse
 import math
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -331,9 +330,9 @@ def read_stl(path):
 # ----------------------------------------------------------------------------- the tools
 def run_tool(tool, op, inputs, out, a, scad=None):
     """Returns (process seconds, compute seconds or None, error or None). Process: CPU time of
-    one process that starts, reads the inputs, computes and writes the output. Compute: the
-    tool's own timer from parsed arrays to the output mesh (bspcsg: its --stats phases; these are
-    wall clocks inside the tool, so they include waiting for a CPU on a loaded machine)."""
+    one process that starts, reads the inputs, computes and writes the output. Compute: for the
+    libraries (Manifold, csg.js, JSCAD) their own CPU time from parsed arrays to the output mesh
+    (no interpreter start-up, no file parsing); for the CLIs the process time again."""
     if tool == "bspcsg":
         cmd = [a.bspcsg, "boolean", op] + inputs + ["-o", out, "--stats"]
     elif tool == "openscad":
@@ -379,19 +378,10 @@ def run_tool(tool, op, inputs, out, a, scad=None):
     if code != 0 or not os.path.exists(out):
         msg = (stderr.strip().splitlines() or ["exit %d" % code])[-1]
         return dt, None, "failed: " + msg[:120]
-    compute = None
+    compute = dt  # CLIs (bspcsg, OpenSCAD): the whole process, start-up and file I/O included
     for line in stderr.splitlines():
-        if line.startswith("PEER_COMPUTE "):
+        if line.startswith("PEER_COMPUTE "):  # libraries: their own CPU time, parsed arrays in
             compute = float(line.split()[1])
-        m = re.search(r"time: read [\d.]+ s, build ([\d.]+) s, merge ([\d.]+) s, boundary ([\d.]+) s, "
-                      r"mesh ([\d.]+) s", line)
-        s = re.search(r"stats: time lower ([\d.]+)s, build ([\d.]+)s, merge ([\d.]+)s, "
-                      r"boundary ([\d.]+)s, mesh ([\d.]+)s", line)
-        if s:  # the model command: kernel stats keep merge and boundary apart
-            compute = sum(float(x) for x in s.groups())
-        if m:
-            build, merge, _, mesh = (float(x) for x in m.groups())
-            compute = build + merge + mesh  # "merge" already holds the boundary clipping
     return dt, compute, None
 
 
@@ -404,8 +394,9 @@ def main():
     ap.add_argument("--tools", default="bspcsg,manifold,openscad,csgjs,jscad,bspcsg-scad,openscad-scad")
     ap.add_argument("--cases", default="")
     ap.add_argument("--reps", type=int, default=1)
+    ap.add_argument("--work", default="", help="input/output folder (default CACHE/work)")
     a = ap.parse_args()
-    work = os.path.join(a.cache, "work")
+    work = a.work or os.path.join(a.cache, "work")
     os.makedirs(work, exist_ok=True)
     cases = make_cases(work, a.meshes)
     if a.cases:
@@ -439,7 +430,7 @@ def main():
             if tool == "bspcsg":
                 base = (dt, comp)
         rows.append((name, op, results, base))
-    print("| Case | Tool | CPU (s) | CPU / bspcsg | Compute (s) | Compute / bspcsg | Triangles | "
+    print("| Case | Tool | Process CPU (s) | ÷ bspcsg | Compute CPU (s) | ÷ bspcsg | Triangles | "
           "Closed | Manifold | Volume |")
     print("|---|---|---:|---:|---:|---:|---:|---|---|---:|")
     fmt = lambda x: "–" if x is None else "%.3f" % x

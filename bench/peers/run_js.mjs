@@ -42,8 +42,11 @@ function writeOff(file, polys) {
 
 const [tool, op, out, ...inputs] = process.argv.slice(2);
 const meshes = inputs.map(readOff);
-const t0 = process.hrtime.bigint();
-const done = () => console.error(`PEER_COMPUTE ${Number(process.hrtime.bigint() - t0) / 1e9}`);
+const c0 = process.cpuUsage();
+const done = () => {
+  const c = process.cpuUsage(c0);
+  console.error(`PEER_COMPUTE ${(c.user + c.system) / 1e6}`);
+};
 
 if (tool === 'csgjs') {
   const CSG = require('csg');

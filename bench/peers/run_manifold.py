@@ -22,7 +22,7 @@ def main():
     import time
     op, out, inputs = sys.argv[1], sys.argv[2], sys.argv[3:]
     parsed = [read_mesh(p) for p in inputs]
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     ms = [build(v, f) for v, f in parsed]
     if op == "union":
         r = Manifold.batch_boolean(ms, OpType.Add)
@@ -33,7 +33,7 @@ def main():
     mesh = r.to_mesh()
     v = np.asarray(mesh.vert_properties)[:, :3]
     t = np.asarray(mesh.tri_verts)
-    print("PEER_COMPUTE %.6f" % (time.perf_counter() - t0), file=sys.stderr)
+    print("PEER_COMPUTE %.6f" % (time.process_time() - t0), file=sys.stderr)
     with open(out, "w") as f:
         f.write("OFF\n%d %d 0\n" % (len(v), len(t)))
         for p in v:
