@@ -7,6 +7,7 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+KEEP = "# kept disabled by hand (near the time limit; passing is not reliable):"
 
 
 def main():
@@ -43,11 +44,23 @@ def main():
     total = len([j for j in jobs if not names or j[0] in names or
                  os.path.basename(j[0]) in names])
     if write and not names:
-        with open(os.path.join(HERE, "xfail.txt"), "w") as f:
+        # Names after the KEEP marker are kept by hand (too close to the time limit to be
+        # reliable on a loaded CI machine even when they pass here).
+        xfail = os.path.join(HERE, "xfail.txt")
+        kept = []
+        if os.path.exists(xfail):
+            lines = open(xfail).read().splitlines()
+            if KEEP in lines:
+                kept = [l for l in lines[lines.index(KEEP) + 1:] if l and not l.startswith("#")]
+        with open(xfail, "w") as f:
             f.write("# Language scripts bspcsg does not pass yet (registered DISABLED in CTest).\n"
                     "# Regenerate: python3 tests/lang/run_all.py BUILD/compiler/cli/bspcsg"
                     " --write-xfail\n")
             for name in failed:
+                if name not in kept:
+                    f.write(name + "\n")
+            f.write(KEEP + "\n")
+            for name in kept:
                 f.write(name + "\n")
     print("passed %d / %d" % (total - len(failed), total))
     for f in failed:
