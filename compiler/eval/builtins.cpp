@@ -2,11 +2,11 @@
 // texts: "sin() parameter could not be converted", "... number of parameters does not match".
 #include "builtins.h"
 
-#include "ops.h"
-
 #include <cmath>
 #include <cstring>
 #include <unordered_map>
+
+#include "ops.h"
 
 namespace bspcsg::eval {
 
@@ -15,6 +15,9 @@ namespace {
 constexpr double kDegToRad = 0.017453292519943295;  // double nearest pi/180
 constexpr double kSqrtHalf = 0.70710678118654752440;
 constexpr double kSqrt3Half = 0.8660254037844386;
+// rands() returns at most this many values (320 MB of values; a typo like 1e9 must not
+// exhaust memory).
+constexpr double kMaxRands = 1e7;
 // chr() expands ranges of fewer values than this (as OpenSCAD).
 constexpr uint32_t kMaxChrRange = 10000;
 
@@ -63,7 +66,7 @@ double AtanDeg(double x) {
   return TanDeg(r) == x ? r : d;
 }
 
-#define BSPCSG_MATH1(fname, F)                                          \
+#define BSPCSG_MATH1(fname, F) \
   Value B_##fname(const Args& a, BuiltinHost& h) { return Math1Impl<F>(a, h, #fname); }
 BSPCSG_MATH1(abs, Abs)
 BSPCSG_MATH1(sign, SignOf)
@@ -224,10 +227,10 @@ void ChrOf(std::string& s, const Value& v) {
   } else if (v.IsVector()) {
     for (const Value& e : v.AsVector()) ChrOf(s, e);
   } else if (v.IsRange()) {
-      const Range& r = v.AsRange();
-      uint32_t n = r.Count();
-      if (r.step != 0 && n < kMaxChrRange)
-        for (uint32_t k = 0; k < n; ++k) AppendChr(s, r.At(k));
+    const Range& r = v.AsRange();
+    uint32_t n = r.Count();
+    if (r.step != 0 && n < kMaxChrRange)
+      for (uint32_t k = 0; k < n; ++k) AppendChr(s, r.At(k));
   }
 }
 Value B_chr(const Args& a, BuiltinHost&) {
@@ -247,7 +250,8 @@ uint32_t DecodeFirst(const std::string& s) {
 }
 Value B_ord(const Args& a, BuiltinHost& h) {
   if (a.size() != 1) {
-    h.Warn("ord() called with " + std::to_string(a.size()) + " arguments, only 1 argument expected");
+    h.Warn("ord() called with " + std::to_string(a.size()) +
+           " arguments, only 1 argument expected");
     return Value();
   }
   if (!a[0].IsString()) {
@@ -353,8 +357,9 @@ Value B_search(const Args& a, BuiltinHost& h) {
           hit = tchars[j] == c;
         } else {
           const Value& e = t[j];
-          const Value* cell = e.IsVector() ? (col < e.AsVector().size() ? &e.AsVector()[col] : nullptr)
-                                           : (col == 0 ? &e : nullptr);
+          const Value* cell = e.IsVector()
+                                  ? (col < e.AsVector().size() ? &e.AsVector()[col] : nullptr)
+                                  : (col == 0 ? &e : nullptr);
           hit = cell && cell->IsString() && !cell->AsString().empty() &&
                 SplitUtf8(cell->AsString())[0] == c;
         }
@@ -409,7 +414,7 @@ Value B_rands(const Args& a, BuiltinHost& h) {
   ValueList out;
   n = std::fabs(n);  // as OpenSCAD: the count's sign is ignored
   if (!(n >= 1)) return Value::Vector(std::move(out));
-  size_t count = n > 1e7 ? 10000000 : static_cast<size_t>(n);
+  size_t count = n > kMaxRands ? static_cast<size_t>(kMaxRands) : static_cast<size_t>(n);
   std::uniform_real_distribution<double> dist(lo, hi);
   out.reserve(count);
   for (size_t i = 0; i < count; ++i) out.push_back(Value::Number(lo == hi ? lo : dist(h.Random())));
@@ -453,7 +458,8 @@ Value B_parent_module(const Args& a, BuiltinHost& h) {
 template <Type T>
 Value IsType(const Args& a, BuiltinHost& h) {
   if (a.size() != 1) {
-    const char* names[] = {"is_undef", "is_bool", "is_num", "is_string", "is_list", "", "is_function"};
+    const char* names[] = {"is_undef", "is_bool", "is_num",     "is_string",
+                           "is_list",  "",        "is_function"};
     h.Warn(std::string(names[static_cast<int>(T)]) + "() number of parameters does not match");
     return Value();
   }
@@ -572,21 +578,36 @@ uint32_t SeedHash(double v) {
 
 BuiltinFunction FindBuiltinFunction(std::string_view name) {
   static const std::unordered_map<std::string_view, BuiltinFunction> kTable = {
-      {"abs", B_abs},       {"sign", B_sign},
-      {"floor", B_floor},   {"ceil", B_ceil},
-      {"round", B_round},   {"sqrt", B_sqrt},
-      {"exp", B_exp},       {"ln", B_ln},
-      {"log", B_log},       {"pow", B_pow},
-      {"sin", B_sin},       {"cos", B_cos},
-      {"tan", B_tan},       {"asin", B_asin},
-      {"acos", B_acos},     {"atan", B_atan},
-      {"atan2", B_atan2},   {"min", B_min},
-      {"max", B_max},       {"norm", B_norm},
-      {"cross", B_cross},   {"len", B_len},
-      {"concat", B_concat}, {"str", B_str},
-      {"chr", B_chr},       {"ord", B_ord},
-      {"lookup", B_lookup}, {"search", B_search},
-      {"rands", B_rands},   {"version", B_version},
+      {"abs", B_abs},
+      {"sign", B_sign},
+      {"floor", B_floor},
+      {"ceil", B_ceil},
+      {"round", B_round},
+      {"sqrt", B_sqrt},
+      {"exp", B_exp},
+      {"ln", B_ln},
+      {"log", B_log},
+      {"pow", B_pow},
+      {"sin", B_sin},
+      {"cos", B_cos},
+      {"tan", B_tan},
+      {"asin", B_asin},
+      {"acos", B_acos},
+      {"atan", B_atan},
+      {"atan2", B_atan2},
+      {"min", B_min},
+      {"max", B_max},
+      {"norm", B_norm},
+      {"cross", B_cross},
+      {"len", B_len},
+      {"concat", B_concat},
+      {"str", B_str},
+      {"chr", B_chr},
+      {"ord", B_ord},
+      {"lookup", B_lookup},
+      {"search", B_search},
+      {"rands", B_rands},
+      {"version", B_version},
       {"version_num", B_version_num},
       {"parent_module", B_parent_module},
       {"is_undef", IsType<Type::kUndef>},

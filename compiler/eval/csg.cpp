@@ -10,29 +10,52 @@ namespace bspcsg::eval {
 
 const char* NodeKindName(NodeKind k) {
   switch (k) {
-    case NodeKind::kRoot: return "root";
-    case NodeKind::kGroup: return "group";
-    case NodeKind::kUnion: return "union";
-    case NodeKind::kDifference: return "difference";
-    case NodeKind::kIntersection: return "intersection";
-    case NodeKind::kHull: return "hull";
-    case NodeKind::kMinkowski: return "minkowski";
-    case NodeKind::kRender: return "render";
-    case NodeKind::kCube: return "cube";
-    case NodeKind::kSphere: return "sphere";
-    case NodeKind::kCylinder: return "cylinder";
-    case NodeKind::kPolyhedron: return "polyhedron";
-    case NodeKind::kSquare: return "square";
-    case NodeKind::kCircle: return "circle";
-    case NodeKind::kPolygon: return "polygon";
-    case NodeKind::kLinearExtrude: return "linear_extrude";
-    case NodeKind::kRotateExtrude: return "rotate_extrude";
-    case NodeKind::kMultmatrix: return "multmatrix";
-    case NodeKind::kColor: return "color";
-    case NodeKind::kResize: return "resize";
-    case NodeKind::kOffset: return "offset";
-    case NodeKind::kProjection: return "projection";
-    case NodeKind::kImport: return "import";
+    case NodeKind::kRoot:
+      return "root";
+    case NodeKind::kGroup:
+      return "group";
+    case NodeKind::kUnion:
+      return "union";
+    case NodeKind::kDifference:
+      return "difference";
+    case NodeKind::kIntersection:
+      return "intersection";
+    case NodeKind::kHull:
+      return "hull";
+    case NodeKind::kMinkowski:
+      return "minkowski";
+    case NodeKind::kRender:
+      return "render";
+    case NodeKind::kCube:
+      return "cube";
+    case NodeKind::kSphere:
+      return "sphere";
+    case NodeKind::kCylinder:
+      return "cylinder";
+    case NodeKind::kPolyhedron:
+      return "polyhedron";
+    case NodeKind::kSquare:
+      return "square";
+    case NodeKind::kCircle:
+      return "circle";
+    case NodeKind::kPolygon:
+      return "polygon";
+    case NodeKind::kLinearExtrude:
+      return "linear_extrude";
+    case NodeKind::kRotateExtrude:
+      return "rotate_extrude";
+    case NodeKind::kMultmatrix:
+      return "multmatrix";
+    case NodeKind::kColor:
+      return "color";
+    case NodeKind::kResize:
+      return "resize";
+    case NodeKind::kOffset:
+      return "offset";
+    case NodeKind::kProjection:
+      return "projection";
+    case NodeKind::kImport:
+      return "import";
   }
   return "?";
 }
@@ -100,13 +123,16 @@ uint8_t KindDim(NodeKind kind) {
     case NodeKind::kPolyhedron:
     case NodeKind::kLinearExtrude:
     case NodeKind::kRotateExtrude:
-    case NodeKind::kImport: return 3;
+    case NodeKind::kImport:
+      return 3;
     case NodeKind::kSquare:
     case NodeKind::kCircle:
     case NodeKind::kPolygon:
     case NodeKind::kOffset:
-    case NodeKind::kProjection: return 2;
-    default: return 0;
+    case NodeKind::kProjection:
+      return 2;
+    default:
+      return 0;
   }
 }
 
@@ -162,15 +188,22 @@ std::string NodeText(const Node& n) {
     case NodeKind::kUnion:
     case NodeKind::kDifference:
     case NodeKind::kIntersection:
-    case NodeKind::kHull: break;
-    case NodeKind::kMinkowski: s += "convexity = " + std::to_string(p.convexity); break;
-    case NodeKind::kRender: s += "convexity = " + std::to_string(p.convexity); break;
+    case NodeKind::kHull:
+      break;
+    case NodeKind::kMinkowski:
+      s += "convexity = " + std::to_string(p.convexity);
+      break;
+    case NodeKind::kRender:
+      s += "convexity = " + std::to_string(p.convexity);
+      break;
     case NodeKind::kCube:
       s += "size = [" + N(p.size[0]) + ", " + N(p.size[1]) + ", " + N(p.size[2]) +
            "], center = " + B(p.center);
       break;
     case NodeKind::kSphere:
-    case NodeKind::kCircle: s += Frag(p.frag) + ", r = " + N(p.r); break;
+    case NodeKind::kCircle:
+      s += Frag(p.frag) + ", r = " + N(p.r);
+      break;
     case NodeKind::kCylinder:
       s += Frag(p.frag) + ", h = " + N(p.h) + ", r1 = " + N(p.r1) + ", r2 = " + N(p.r2) +
            ", center = " + B(p.center);
@@ -256,8 +289,7 @@ std::string NodeText(const Node& n) {
     case NodeKind::kImport:
       s += "file = " + Quote(p.fileAsWritten) + ", layer = " + Quote(p.layer) + ", origin = [" +
            N(p.origin[0]) + ", " + N(p.origin[1]) + "], scale = " + N(p.importScale) +
-           ", convexity = " + std::to_string(p.convexity) + ", " + Frag(p.frag) +
-           ", timestamp = 0";
+           ", convexity = " + std::to_string(p.convexity) + ", " + Frag(p.frag) + ", timestamp = 0";
       break;
   }
   s += ")";

@@ -56,30 +56,30 @@ struct Fragments {
 
 // Parameters of every kind in one struct; each kind uses the fields its comment names.
 struct NodeParams {
-  Fragments frag;                          // sphere circle cylinder extrudes offset import
-  std::array<double, 3> size{1, 1, 1};     // cube (xyz), square (xy)
-  bool center = false;                     // cube square cylinder linear_extrude
-  double r = 1;                            // sphere circle; offset r or delta
-  double r1 = 1, r2 = 1, h = 1;            // cylinder
-  std::vector<std::array<double, 3>> points;  // polyhedron (xyz), polygon (xy, z = 0)
-  std::vector<std::vector<int64_t>> faces;    // polyhedron faces, polygon paths
-  bool hasPaths = false;                   // polygon: paths given (else one outline)
-  int64_t convexity = 1;                   // polyhedron polygon extrudes minkowski etc.
+  Fragments frag;                               // sphere circle cylinder extrudes offset import
+  std::array<double, 3> size{1, 1, 1};          // cube (xyz), square (xy)
+  bool center = false;                          // cube square cylinder linear_extrude
+  double r = 1;                                 // sphere circle; offset r or delta
+  double r1 = 1, r2 = 1, h = 1;                 // cylinder
+  std::vector<std::array<double, 3>> points;    // polyhedron (xyz), polygon (xy, z = 0)
+  std::vector<std::vector<int64_t>> faces;      // polyhedron faces, polygon paths
+  bool hasPaths = false;                        // polygon: paths given (else one outline)
+  int64_t convexity = 1;                        // polyhedron polygon extrudes minkowski etc.
   double height = 100, twist = 0, angle = 360;  // linear_extrude (height, twist); rotate_extrude
   bool hasTwist = false, hasSlices = false;
-  int64_t slices = 1;                      // linear_extrude (if hasSlices)
-  std::array<double, 2> scale2{1, 1};      // linear_extrude top scale
-  Mat4 matrix = Identity4();               // multmatrix
+  int64_t slices = 1;                         // linear_extrude (if hasSlices)
+  std::array<double, 2> scale2{1, 1};         // linear_extrude top scale
+  Mat4 matrix = Identity4();                  // multmatrix
   std::array<double, 4> rgba{-1, -1, -1, 1};  // color (-1: default colour)
-  std::array<double, 3> newsize{0, 0, 0};  // resize
+  std::array<double, 3> newsize{0, 0, 0};     // resize
   std::array<bool, 3> autosize{false, false, false};
   bool offsetDelta = false, chamfer = false;  // offset: r (round) or delta (miter/chamfer)
-  bool cut = false;                        // projection
-  std::string file;                        // import: resolved path (as opened)
-  std::string fileAsWritten;               // import: the path written in the script
-  std::string layer;                       // import
-  std::array<double, 2> origin{0, 0};      // import
-  double importScale = 1;                  // import
+  bool cut = false;                           // projection
+  std::string file;                           // import: resolved path (as opened)
+  std::string fileAsWritten;                  // import: the path written in the script
+  std::string layer;                          // import
+  std::array<double, 2> origin{0, 0};         // import
+  double importScale = 1;                     // import
 };
 
 enum NodeFlags : uint8_t { kFlagNone = 0, kFlagHighlight = 1, kFlagBackground = 2 };

@@ -107,8 +107,7 @@ Value Interpreter::EvalIdent(const IdentExpr& e, const Scope& scope, bool silent
   return Value();
 }
 
-const FunctionDefStmt* Interpreter::FindFunction(const Scope& scope, Symbol name,
-                                                 ScopePtr* where) {
+const FunctionDefStmt* Interpreter::FindFunction(const Scope& scope, Symbol name, ScopePtr* where) {
   for (const Scope* s = &scope; s; s = s->parent.get()) {
     for (auto it = s->functions.rbegin(); it != s->functions.rend(); ++it)
       if (it->first == name) {
@@ -243,7 +242,8 @@ Value Interpreter::EvalRange(const RangeExpr& e, const ScopePtr& scope) {
     while (x->kind == ExprKind::kUnary) x = x->As<UnaryExpr>().operand.get();
     return x->kind == ExprKind::kNumber;
   };
-  bool isLiteral = literal(e.begin.get()) && literal(e.end.get()) && (!e.step || literal(e.step.get()));
+  bool isLiteral =
+      literal(e.begin.get()) && literal(e.end.get()) && (!e.step || literal(e.step.get()));
   if (!e.step && r.end < r.begin) {
     Warning(e.loc,
             "DEPRECATED: Using ranges of the form [begin:end] with begin value greater than the "
@@ -262,7 +262,8 @@ Value Interpreter::EvalRange(const RangeExpr& e, const ScopePtr& scope) {
 template <typename F>
 void Interpreter::Iterate(const Value& v, uint32_t maxRange, SourceLoc loc, F f) {
   switch (v.type()) {
-    case Type::kUndef: return;
+    case Type::kUndef:
+      return;
     case Type::kRange: {
       const Range& r = v.AsRange();
       uint32_t n = r.Count();
@@ -284,7 +285,9 @@ void Interpreter::Iterate(const Value& v, uint32_t maxRange, SourceLoc loc, F f)
       for (std::string_view c : SplitUtf8(v.AsString())) f(Value::String(std::string(c)));
       return;
     }
-    default: f(v); return;
+    default:
+      f(v);
+      return;
   }
 }
 
@@ -368,7 +371,9 @@ void Interpreter::EvalElement(const Expr& e, const ScopePtr& scope, ValueList& o
       EvalElement(*l.body, BindLet(l.bindings, scope), out);
       return;
     }
-    default: out.push_back(Eval(e, scope)); return;
+    default:
+      out.push_back(Eval(e, scope));
+      return;
   }
 }
 
@@ -381,18 +386,30 @@ Value Interpreter::EvalVector(const VectorExpr& e, const ScopePtr& scope) {
 
 static BinOp ToBinOp(BinaryOp op) {
   switch (op) {
-    case BinaryOp::kEq: return BinOp::kEq;
-    case BinaryOp::kNe: return BinOp::kNe;
-    case BinaryOp::kLt: return BinOp::kLt;
-    case BinaryOp::kLe: return BinOp::kLe;
-    case BinaryOp::kGt: return BinOp::kGt;
-    case BinaryOp::kGe: return BinOp::kGe;
-    case BinaryOp::kAdd: return BinOp::kAdd;
-    case BinaryOp::kSub: return BinOp::kSub;
-    case BinaryOp::kMul: return BinOp::kMul;
-    case BinaryOp::kDiv: return BinOp::kDiv;
-    case BinaryOp::kMod: return BinOp::kMod;
-    default: return BinOp::kPow;
+    case BinaryOp::kEq:
+      return BinOp::kEq;
+    case BinaryOp::kNe:
+      return BinOp::kNe;
+    case BinaryOp::kLt:
+      return BinOp::kLt;
+    case BinaryOp::kLe:
+      return BinOp::kLe;
+    case BinaryOp::kGt:
+      return BinOp::kGt;
+    case BinaryOp::kGe:
+      return BinOp::kGe;
+    case BinaryOp::kAdd:
+      return BinOp::kAdd;
+    case BinaryOp::kSub:
+      return BinOp::kSub;
+    case BinaryOp::kMul:
+      return BinOp::kMul;
+    case BinaryOp::kDiv:
+      return BinOp::kDiv;
+    case BinaryOp::kMod:
+      return BinOp::kMod;
+    default:
+      return BinOp::kPow;
   }
 }
 
@@ -419,7 +436,8 @@ Value Interpreter::EvalBinary(const BinaryExpr& e, const ScopePtr& scope) {
       if (y < 0 || y >= 64) return Value();
       return Value::Number(static_cast<double>(e.op == BinaryOp::kShl ? x << y : x >> y));
     }
-    default: break;
+    default:
+      break;
   }
   // OpenSCAD 2021.01 (built with GCC) evaluates the right operand first: echo() side effects
   // inside operands appear in that order.
@@ -433,24 +451,33 @@ Value Interpreter::EvalBinary(const BinaryExpr& e, const ScopePtr& scope) {
 
 Value Interpreter::Eval(const Expr& e, const ScopePtr& scope) {
   switch (e.kind) {
-    case ExprKind::kNumber: return Value::Number(e.As<NumberExpr>().value);
-    case ExprKind::kString: return Value::String(e.As<StringExpr>().value);
-    case ExprKind::kBool: return Value::Bool(e.As<BoolExpr>().value);
-    case ExprKind::kUndef: return Value();
-    case ExprKind::kIdent: return EvalIdent(e.As<IdentExpr>(), *scope, false);
-    case ExprKind::kVector: return EvalVector(e.As<VectorExpr>(), scope);
-    case ExprKind::kRange: return EvalRange(e.As<RangeExpr>(), scope);
+    case ExprKind::kNumber:
+      return Value::Number(e.As<NumberExpr>().value);
+    case ExprKind::kString:
+      return Value::String(e.As<StringExpr>().value);
+    case ExprKind::kBool:
+      return Value::Bool(e.As<BoolExpr>().value);
+    case ExprKind::kUndef:
+      return Value();
+    case ExprKind::kIdent:
+      return EvalIdent(e.As<IdentExpr>(), *scope, false);
+    case ExprKind::kVector:
+      return EvalVector(e.As<VectorExpr>(), scope);
+    case ExprKind::kRange:
+      return EvalRange(e.As<RangeExpr>(), scope);
     case ExprKind::kUnary: {
       const auto& u = e.As<UnaryExpr>();
       Value v = Eval(*u.operand, scope);
       switch (u.op) {
-        case UnaryOp::kNot: return Not(v);
+        case UnaryOp::kNot:
+          return Not(v);
         case UnaryOp::kPlus:
           if (v.IsNumber() || v.IsVector()) return v;
           Warning(e.loc, std::string("undefined operation (+") + TypeName(v.type()) + ")");
           return Value();
         case UnaryOp::kBitNot:
-          if (v.IsNumber()) return Value::Number(static_cast<double>(~static_cast<int64_t>(v.AsNumber())));
+          if (v.IsNumber())
+            return Value::Number(static_cast<double>(~static_cast<int64_t>(v.AsNumber())));
           Warning(e.loc, std::string("undefined operation (~") + TypeName(v.type()) + ")");
           return Value();
         case UnaryOp::kNeg: {
@@ -462,7 +489,8 @@ Value Interpreter::Eval(const Expr& e, const ScopePtr& scope) {
       }
       return Value();
     }
-    case ExprKind::kBinary: return EvalBinary(e.As<BinaryExpr>(), scope);
+    case ExprKind::kBinary:
+      return EvalBinary(e.As<BinaryExpr>(), scope);
     case ExprKind::kTernary: {
       const auto& t = e.As<TernaryExpr>();
       return Eval(Eval(*t.cond, scope).Truthy() ? *t.then : *t.otherwise, scope);
@@ -489,7 +517,8 @@ Value Interpreter::Eval(const Expr& e, const ScopePtr& scope) {
       }
       return Value();
     }
-    case ExprKind::kCall: return EvalCall(e.As<CallExpr>(), scope);
+    case ExprKind::kCall:
+      return EvalCall(e.As<CallExpr>(), scope);
     case ExprKind::kFunctionLit: {
       auto c = std::make_shared<Closure>();
       c->lit = &e.As<FunctionLitExpr>();
@@ -609,8 +638,8 @@ Value Interpreter::CallUser(const FunctionDefStmt* def, const Closure* closure, 
                             ArgValues args, const ScopePtr& caller, SourceLoc loc,
                             Symbol calleeName) {
   if (unwinding_) return Value();
-  Value v = CallUserBody(def, closure, std::move(defScope), std::move(args), caller, loc,
-                         calleeName);
+  Value v =
+      CallUserBody(def, closure, std::move(defScope), std::move(args), caller, loc, calleeName);
   CheckUnwind();
   return v;
 }
@@ -620,11 +649,12 @@ Value Interpreter::CallUserBody(const FunctionDefStmt* def, const Closure* closu
                                 SourceLoc loc, Symbol calleeName) {
   if (++depth_ > kMaxCallDepth) {
     --depth_;
-    std::string name = def ? def->name.Str()
-                           : calleeName.Empty() ? "function literal" : calleeName.Str();
-    StartUnwinding(loc, "Recursion detected calling function '" + name +
-                            "' (call depth exceeds kMaxCallDepth = " +
-                            std::to_string(kMaxCallDepth) + ")");
+    std::string name = def                  ? def->name.Str()
+                       : calleeName.Empty() ? "function literal"
+                                            : calleeName.Str();
+    StartUnwinding(
+        loc, "Recursion detected calling function '" + name +
+                 "' (call depth exceeds kMaxCallDepth = " + std::to_string(kMaxCallDepth) + ")");
     return Value();
   }
   struct DepthGuard {
@@ -671,7 +701,8 @@ Value Interpreter::CallUserBody(const FunctionDefStmt* def, const Closure* closu
           body = a.body.get();
           continue;
         }
-        default: break;
+        default:
+          break;
       }
       break;
     }
@@ -703,8 +734,8 @@ Value Interpreter::CallUserBody(const FunctionDefStmt* def, const Closure* closu
                              ? call.callee->As<IdentExpr>().name.Str()
                              : "function literal";
       Fail(call.loc, "Recursion detected calling function '" + name +
-                         "' (tail calls exceed kMaxTailCalls = " +
-                         std::to_string(kMaxTailCalls) + ")");
+                         "' (tail calls exceed kMaxTailCalls = " + std::to_string(kMaxTailCalls) +
+                         ")");
     }
     args = EvalArgs(call.args, cur);
     loc = call.loc;
@@ -732,8 +763,8 @@ void Interpreter::OverwriteWarning(SourceLoc first, SourceLoc later, Symbol name
     Warning(later, n + " was assigned on line " + line + " but was overwritten");
   } else if (first.file == later.file) {
     if (first.line != later.line)
-      Warning(later, n + " was assigned on line " + line + " of \"" +
-                         sources_.Name(first.file) + "\" but was overwritten");
+      Warning(later, n + " was assigned on line " + line + " of \"" + sources_.Name(first.file) +
+                         "\" but was overwritten");
   } else if (first.file == mainFile_) {
     Warning(later, n + " was assigned on line " + line + " of \"" + sources_.Name(first.file) +
                        "\" but was overwritten");
@@ -761,9 +792,15 @@ const BodyPlan& Interpreter::Plan(const StmtList& body) {
         }
         break;
       }
-      case StmtKind::kFunctionDef: plan.functions.push_back(&s.As<FunctionDefStmt>()); break;
-      case StmtKind::kModuleDef: plan.modules.push_back(&s.As<ModuleDefStmt>()); break;
-      default: plan.instantiations.push_back(&s); break;
+      case StmtKind::kFunctionDef:
+        plan.functions.push_back(&s.As<FunctionDefStmt>());
+        break;
+      case StmtKind::kModuleDef:
+        plan.modules.push_back(&s.As<ModuleDefStmt>());
+        break;
+      default:
+        plan.instantiations.push_back(&s);
+        break;
     }
   }
   return plans_.emplace(&body, std::move(plan)).first->second;
@@ -773,13 +810,18 @@ void Interpreter::PrebuildPlans(const StmtList& body) {
   Plan(body);
   for (const StmtPtr& sp : body) {
     switch (sp->kind) {
-      case StmtKind::kModuleDef: PrebuildPlans(sp->As<ModuleDefStmt>().body); break;
-      case StmtKind::kModuleCall: PrebuildPlans(sp->As<ModuleCallStmt>().children); break;
+      case StmtKind::kModuleDef:
+        PrebuildPlans(sp->As<ModuleDefStmt>().body);
+        break;
+      case StmtKind::kModuleCall:
+        PrebuildPlans(sp->As<ModuleCallStmt>().children);
+        break;
       case StmtKind::kIf:
         PrebuildPlans(sp->As<IfStmt>().thenBody);
         PrebuildPlans(sp->As<IfStmt>().elseBody);
         break;
-      default: break;
+      default:
+        break;
     }
   }
 }
@@ -822,8 +864,7 @@ static const Node* WithFlags(Dag& dag, const Node* n, uint8_t flags) {
   return dag.Make(n->kind, n->params, n->children, n->flags | flags, n->dim);
 }
 
-void Interpreter::Instantiate(const Stmt& s, const ScopePtr& scope,
-                              std::vector<const Node*>& out) {
+void Interpreter::Instantiate(const Stmt& s, const ScopePtr& scope, std::vector<const Node*>& out) {
   uint8_t mods = 0;
   SourceLoc modLoc;
   const Node* node = nullptr;
@@ -872,8 +913,8 @@ const Node* Interpreter::ModuleCall(const ModuleCallStmt& call, const ScopePtr& 
     if (a.name.IsSpecial()) child->Set(a.name, a.value);
   std::vector<const Node*> kids;
   // Primitives ignore (and never evaluate) their children; BuiltinModule warns.
-  static const char* const kLeaves[] = {"cube", "sphere", "cylinder", "polyhedron", "square",
-                                        "circle", "polygon", "import", "text", "surface"};
+  static const char* const kLeaves[] = {"cube",   "sphere",  "cylinder", "polyhedron", "square",
+                                        "circle", "polygon", "import",   "text",       "surface"};
   bool leaf = false;
   for (const char* l : kLeaves) leaf = leaf || call.name.Str() == l;
   if (leaf && !call.children.empty())
@@ -970,8 +1011,9 @@ const Node* Interpreter::ControlModule(const ModuleCallStmt& call, const ScopePt
   }
   if (name == "let" || name == "assign") {
     if (name == "assign")
-      Warning(call.loc, "DEPRECATED: The assign() module will be removed in future releases. "
-                        "Use a regular assignment instead.");
+      Warning(call.loc,
+              "DEPRECATED: The assign() module will be removed in future releases. "
+              "Use a regular assignment instead.");
     ScopePtr s = BindLet(call.args, scope);
     std::vector<const Node*> nodes;
     ExecBody(call.children, s, nodes);
@@ -987,8 +1029,9 @@ const Node* Interpreter::ControlModule(const ModuleCallStmt& call, const ScopePt
   }
   if (name == "children" || name == "child") {
     if (name == "child")
-      Warning(SourceLoc{}, "DEPRECATED: child() will be removed in future releases. Use "
-                           "children() instead.");
+      Warning(SourceLoc{},
+              "DEPRECATED: child() will be removed in future releases. Use "
+              "children() instead.");
     // Nearest enclosing user-module body (lexically).
     const Scope* s = scope.get();
     while (s && !s->frame) s = s->parent.get();
@@ -1005,8 +1048,9 @@ const Node* Interpreter::ControlModule(const ModuleCallStmt& call, const ScopePt
     } else {
       auto add = [&](const Value& v) {
         if (!v.IsNumber()) {
-          Warning(call.loc, "Bad parameter type (" + v.ToEcho() + ") for children, only accept: "
-                            "empty, number, vector, range");
+          Warning(call.loc, "Bad parameter type (" + v.ToEcho() +
+                                ") for children, only accept: "
+                                "empty, number, vector, range");
           return;
         }
         double d = v.AsNumber();
@@ -1090,8 +1134,7 @@ void Interpreter::AddUses(const std::vector<UseDecl>& uses, Scope& scope) {
 void Interpreter::Run(uint32_t mainFile) {
   mainFile_ = mainFile;
   const ParsedFile& file = cache_.Get(mainFile);
-  NoteFileRead(sources_.Path(mainFile).empty() ? sources_.Name(mainFile)
-                                               : sources_.Path(mainFile));
+  NoteFileRead(sources_.Path(mainFile).empty() ? sources_.Name(mainFile) : sources_.Path(mainFile));
   for (uint32_t inc : file.includes)
     NoteFileRead(sources_.Path(inc).empty() ? sources_.Name(inc) : sources_.Path(inc));
   if (!file.Ok() || diags_.HasErrors()) throw EvalAbort{};

@@ -13,12 +13,23 @@ std::string Quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default: out += c;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        out += c;
     }
   }
   return out + "\"";
@@ -50,11 +61,16 @@ std::string ParamsText(const std::vector<Parameter>& params) {
 
 std::string ExprText(const Expr& e) {
   switch (e.kind) {
-    case ExprKind::kNumber: return FormatNumber(e.As<NumberExpr>().value);
-    case ExprKind::kString: return Quoted(e.As<StringExpr>().value);
-    case ExprKind::kBool: return e.As<BoolExpr>().value ? "true" : "false";
-    case ExprKind::kUndef: return "undef";
-    case ExprKind::kIdent: return e.As<IdentExpr>().name.Str();
+    case ExprKind::kNumber:
+      return FormatNumber(e.As<NumberExpr>().value);
+    case ExprKind::kString:
+      return Quoted(e.As<StringExpr>().value);
+    case ExprKind::kBool:
+      return e.As<BoolExpr>().value ? "true" : "false";
+    case ExprKind::kUndef:
+      return "undef";
+    case ExprKind::kIdent:
+      return e.As<IdentExpr>().name.Str();
     case ExprKind::kVector: {
       std::string s = "[";
       const auto& v = e.As<VectorExpr>().elements;
@@ -81,8 +97,8 @@ std::string ExprText(const Expr& e) {
     }
     case ExprKind::kTernary: {
       const auto& t = e.As<TernaryExpr>();
-      return "(" + ExprText(*t.cond) + " ? " + ExprText(*t.then) + " : " +
-             ExprText(*t.otherwise) + ")";
+      return "(" + ExprText(*t.cond) + " ? " + ExprText(*t.then) + " : " + ExprText(*t.otherwise) +
+             ")";
     }
     case ExprKind::kIndex: {
       const auto& i = e.As<IndexExpr>();
@@ -128,8 +144,8 @@ std::string ExprText(const Expr& e) {
     }
     case ExprKind::kLcForC: {
       const auto& f = e.As<LcForCExpr>();
-      return "for(" + ArgsText(f.init) + ";" + ExprText(*f.cond) + ";" + ArgsText(f.update) +
-             ") " + ExprText(*f.body);
+      return "for(" + ArgsText(f.init) + ";" + ExprText(*f.cond) + ";" + ArgsText(f.update) + ") " +
+             ExprText(*f.body);
     }
     case ExprKind::kLcIf: {
       const auto& i = e.As<LcIfExpr>();
@@ -137,7 +153,8 @@ std::string ExprText(const Expr& e) {
       if (i.otherwise) s += " else " + LcBody(*i.otherwise);
       return s;
     }
-    case ExprKind::kLcEach: return "each " + LcBody(*e.As<LcEachExpr>().operand);
+    case ExprKind::kLcEach:
+      return "each " + LcBody(*e.As<LcEachExpr>().operand);
     case ExprKind::kLcLet: {
       const auto& l = e.As<LcLetExpr>();
       return "let(" + ArgsText(l.bindings) + ") " + LcBody(*l.body);

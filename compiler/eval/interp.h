@@ -120,8 +120,8 @@ class Interpreter : public BuiltinHost {
   front::SourceManager& sources() { return sources_; }
   void NoteFileRead(const std::string& path);
   // Builtin geometry module `name`; nullptr result with *known=false if there is none.
-  const Node* BuiltinModule(const front::ModuleCallStmt& call, const ArgValues& args,
-                            Scope& scope, std::vector<const Node*> children, bool* known);
+  const Node* BuiltinModule(const front::ModuleCallStmt& call, const ArgValues& args, Scope& scope,
+                            std::vector<const Node*> children, bool* known);
 
  private:
   friend struct ModuleCalls;
@@ -143,9 +143,9 @@ class Interpreter : public BuiltinHost {
   Value CallUser(const front::FunctionDefStmt* def, const Closure* closure, ScopePtr defScope,
                  ArgValues args, const ScopePtr& caller, front::SourceLoc loc,
                  Symbol calleeName = Symbol());
-  Value CallUserBody(const front::FunctionDefStmt* def, const Closure* closure,
-                     ScopePtr defScope, ArgValues args, const ScopePtr& caller,
-                     front::SourceLoc loc, Symbol calleeName);
+  Value CallUserBody(const front::FunctionDefStmt* def, const Closure* closure, ScopePtr defScope,
+                     ArgValues args, const ScopePtr& caller, front::SourceLoc loc,
+                     Symbol calleeName);
   void BindParams(const std::vector<front::Parameter>& params, const ArgValues& args,
                   const ScopePtr& defScope, Scope& body, front::SourceLoc loc);
   const front::FunctionDefStmt* FindFunction(const Scope& scope, Symbol name, ScopePtr* where);
@@ -158,16 +158,15 @@ class Interpreter : public BuiltinHost {
   const BodyPlan& Plan(const front::StmtList& body);
   void OverwriteWarning(front::SourceLoc first, front::SourceLoc later, Symbol name);
   void PrebuildPlans(const front::StmtList& body);
-  void ExecBody(const front::StmtList& body, const ScopePtr& scope,
-                std::vector<const Node*>& out, const BodyPlan* plan = nullptr);
+  void ExecBody(const front::StmtList& body, const ScopePtr& scope, std::vector<const Node*>& out,
+                const BodyPlan* plan = nullptr);
   void Hoist(const BodyPlan& plan, Scope& scope);
   void Instantiate(const front::Stmt& s, const ScopePtr& scope, std::vector<const Node*>& out);
   const Node* ModuleCall(const front::ModuleCallStmt& call, const ScopePtr& scope);
   const Node* UserModule(const front::ModuleDefStmt& def, const ScopePtr& defScope,
                          const front::ModuleCallStmt& call, const ArgValues& args,
                          const ScopePtr& scope);
-  const Node* ControlModule(const front::ModuleCallStmt& call, const ScopePtr& scope,
-                            bool* known);
+  const Node* ControlModule(const front::ModuleCallStmt& call, const ScopePtr& scope, bool* known);
   std::vector<const Node*> Children(const front::StmtList& children, const ScopePtr& scope);
   const Node* Group(std::vector<const Node*> nodes);
   Library* GetLibrary(uint32_t fileId);

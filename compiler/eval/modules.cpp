@@ -178,8 +178,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     double r = 1, d;
     Num(p.Get("r"), &r);
     if (Num(p.Get("d"), &d)) {
-      if (p.Has("r"))
-        Warning(loc, "Ignoring radius variable 'r' as diameter 'd' is defined too.");
+      if (p.Has("r")) Warning(loc, "Ignoring radius variable 'r' as diameter 'd' is defined too.");
       r = d / 2;
     }
     np.r = r;
@@ -194,8 +193,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
       if (p.Has(d) && p.Has(r))
         Warning(loc, std::string("Ignoring radius variable '") + r + "' as diameter '" + d +
                          "' is defined too.");
-    if ((p.Has("r") || p.Has("d")) &&
-        (p.Has("r1") || p.Has("r2") || p.Has("d1") || p.Has("d2")))
+    if ((p.Has("r") || p.Has("d")) && (p.Has("r1") || p.Has("r2") || p.Has("d1") || p.Has("d2")))
       Warning(loc, "Cylinder parameters ambiguous");
     if (Num(p.Get("r"), &v)) r1 = r2 = v;
     if (Num(p.Get("d"), &v)) r1 = r2 = v / 2;
@@ -242,8 +240,10 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
       bool ok = pt.IsVector() && (pt.AsVector().size() == 2 || (is3 && pt.AsVector().size() == 3));
       if (ok)
         for (size_t i = 0; i < pt.AsVector().size(); ++i) {
-          if (!pt.AsVector()[i].IsNumber()) ok = false;
-          else c[i] = pt.AsVector()[i].AsNumber();
+          if (!pt.AsVector()[i].IsNumber())
+            ok = false;
+          else
+            c[i] = pt.AsVector()[i].AsNumber();
         }
       if (!ok || !Finite(c, 3))
         Fail(loc, std::string(name) + "(): unable to convert point " + pt.ToEcho() +
@@ -252,8 +252,9 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     }
     Value faces = is3 ? (p.Has("faces") ? p.Or("faces") : p.Or("triangles")) : p.Or("paths");
     if (is3 && !p.Has("faces") && p.Has("triangles"))
-      Warning(SourceLoc{}, "DEPRECATED: polyhedron(triangles=[]) will be removed in future releases. "
-                   "Use polyhedron(faces=[]) instead.");
+      Warning(SourceLoc{},
+              "DEPRECATED: polyhedron(triangles=[]) will be removed in future releases. "
+              "Use polyhedron(faces=[]) instead.");
     np.hasPaths = faces.IsVector();
     for (const Value& f : faces.AsVector()) {
       std::vector<int64_t> idx;
@@ -263,10 +264,9 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
         if (!i.IsNumber()) continue;
         double d = i.AsNumber();
         if (d < 0 || d >= static_cast<double>(np.points.size()) || std::isnan(d)) {
-          Warning(loc, std::string(is3 ? "Point index " : "Polygon path index ") +
-                           FormatNumber(d) + " is out of bounds (from " +
-                           (is3 ? "faces[" : "paths[") + std::to_string(np.faces.size()) + "][" +
-                           std::to_string(c) + "])");
+          Warning(loc, std::string(is3 ? "Point index " : "Polygon path index ") + FormatNumber(d) +
+                           " is out of bounds (from " + (is3 ? "faces[" : "paths[") +
+                           std::to_string(np.faces.size()) + "][" + std::to_string(c) + "])");
           continue;
         }
         idx.push_back(static_cast<int64_t>(d));
@@ -331,13 +331,12 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     if (a.IsVector()) {
       double ang[3] = {0, 0, 0};
       const ValueList& av = a.AsVector();
-      if (av.size() > 3)
-        Warning(loc, "Problem converting rotate(a=" + a.ToEcho() + ") parameter");
+      if (av.size() > 3) Warning(loc, "Problem converting rotate(a=" + a.ToEcho() + ") parameter");
       for (size_t i = 0; i < av.size() && i < 3; ++i)
         if (av[i].IsNumber()) ang[i] = av[i].AsNumber();
       if (p.Has("v"))
-        Warning(loc, "When parameter a is supplied as vector, v is ignored rotate(a=" +
-                         a.ToEcho() + ", v=" + p.Or("v").ToEcho() + ")");
+        Warning(loc, "When parameter a is supplied as vector, v is ignored rotate(a=" + a.ToEcho() +
+                         ", v=" + p.Or("v").ToEcho() + ")");
       double sx = SinDeg(ang[0]), cx = CosDeg(ang[0]);
       double sy = SinDeg(ang[1]), cy = CosDeg(ang[1]);
       double sz = SinDeg(ang[2]), cz = CosDeg(ang[2]);
@@ -404,8 +403,8 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
         if (x < 0 || x > 1) {
           char buf[64];
           std::snprintf(buf, sizeof buf, "%.1f", x);
-          Warning(loc, std::string("color() expects numbers between 0.0 and 1.0. Value of ") +
-                           buf + " is out of range");
+          Warning(loc, std::string("color() expects numbers between 0.0 and 1.0. Value of ") + buf +
+                           " is out of range");
         }
       }
     } else if (c.IsString()) {
@@ -429,14 +428,15 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
       np.autosize = {au.AsBool(), au.AsBool(), au.AsBool()};
     } else {
       const ValueList& v = au.AsVector();
-      for (size_t i = 0; i < v.size() && i < 3; ++i) np.autosize[i] = v[i].IsBool() && v[i].AsBool();
+      for (size_t i = 0; i < v.size() && i < 3; ++i)
+        np.autosize[i] = v[i].IsBool() && v[i].AsBool();
     }
     np.convexity = Convexity(p, 0);
     return make(NodeKind::kResize);
   }
   if (name == "linear_extrude") {
-    Params p(*this, loc, args, {"file", "layer", "height", "origin", "scale", "center", "twist",
-                                "slices"},
+    Params p(*this, loc, args,
+             {"file", "layer", "height", "origin", "scale", "center", "twist", "slices"},
              {"convexity", "v", "segments", "h"});
     np.frag = FragmentsAt(scope);
     // 2021.01: a numeric first positional argument (the `file` slot) is the height.
@@ -448,8 +448,9 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
       h = args[0].value.AsNumber();
     }
     for (const char* n : {"v", "segments", "h"})
-      if (p.Has(n)) Warning(loc, std::string("linear_extrude(): parameter '") + n +
-                                    "' is not supported by OpenSCAD 2021.01, ignored");
+      if (p.Has(n))
+        Warning(loc, std::string("linear_extrude(): parameter '") + n +
+                         "' is not supported by OpenSCAD 2021.01, ignored");
     if (p.Or("file").IsString())
       Fail(loc, "linear_extrude(file=...) is not supported (DXF import)");
     np.height = h > 0 ? h : 0;  // printed (and built) as 0: empty
@@ -548,10 +549,9 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     if (Num(p.Get("scale"), &s) && s > 0) np.importScale = s;
     return leaf(NodeKind::kImport);
   }
-  if (name == "text" || name == "surface")
-    Fail(loc, name + "() is not supported by bspcsg");
-  for (const char* removed : {"import_stl", "import_off", "import_dxf", "dxf_linear_extrude",
-                              "dxf_rotate_extrude"}) {
+  if (name == "text" || name == "surface") Fail(loc, name + "() is not supported by bspcsg");
+  for (const char* removed :
+       {"import_stl", "import_off", "import_dxf", "dxf_linear_extrude", "dxf_rotate_extrude"}) {
     if (name == removed)
       Fail(loc, name + "() (deprecated in OpenSCAD 2021.01) is not supported by bspcsg");
   }

@@ -9,18 +9,30 @@ namespace bspcsg::eval {
 
 const char* BinOpText(BinOp op) {
   switch (op) {
-    case BinOp::kAdd: return "+";
-    case BinOp::kSub: return "-";
-    case BinOp::kMul: return "*";
-    case BinOp::kDiv: return "/";
-    case BinOp::kMod: return "%";
-    case BinOp::kPow: return "^";
-    case BinOp::kLt: return "<";
-    case BinOp::kLe: return "<=";
-    case BinOp::kGt: return ">";
-    case BinOp::kGe: return ">=";
-    case BinOp::kEq: return "==";
-    case BinOp::kNe: return "!=";
+    case BinOp::kAdd:
+      return "+";
+    case BinOp::kSub:
+      return "-";
+    case BinOp::kMul:
+      return "*";
+    case BinOp::kDiv:
+      return "/";
+    case BinOp::kMod:
+      return "%";
+    case BinOp::kPow:
+      return "^";
+    case BinOp::kLt:
+      return "<";
+    case BinOp::kLe:
+      return "<=";
+    case BinOp::kGt:
+      return ">";
+    case BinOp::kGe:
+      return ">=";
+    case BinOp::kEq:
+      return "==";
+    case BinOp::kNe:
+      return "!=";
   }
   return "?";
 }
@@ -29,8 +41,8 @@ namespace {
 
 void Undefined(BinOp op, const Value& a, const Value& b, std::string* warning) {
   if (!warning) return;
-  *warning = std::string("undefined operation (") + TypeName(a.type()) + " " + BinOpText(op) +
-             " " + TypeName(b.type()) + ")";
+  *warning = std::string("undefined operation (") + TypeName(a.type()) + " " + BinOpText(op) + " " +
+             TypeName(b.type()) + ")";
 }
 
 // + and - element-wise, recursive; nested failures are silent undef elements.
@@ -100,7 +112,8 @@ Value VecMul(const Value& a, const Value& b, std::string* warning) {
   }
   if (x[0].IsNumber() && y[0].IsNumber()) {  // dot product
     if (x.size() != y.size()) {
-      if (warning) *warning = "vector*vector requires matching lengths " + Count(x.size(), y.size());
+      if (warning)
+        *warning = "vector*vector requires matching lengths " + Count(x.size(), y.size());
       return Value();
     }
     double s = 0;
@@ -151,8 +164,10 @@ Value VecMul(const Value& a, const Value& b, std::string* warning) {
     if (!NumericMatrix(x, &xc, warning) || !NumericMatrix(y, &yc, warning)) return Value();
     if (xc != y.size()) {
       if (warning)
-        *warning = "matrix*matrix requires left operand column count to match right operand "
-                   "row count " + Count(xc, y.size());
+        *warning =
+            "matrix*matrix requires left operand column count to match right operand "
+            "row count " +
+            Count(xc, y.size());
       return Value();
     }
     ValueList out;
@@ -200,7 +215,8 @@ int Compare(const Value& a, const Value& b) {
       }
       return x.size() < y.size() ? -1 : x.size() > y.size() ? 1 : 0;
     }
-    default: return 2;
+    default:
+      return 2;
   }
 }
 
@@ -209,7 +225,8 @@ int Compare(const Value& a, const Value& b) {
 Value Binary(BinOp op, const Value& a, const Value& b, std::string* warning) {
   switch (op) {
     case BinOp::kAdd:
-    case BinOp::kSub: return AddSub(op == BinOp::kAdd, a, b, warning);
+    case BinOp::kSub:
+      return AddSub(op == BinOp::kAdd, a, b, warning);
     case BinOp::kMul:
       if (a.IsNumber() && b.IsNumber()) return Value::Number(a.AsNumber() * b.AsNumber());
       if (a.IsNumber() && b.IsVector())
@@ -231,14 +248,16 @@ Value Binary(BinOp op, const Value& a, const Value& b, std::string* warning) {
     case BinOp::kPow:
       if (a.IsNumber() && b.IsNumber()) return Value::Number(std::pow(a.AsNumber(), b.AsNumber()));
       break;
-    case BinOp::kEq: return Value::Bool(a == b);
-    case BinOp::kNe: return Value::Bool(!(a == b));
+    case BinOp::kEq:
+      return Value::Bool(a == b);
+    case BinOp::kNe:
+      return Value::Bool(!(a == b));
     case BinOp::kLt:
     case BinOp::kLe:
     case BinOp::kGt:
     case BinOp::kGe: {
-      bool ordered = a.type() == b.type() &&
-                     (a.IsNumber() || a.IsBool() || a.IsString() || a.IsVector());
+      bool ordered =
+          a.type() == b.type() && (a.IsNumber() || a.IsBool() || a.IsString() || a.IsVector());
       if (!ordered) break;
       int c = Compare(a, b);
       if (c == 2) {
@@ -258,10 +277,14 @@ Value Binary(BinOp op, const Value& a, const Value& b, std::string* warning) {
         return Value::Bool(false);
       }
       switch (op) {
-        case BinOp::kLt: return Value::Bool(c < 0);
-        case BinOp::kLe: return Value::Bool(c <= 0);
-        case BinOp::kGt: return Value::Bool(c > 0);
-        default: return Value::Bool(c >= 0);
+        case BinOp::kLt:
+          return Value::Bool(c < 0);
+        case BinOp::kLe:
+          return Value::Bool(c <= 0);
+        case BinOp::kGt:
+          return Value::Bool(c > 0);
+        default:
+          return Value::Bool(c >= 0);
       }
     }
   }
@@ -315,7 +338,8 @@ Value Index(const Value& a, const Value& i) {
       if (k == 2) return Value::Number(r.end);
       return Value();
     }
-    default: return Value();
+    default:
+      return Value();
   }
 }
 

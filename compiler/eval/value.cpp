@@ -10,13 +10,20 @@ namespace bspcsg::eval {
 
 const char* TypeName(Type t) {
   switch (t) {
-    case Type::kUndef: return "undefined";
-    case Type::kBool: return "bool";
-    case Type::kNumber: return "number";
-    case Type::kString: return "string";
-    case Type::kVector: return "vector";
-    case Type::kRange: return "range";
-    case Type::kFunction: return "function";
+    case Type::kUndef:
+      return "undefined";
+    case Type::kBool:
+      return "bool";
+    case Type::kNumber:
+      return "number";
+    case Type::kString:
+      return "string";
+    case Type::kVector:
+      return "vector";
+    case Type::kRange:
+      return "range";
+    case Type::kFunction:
+      return "function";
   }
   return "?";
 }
@@ -59,8 +66,8 @@ Value Value::Vector(ValueList items) {
 Value Value::Vector(VectorPtr items) {
   Value v;
   v.type_ = Type::kVector;
-  v.ptr_ = items ? std::shared_ptr<const void>(std::move(items))
-                 : std::make_shared<const ValueList>();
+  v.ptr_ =
+      items ? std::shared_ptr<const void>(std::move(items)) : std::make_shared<const ValueList>();
   return v;
 }
 Value Value::RangeOf(const Range& r) {
@@ -99,13 +106,20 @@ ClosurePtr Value::AsFunction() const {
 
 bool Value::Truthy() const {
   switch (type_) {
-    case Type::kUndef: return false;
-    case Type::kBool: return num_ != 0;
-    case Type::kNumber: return num_ != 0;  // NaN is true
-    case Type::kString: return !AsString().empty();
-    case Type::kVector: return !AsVector().empty();
-    case Type::kRange: return true;
-    case Type::kFunction: return true;
+    case Type::kUndef:
+      return false;
+    case Type::kBool:
+      return num_ != 0;
+    case Type::kNumber:
+      return num_ != 0;  // NaN is true
+    case Type::kString:
+      return !AsString().empty();
+    case Type::kVector:
+      return !AsVector().empty();
+    case Type::kRange:
+      return true;
+    case Type::kFunction:
+      return true;
   }
   return false;
 }
@@ -120,10 +134,13 @@ size_t Value::StringLength() const {
 bool Value::operator==(const Value& o) const {
   if (type_ != o.type_) return false;
   switch (type_) {
-    case Type::kUndef: return true;
+    case Type::kUndef:
+      return true;
     case Type::kBool:
-    case Type::kNumber: return num_ == o.num_;
-    case Type::kString: return ptr_ == o.ptr_ || AsString() == o.AsString();
+    case Type::kNumber:
+      return num_ == o.num_;
+    case Type::kString:
+      return ptr_ == o.ptr_ || AsString() == o.AsString();
     case Type::kVector: {
       const ValueList& a = AsVector();
       const ValueList& b = o.AsVector();
@@ -132,8 +149,10 @@ bool Value::operator==(const Value& o) const {
         if (!(a[i] == b[i])) return false;
       return true;
     }
-    case Type::kRange: return AsRange() == o.AsRange();
-    case Type::kFunction: return ptr_ == o.ptr_;
+    case Type::kRange:
+      return AsRange() == o.AsRange();
+    case Type::kFunction:
+      return ptr_ == o.ptr_;
   }
   return false;
 }
@@ -142,10 +161,15 @@ size_t Value::Hash() const {
   size_t h = static_cast<size_t>(type_) * 0x9e3779b97f4a7c15ull;
   auto mix = [&h](size_t x) { h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); };
   switch (type_) {
-    case Type::kUndef: break;
+    case Type::kUndef:
+      break;
     case Type::kBool:
-    case Type::kNumber: mix(std::hash<double>()(num_ == 0 ? 0.0 : num_)); break;
-    case Type::kString: mix(std::hash<std::string>()(AsString())); break;
+    case Type::kNumber:
+      mix(std::hash<double>()(num_ == 0 ? 0.0 : num_));
+      break;
+    case Type::kString:
+      mix(std::hash<std::string>()(AsString()));
+      break;
     case Type::kVector:
       for (const Value& v : AsVector()) mix(v.Hash());
       break;
@@ -156,7 +180,9 @@ size_t Value::Hash() const {
       mix(std::hash<double>()(r.end));
       break;
     }
-    case Type::kFunction: mix(std::hash<const void*>()(ptr_.get())); break;
+    case Type::kFunction:
+      mix(std::hash<const void*>()(ptr_.get()));
+      break;
   }
   return h;
 }
@@ -232,9 +258,15 @@ static void AppendRange(std::string& out, const Range& r) {
 
 void AppendValue(std::string& out, const Value& v, bool quoteStrings) {
   switch (v.type()) {
-    case Type::kUndef: out += "undef"; break;
-    case Type::kBool: out += v.AsBool() ? "true" : "false"; break;
-    case Type::kNumber: out += FormatNumber(v.AsNumber()); break;
+    case Type::kUndef:
+      out += "undef";
+      break;
+    case Type::kBool:
+      out += v.AsBool() ? "true" : "false";
+      break;
+    case Type::kNumber:
+      out += FormatNumber(v.AsNumber());
+      break;
     case Type::kString:
       if (quoteStrings) out += '"';
       out += v.AsString();
@@ -251,8 +283,12 @@ void AppendValue(std::string& out, const Value& v, bool quoteStrings) {
       out += ']';
       break;
     }
-    case Type::kRange: AppendRange(out, v.AsRange()); break;
-    case Type::kFunction: out += ClosureText(*v.AsFunction()); break;
+    case Type::kRange:
+      AppendRange(out, v.AsRange());
+      break;
+    case Type::kFunction:
+      out += ClosureText(*v.AsFunction());
+      break;
   }
 }
 

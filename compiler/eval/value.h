@@ -56,8 +56,8 @@ class Value {
   const std::string& AsString() const;       // only for kString ("" otherwise)
   const ValueList& AsVector() const;         // only for kVector ([] otherwise)
   VectorPtr VectorShared() const;
-  const Range& AsRange() const;              // only for kRange
-  ClosurePtr AsFunction() const;             // only for kFunction
+  const Range& AsRange() const;   // only for kRange
+  ClosurePtr AsFunction() const;  // only for kFunction
 
   bool Truthy() const;
   // Number of UTF-8 code points of a string.

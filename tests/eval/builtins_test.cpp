@@ -1,8 +1,9 @@
 // tests/eval/builtins_test.cpp — builtin functions; expected ECHO lines captured from OpenSCAD
 // 2021.01 for the same expressions.
+#include "eval/builtins.h"
+
 #include <gtest/gtest.h>
 
-#include "eval/builtins.h"
 #include "eval_harness.h"
 
 namespace bspcsg::eval {
@@ -59,9 +60,10 @@ TEST(MathBuiltins, WrongArgumentsWarn) {
 }
 
 TEST(ListBuiltins, ConcatLookupSearch) {
-  EXPECT_EQ(Echo("concat([1],[2,3],4,\"ab\"), lookup(1.5, [[1,10],[2,20]]), search(\"a\",\"abcabc\"),"
-                 " search(3,[1,2,3]), search([1,2],[[1,\"a\"],[2,\"b\"]])"),
-            "ECHO: [1, 2, 3, 4, \"ab\"], 15, [0], [2], [0, 1]\n");
+  EXPECT_EQ(
+      Echo("concat([1],[2,3],4,\"ab\"), lookup(1.5, [[1,10],[2,20]]), search(\"a\",\"abcabc\"),"
+           " search(3,[1,2,3]), search([1,2],[[1,\"a\"],[2,\"b\"]])"),
+      "ECHO: [1, 2, 3, 4, \"ab\"], 15, [0], [2], [0, 1]\n");
   EXPECT_EQ(Echo("search(\"abc\", \"xbcxa\"), search(\"abc\",\"xbcxa\",0), "
                  "search([\"b\",\"zz\"],[\"ab\",\"bc\"]), search([[1,2]], [[1,2],[3,4]])"),
             "ECHO: [4, 1, 2], [[4], [1], [2]], [[], []], [0]\n");

@@ -1,11 +1,12 @@
 // tests/eval/csg_test.cpp — the CSG DAG: hash-consing shares identical subtrees, node
 // parameters (matrices, colours, fragments), and the .csg dump byte-identical to OpenSCAD 2021.01.
+#include "eval/csg.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 
-#include "eval/csg.h"
 #include "eval_harness.h"
 
 namespace bspcsg::eval {
@@ -39,8 +40,9 @@ TEST(Dag, DifferentParametersAreDifferentNodes) {
 }
 
 TEST(Dag, SharedAcrossModuleCalls) {
-  auto r = RunScript("module bolt() cylinder(h=10, r=2, $fn=12);\n"
-                     "for (i=[0:3]) translate([i*10,0,0]) bolt();\n");
+  auto r = RunScript(
+      "module bolt() cylinder(h=10, r=2, $fn=12);\n"
+      "for (i=[0:3]) translate([i*10,0,0]) bolt();\n");
   ASSERT_TRUE(r.ok);
   const Node* group = r.result.dag.Root()->children[0];
   ASSERT_EQ(group->children.size(), 4u);
@@ -63,7 +65,8 @@ TEST(Dag, RotateMatchesOpenScadMatrix) {
 }
 
 TEST(Dag, ColorsByName) {
-  auto r = RunScript("color(\"Red\") cube(); color(\"#ff000080\") cube(); color(\"teal\", 0.5) cube();");
+  auto r =
+      RunScript("color(\"Red\") cube(); color(\"#ff000080\") cube(); color(\"teal\", 0.5) cube();");
   const auto& c = r.result.dag.Root()->children;
   EXPECT_EQ(NodeText(*c[0]), "color([1, 0, 0, 1])");
   EXPECT_EQ(NodeText(*c[1]), "color([1, 0, 0, 0.501961])");

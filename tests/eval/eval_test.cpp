@@ -111,9 +111,10 @@ TEST(Assert, FailureMessageLikeOpenScad) {
 TEST(Comprehensions, AllForms) {
   EXPECT_EQ(RunScript("echo([for (i=[0:2], j=[1,2]) if (i) j else 0]);").echo,
             "ECHO: [0, 0, 1, 2, 1, 2]\n");
-  EXPECT_EQ(RunScript("echo([each [1,2], each \"ab\", each 5, for (a=0, b=1; a<20; a=b, b=a+b) a]);")
-                .echo,
-            "ECHO: [1, 2, \"a\", \"b\", 5, 0, 1, 2, 4, 8, 16]\n");
+  EXPECT_EQ(
+      RunScript("echo([each [1,2], each \"ab\", each 5, for (a=0, b=1; a<20; a=b, b=a+b) a]);")
+          .echo,
+      "ECHO: [1, 2, \"a\", \"b\", 5, 0, 1, 2, 4, 8, 16]\n");
   EXPECT_EQ(RunScript("echo([for (i=[0:0.1:0.3]) i], [for (c=\"hé\") c]);").echo,
             "ECHO: [0, 0.1, 0.2, 0.3], [\"h\", \"é\"]\n");
 }
@@ -135,8 +136,7 @@ TEST(Children, IndexingForms) {
   auto r = RunScript(
       "module m() { echo($children); children(1); children([0, 2]); children([1:2]); }\n"
       "m() { echo(\"a\"); echo(\"b\"); echo(\"c\"); }\n");
-  EXPECT_EQ(r.echo,
-            "ECHO: 3\nECHO: \"b\"\nECHO: \"a\"\nECHO: \"c\"\nECHO: \"b\"\nECHO: \"c\"\n");
+  EXPECT_EQ(r.echo, "ECHO: 3\nECHO: \"b\"\nECHO: \"a\"\nECHO: \"c\"\nECHO: \"b\"\nECHO: \"c\"\n");
 }
 
 TEST(Echo, NamedArgumentsAndStrings) {

@@ -1,11 +1,12 @@
 // tests/eval/value_test.cpp — value printing (expected strings captured from OpenSCAD 2021.01's
 // echo()) and the operators.
+#include "eval/value.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "eval/ops.h"
-#include "eval/value.h"
 
 namespace bspcsg::eval {
 namespace {
