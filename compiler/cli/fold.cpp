@@ -496,9 +496,55 @@ class Folder {
     return true;
   }
 
+  // A lone leaf needs no boolean: its (closed) mesh is the result, triangulated. Only when every
+  // face is a triangle or strictly convex, so a fan is a valid triangulation.
+  bool LoneLeaf(int root, TriMesh* out) {
+    const PlanNode& p = plan[root];
+    if (p.kind != PlanNode::kLeaf) return false;
+    const Leaf& l = leaves[p.leaf];
+    for (const auto& f : l.mesh.faces) {
+      if (f.size() < 3) return false;
+      if (f.size() == 3) continue;
+      double n[3] = {0, 0, 0};
+      for (size_t i = 0; i < f.size(); ++i) {
+        const Vec3& a = l.mesh.vertices[f[i]];
+        const Vec3& b = l.mesh.vertices[f[(i + 1) % f.size()]];
+        n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+        n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+      }
+      for (size_t i = 0; i < f.size(); ++i) {
+        const Vec3& a = l.mesh.vertices[f[i]];
+        const Vec3& b = l.mesh.vertices[f[(i + 1) % f.size()]];
+        const Vec3& c = l.mesh.vertices[f[(i + 2) % f.size()]];
+        double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+        double w[3] = {c[0] - b[0], c[1] - b[1], c[2] - b[2]};
+        double t[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+        if (!(t[0] * n[0] + t[1] * n[1] + t[2] * n[2] > 0)) return false;
+      }
+    }
+    *out = Triangulate(l.mesh);
+    out->triangleMaterial.assign(out->triangles.size(), l.material);
+    out->materials = palette;
+    // Drop vertices no face uses (primitives have none; imports may).
+    std::vector<uint32_t> remap(out->vertices.size(), UINT32_MAX);
+    std::vector<Vec3> used;
+    for (auto& t : out->triangles)
+      for (uint32_t& v : t) {
+        if (remap[v] == UINT32_MAX) remap[v] = uint32_t(used.size()), used.push_back(out->vertices[v]);
+        v = remap[v];
+      }
+    out->vertices.swap(used);
+    EdgeReport r = CheckEdges(*out);
+    if (!r.ClosedManifold()) return false;  // let the kernel rebuild it
+    stats.leaves = 1;
+    return true;
+  }
+
   bool Run(int root, TriMesh* out) {
     *out = TriMesh();
     if (root == kEmpty) return true;
+    if (LoneLeaf(root, out)) return true;
     Box box;
     for (const Leaf& l : leaves)
       for (const Vec3& v : l.mesh.vertices) {
