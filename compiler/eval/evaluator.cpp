@@ -1149,7 +1149,13 @@ void Interpreter::Run(uint32_t mainFile) {
     }
     std::string name = d.substr(0, eq);
     while (!name.empty() && name.back() == ' ') name.pop_back();
-    uint32_t id = sources_.AddString("-D " + name, d.substr(eq + 1));
+    // OpenSCAD appends "\n\x03\n" and then one "name=value;" line per -D to the main file, so
+    // its messages about a -D expression name the main file at that line: do the same.
+    std::string_view mainText = sources_.Text(mainFile);
+    size_t line = static_cast<size_t>(std::count(mainText.begin(), mainText.end(), '\n')) + 3 +
+                  defineExprs_.size();
+    uint32_t id =
+        sources_.AddString(sources_.Name(mainFile), std::string(line - 1, '\n') + d.substr(eq + 1));
     ExprPtr e = ParseExpression(sources_, id, diags_);
     if (!e) throw EvalAbort{};
     defines.emplace_back(Symbol::Intern(name), e.get());
