@@ -67,8 +67,8 @@ bool BenchCore::Polygons(const PolyMesh& mesh, uint32_t tag, std::vector<Poly>* 
         // Edge plane through the edge and the support's dominant axis (not parallel to it).
         int64_t n[3] = {d[1] * ax[2] - d[2] * ax[1], d[2] * ax[0] - d[0] * ax[2],
                         d[0] * ax[1] - d[1] * ax[0]};
-        exact::Int128 off = -(exact::Int128(n[0]) * a[0] + exact::Int128(n[1]) * a[1] +
-                              exact::Int128(n[2]) * a[2]);
+        exact::Int128 off =
+            -(exact::Int128(n[0]) * a[0] + exact::Int128(n[1]) * a[1] + exact::Int128(n[2]) * a[2]);
         HalfSpace h = core_.planes.Intern(n, off);
         if (core_.planes.SideOfGrid(h, *g[(i + 2) % 3]) > 0) h = Flip(h);
         p.v.push_back(t[i]);
@@ -146,11 +146,14 @@ PolyMesh RevolveMesh(const std::vector<std::array<double, 2>>& profile, int segm
   for (size_t k = 1; k <= rings; ++k)
     for (int j = 0; j < segments; ++j) {
       double t = 2 * M_PI * j / segments;
-      m.vertices.push_back({profile[k][0] * std::cos(t), profile[k][0] * std::sin(t), profile[k][1]});
+      m.vertices.push_back(
+          {profile[k][0] * std::cos(t), profile[k][0] * std::sin(t), profile[k][1]});
     }
   const uint32_t top = uint32_t(m.vertices.size());
   m.vertices.push_back({0, 0, profile.back()[1]});
-  auto at = [&](size_t ring, int j) { return uint32_t(1 + (ring - 1) * segments + (j % segments)); };
+  auto at = [&](size_t ring, int j) {
+    return uint32_t(1 + (ring - 1) * segments + (j % segments));
+  };
   for (int j = 0; j < segments; ++j) {
     m.faces.push_back({0, at(1, j + 1), at(1, j)});
     for (size_t k = 1; k < rings; ++k)
@@ -178,7 +181,8 @@ PolyMesh TorusMesh(Vec3 c, double major, double minor, int segments, int sides) 
     for (int v = 0; v < sides; ++v) {
       double a = 2 * M_PI * u / segments, b = 2 * M_PI * v / sides;
       double r = major + minor * std::cos(b);
-      m.vertices.push_back({c[0] + r * std::cos(a), c[1] + r * std::sin(a), c[2] + minor * std::sin(b)});
+      m.vertices.push_back(
+          {c[0] + r * std::cos(a), c[1] + r * std::sin(a), c[2] + minor * std::sin(b)});
     }
   auto at = [&](int u, int v) { return uint32_t((u % segments) * sides + (v % sides)); };
   for (int u = 0; u < segments; ++u)

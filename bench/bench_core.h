@@ -26,7 +26,7 @@ class BenchCore {
 
   // Mesh → exact polygons: every face is fan-triangulated after snapping (so non-planar faces
   // are fine); triangles that snap to a line are dropped. Returns false when none is left.
-  bool Polygons(const PolyMesh& mesh, uint32_t tag, std::vector<kernel::Poly>* out) ;
+  bool Polygons(const PolyMesh& mesh, uint32_t tag, std::vector<kernel::Poly>* out);
   // Mesh → BSP (kernel::BuildBsp with the given heuristic). kOut for an empty mesh.
   kernel::NodeId Build(const PolyMesh& mesh, Heuristic heuristic, uint32_t seed = 0x5eed);
 

@@ -47,10 +47,9 @@ struct NaylorMerger {
     p.support = h;
     p.tag = 0;
     // Counter-clockwise about +k: (lo,lo) → (hi,lo) → (hi,hi) → (lo,hi); edge planes follow.
-    VertexId c[4] = {core.verts.AddIntersection(hp, loI, loJ),
-                     core.verts.AddIntersection(hp, hiI, loJ),
-                     core.verts.AddIntersection(hp, hiI, hiJ),
-                     core.verts.AddIntersection(hp, loI, hiJ)};
+    VertexId c[4] = {
+        core.verts.AddIntersection(hp, loI, loJ), core.verts.AddIntersection(hp, hiI, loJ),
+        core.verts.AddIntersection(hp, hiI, hiJ), core.verts.AddIntersection(hp, loI, hiJ)};
     HalfSpace e[4] = {core.box[2 * j + 1], core.box[2 * i], core.box[2 * j], core.box[2 * i + 1]};
     const bool up = (P.n[k] > 0) != IsFlipped(h);  // outward normal has +k component
     if (up) {

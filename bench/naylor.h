@@ -20,9 +20,9 @@ namespace bspcsg::bench {
 
 struct NaylorStats {
   uint64_t mergeCalls = 0;
-  uint64_t sideTests = 0;   // partition planes tested against a cell
-  uint64_t clips = 0;       // SplitPoly calls on partition polygons
-  uint64_t oneSided = 0;    // tests that found the cell on one side only (a side pruned)
+  uint64_t sideTests = 0;      // partition planes tested against a cell
+  uint64_t clips = 0;          // SplitPoly calls on partition polygons
+  uint64_t oneSided = 0;       // tests that found the cell on one side only (a side pruned)
   double uncollapsedSize = 0;  // nodes of the result built without collapse (Alg. 1 off)
 };
 

@@ -14,9 +14,9 @@
 // Every rep builds the input trees (untimed) in a fresh core per algorithm, so neither merge
 // finds the other's result nodes already in the hash-consed arena.
 #include <algorithm>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <functional>
 #include <string>
@@ -75,9 +75,10 @@ Meshes LoadMeshes(const Options& o) {
   m.mushroom = MushroomMesh({0, 0, 0}, 1);
   Normalize(&m.mushroom, {0, 0, 0}, 1);
   const std::string d = o.meshDir + "/";
-  bool files = !o.small && Load(d + "sphere.obj", &m.sphere) && Load(d + "spot.obj", &m.beethoven) &&
-               Load(d + "pig.off", &m.pig) && Load(d + "bunny_closed_26k.obj", &m.bunny) &&
-               Load(d + "knot.off", &m.knot) && Load(d + "goblet.off", &m.goblet);
+  bool files = !o.small && Load(d + "sphere.obj", &m.sphere) &&
+               Load(d + "spot.obj", &m.beethoven) && Load(d + "pig.off", &m.pig) &&
+               Load(d + "bunny_closed_26k.obj", &m.bunny) && Load(d + "knot.off", &m.knot) &&
+               Load(d + "goblet.off", &m.goblet);
   if (files) {
     m.note = "meshes from " + o.meshDir +
              ": Sphere = sphere.obj, Pig = pig.off, Bunny = bunny_closed_26k.obj, Knot = knot.off, "
@@ -165,7 +166,8 @@ Result RunRow(const Row& row, const Options& o) {
       NodeId res = NaylorMerge(c.Core(), a, b, kernel::TableOf(row.op), &st);
       tn.push_back(Now() - t0);
       naylorSpent += tn.back();
-      if (rep == 0) r.naylor = TreeSizes(c.Core(), res), r.clip = st, r.uncollapsed = st.uncollapsedSize;
+      if (rep == 0)
+        r.naylor = TreeSizes(c.Core(), res), r.clip = st, r.uncollapsed = st.uncollapsedSize;
     }
   }
   r.alg2Seconds = Median(ta);
@@ -200,7 +202,9 @@ double InternalDistinct(const SolidSizes& z) {
   return z.height == 0 ? 0 : double(z.collapsedSize) - 2;  // both leaves are reachable
 }
 
-double Percent(double before, double after) { return before > 0 ? 100 * (before - after) / before : 0; }
+double Percent(double before, double after) {
+  return before > 0 ? 100 * (before - after) / before : 0;
+}
 
 }  // namespace
 
@@ -215,11 +219,16 @@ int main(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--reps") o.reps = std::max(1, std::atoi(next().c_str()));
-    else if (a == "--small") o.small = true;
-    else if (a == "--meshes") o.meshDir = next();
-    else if (a == "--filter") o.filter = next();
-    else if (a == "--naylor-budget") o.naylorBudget = std::atof(next().c_str());
+    if (a == "--reps")
+      o.reps = std::max(1, std::atoi(next().c_str()));
+    else if (a == "--small")
+      o.small = true;
+    else if (a == "--meshes")
+      o.meshDir = next();
+    else if (a == "--filter")
+      o.filter = next();
+    else if (a == "--naylor-budget")
+      o.naylorBudget = std::atof(next().c_str());
     else {
       std::fprintf(stderr,
                    "usage: bspcsg_bench_paper [--reps N] [--small] [--meshes DIR] [--filter TEXT] "
@@ -238,7 +247,7 @@ int main(int argc, char** argv) {
     vSlabs.push_back(BoxMesh({x, -0.9, -1.1}, {x + 1.0 / n, 0.9, 1.1}));
   }
   const PolyMesh& sphere = m.sphere;
-  PolyMesh sphereB = Moved(m.sphere, {0.15, 0.1, 0.2}, 0.9);     // the Beethoven ∩ Sphere sphere
+  PolyMesh sphereB = Moved(m.sphere, {0.15, 0.1, 0.2}, 0.9);  // the Beethoven ∩ Sphere sphere
   PolyMesh mushroomP = Moved(m.mushroom, {0.1, 0.05, 0.35}, 0.6);  // mushroom on the pig's back
   PolyMesh knotB = Moved(m.knot, {0.05, 0.05, 0.0}, 0.9);
   PolyMesh gobletB = Moved(m.goblet, {0.1, 0, 0.1}, 0.9);
@@ -254,17 +263,27 @@ int main(int argc, char** argv) {
   std::vector<Row> rows = {
       {"Horizontal Planes ∩ Vertical Planes", Op::kIntersection, slabMeshes,
        [&](BenchCore& c) { return std::make_pair(UnionOf(c, hSlabs), UnionOf(c, vSlabs)); }},
-      {"Beethoven ∩ Sphere (Unbalanced)", Op::kIntersection, {&m.beethoven, &sphereB},
+      {"Beethoven ∩ Sphere (Unbalanced)",
+       Op::kIntersection,
+       {&m.beethoven, &sphereB},
        pair(m.beethoven, sphereB, kFew)},
-      {"Beethoven ∩ Sphere (Balanced)", Op::kIntersection, {&m.beethoven, &sphereB},
+      {"Beethoven ∩ Sphere (Balanced)",
+       Op::kIntersection,
+       {&m.beethoven, &sphereB},
        pair(m.beethoven, sphereB, kBal)},
       {"Pig ∪ Mushroom", Op::kUnion, {&m.pig, &mushroomP}, pair(m.pig, mushroomP, kBal)},
       {"Bunny ∩ Knot", Op::kIntersection, {&m.bunny, &knotB}, pair(m.bunny, knotB, kBal)},
-      {"Bunny ∩ Knot (kernel default: axis-balanced)", Op::kIntersection, {&m.bunny, &knotB},
+      {"Bunny ∩ Knot (kernel default: axis-balanced)",
+       Op::kIntersection,
+       {&m.bunny, &knotB},
        pair(m.bunny, knotB, Heuristic::kAxisBalanced)},
-      {"Beethoven ∩ Goblet", Op::kIntersection, {&m.beethoven, &gobletB},
+      {"Beethoven ∩ Goblet",
+       Op::kIntersection,
+       {&m.beethoven, &gobletB},
        pair(m.beethoven, gobletB, kBal)},
-      {"(Pig ∪ Mushroom) ∩ Beethoven", Op::kIntersection, {&m.pig, &mushroomP, &beethovenP},
+      {"(Pig ∪ Mushroom) ∩ Beethoven",
+       Op::kIntersection,
+       {&m.pig, &mushroomP, &beethovenP},
        [&](BenchCore& c) {
          NodeId pig = c.Build(m.pig, kBal), mush = c.Build(mushroomP, kBal);
          NodeId u = kernel::MergeTrees(c.Core(), pig, mush, kernel::TableOf(Op::kUnion), nullptr);
@@ -273,11 +292,12 @@ int main(int argc, char** argv) {
   };
 
   std::printf("# Tables 1 and 2 of \"Improved BSP Merging\" on bspcsg\n\n");
-  std::printf("Machine: %u hardware threads (nproc), CPU %s, load average %s. ", std::thread::hardware_concurrency(),
-              CpuModel().c_str(), LoadAverage().c_str());
-  std::printf("Times are thread CPU seconds, median of %d reps per algorithm (baseline: fewer "
-              "when its runs exceed %.0f s).\n\n",
-              o.reps, o.naylorBudget);
+  std::printf("Machine: %u hardware threads (nproc), CPU %s, load average %s. ",
+              std::thread::hardware_concurrency(), CpuModel().c_str(), LoadAverage().c_str());
+  std::printf(
+      "Times are thread CPU seconds, median of %d reps per algorithm (baseline: fewer "
+      "when its runs exceed %.0f s).\n\n",
+      o.reps, o.naylorBudget);
   std::printf("Inputs: %s.\n\n", m.note.c_str());
 
   // Table 1, single meshes: the built tree expanded (no sharing) vs its distinct nodes.
@@ -288,9 +308,10 @@ int main(int argc, char** argv) {
     const PolyMesh* mesh;
     Heuristic h;
   };
-  const Single singles[] = {{"Sphere (Unbalanced)", &sphere, kFew}, {"Sphere (Balanced)", &sphere, kBal},
-                            {"Mushroom", &m.mushroom, kBal},       {"Pig", &m.pig, kBal},
-                            {"Beethoven", &m.beethoven, kBal},     {"Bunny", &m.bunny, kBal}};
+  const Single singles[] = {
+      {"Sphere (Unbalanced)", &sphere, kFew}, {"Sphere (Balanced)", &sphere, kBal},
+      {"Mushroom", &m.mushroom, kBal},        {"Pig", &m.pig, kBal},
+      {"Beethoven", &m.beethoven, kBal},      {"Bunny", &m.bunny, kBal}};
   for (const Single& s : singles) {
     if (!Wanted(o, s.name)) continue;
     BenchCore c(BoundsOf({s.mesh}));
@@ -306,35 +327,39 @@ int main(int argc, char** argv) {
     }
   for (auto& [row, r] : results) {
     if (row->name == rows[0].name || row->name.find("Sphere") != std::string::npos ||
-        row->name.find("Goblet") != std::string::npos || row->name.find("default") != std::string::npos)
+        row->name.find("Goblet") != std::string::npos ||
+        row->name.find("default") != std::string::npos)
       continue;  // the paper's Table 1 lists only these three repeated operations
     double before = Internal(r.uncollapsed), after = InternalDistinct(r.alg2);
     std::printf("| %s | %.0f | %.0f | %.1f %% |\n", row->name.c_str(), before, after,
                 Percent(before, after));
   }
-  std::printf("\nPartition (non-leaf) nodes. No Collapse: for a single mesh, the built tree with "
-              "every shared subtree expanded; for an operation, the merge result built without "
-              "Alg. 1 (no make(h, X, X) = X, no sharing), counted during the baseline merge. "
-              "Collapsed: distinct partition nodes of Alg. 2's result.\n\n");
+  std::printf(
+      "\nPartition (non-leaf) nodes. No Collapse: for a single mesh, the built tree with "
+      "every shared subtree expanded; for an operation, the merge result built without "
+      "Alg. 1 (no make(h, X, X) = X, no sharing), counted during the baseline merge. "
+      "Collapsed: distinct partition nodes of Alg. 2's result.\n\n");
 
   std::printf("## Table 2: Alg. 2 vs the Naylor et al. 1990 merge (merge time only)\n\n");
-  std::printf("| Benchmark | Result Size | Collapsed | Result Height | Naylor Time (s) | Alg. 2 Time (s) | "
-              "Speedup | Alg. 2 − baseline nodes | LP calls (witness hits, uncertified) | Baseline clips |\n");
+  std::printf(
+      "| Benchmark | Result Size | Collapsed | Result Height | Naylor Time (s) | Alg. 2 Time (s) | "
+      "Speedup | Alg. 2 − baseline nodes | LP calls (witness hits, uncertified) | Baseline clips "
+      "|\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---|---:|---:|\n");
   for (auto& [row, r] : results) {
     long long extra = (long long)r.alg2.collapsedSize - (long long)r.naylor.collapsedSize;
-    std::printf("| %s | %.0f | %llu | %u | %.4f | %.4f | %.1f× | %+lld | %llu (%llu, %llu) | %llu |\n",
-                row->name.c_str(), r.uncollapsed, (unsigned long long)r.alg2.collapsedSize,
-                r.alg2.height, r.naylorSeconds, r.alg2Seconds,
-                r.alg2Seconds > 0 ? r.naylorSeconds / r.alg2Seconds : 0.0, extra,
-                (unsigned long long)r.lp.lpCalls, (unsigned long long)r.lp.lpWitnessHits,
-                (unsigned long long)r.lp.uncertified,
-                (unsigned long long)r.clip.clips);
+    std::printf(
+        "| %s | %.0f | %llu | %u | %.4f | %.4f | %.1f× | %+lld | %llu (%llu, %llu) | %llu |\n",
+        row->name.c_str(), r.uncollapsed, (unsigned long long)r.alg2.collapsedSize, r.alg2.height,
+        r.naylorSeconds, r.alg2Seconds, r.alg2Seconds > 0 ? r.naylorSeconds / r.alg2Seconds : 0.0,
+        extra, (unsigned long long)r.lp.lpCalls, (unsigned long long)r.lp.lpWitnessHits,
+        (unsigned long long)r.lp.uncertified, (unsigned long long)r.clip.clips);
   }
-  std::printf("\nResult Size: nodes of the uncollapsed result (as the paper's Table 2); Collapsed: "
-              "distinct nodes of Alg. 2's result (leaves included). Alg. 2 − baseline nodes: distinct "
-              "nodes Alg. 2 keeps beyond the exact baseline (regions the LP could not certify empty; "
-              "they cost size only). Baseline runs per row: ");
+  std::printf(
+      "\nResult Size: nodes of the uncollapsed result (as the paper's Table 2); Collapsed: "
+      "distinct nodes of Alg. 2's result (leaves included). Alg. 2 − baseline nodes: distinct "
+      "nodes Alg. 2 keeps beyond the exact baseline (regions the LP could not certify empty; "
+      "they cost size only). Baseline runs per row: ");
   for (auto& [row, r] : results) std::printf("%d ", r.naylorRuns);
   std::printf("\n");
   return 0;

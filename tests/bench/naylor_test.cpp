@@ -1,13 +1,14 @@
 // tests/bench/naylor_test.cpp — the Naylor et al. 1990 baseline merge (bench/naylor.h) against
 // Alg. 2 (kernel::MergeTrees) and against the exact membership of the operands: random boxes
 // and octahedra combined by random chains of operations, plus coplanar and checkerboard cases.
+#include "naylor.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 #include <vector>
 
 #include "bench_core.h"
-#include "naylor.h"
 
 using namespace bspcsg;
 using namespace bspcsg::bench;
@@ -20,7 +21,8 @@ PolyMesh OctaMesh(Vec3 c, Vec3 r) {
   PolyMesh m;
   m.vertices = {{c[0] + r[0], c[1], c[2]}, {c[0] - r[0], c[1], c[2]}, {c[0], c[1] + r[1], c[2]},
                 {c[0], c[1] - r[1], c[2]}, {c[0], c[1], c[2] + r[2]}, {c[0], c[1], c[2] - r[2]}};
-  m.faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  m.faces = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+             {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
   return m;
 }
 
@@ -107,7 +109,8 @@ TEST(BenchNaylor, RandomBoxesAndOctahedraMatchAlg2AndOperands) {
     for (int i = 0; i < n; ++i) {
       Vec3 c = {pos(rng), pos(rng), pos(rng)}, r = {size(rng), size(rng), size(rng)};
       if (rng() % 2)
-        shapes.push_back(BoxMesh({c[0] - r[0], c[1] - r[1], c[2] - r[2]}, {c[0] + r[0], c[1] + r[1], c[2] + r[2]}));
+        shapes.push_back(BoxMesh({c[0] - r[0], c[1] - r[1], c[2] - r[2]},
+                                 {c[0] + r[0], c[1] + r[1], c[2] + r[2]}));
       else
         shapes.push_back(OctaMesh(c, r));
       if (i) ops.push_back(kOps[rng() % 4]);
@@ -120,7 +123,7 @@ TEST(BenchNaylor, RandomBoxesAndOctahedraMatchAlg2AndOperands) {
 // Boxes sharing face planes exactly (the coplanar cases the region test must get right).
 TEST(BenchNaylor, CoplanarBoxesMatch) {
   std::vector<PolyMesh> shapes = {BoxMesh({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}),
-                                  BoxMesh({0.5, -0.5, -0.5}, {1.0, 0.5, 0.5}),   // touching face
+                                  BoxMesh({0.5, -0.5, -0.5}, {1.0, 0.5, 0.5}),    // touching face
                                   BoxMesh({-0.5, -0.5, -0.5}, {0.25, 0.5, 0.5}),  // shared faces
                                   BoxMesh({-0.25, -0.25, 0.5}, {0.25, 0.25, 0.9})};
   Case stats;
@@ -140,8 +143,13 @@ TEST(BenchNaylor, CheckerboardSameTreeAsAlg2) {
   const OpTable u = kernel::TableOf(Op::kUnion);
   for (int i = 0; i < n; ++i) {
     double z = -1 + 2.0 * (i + 0.25) / n, x = -1 + 2.0 * (i + 0.5) / n;
-    h = kernel::MergeTrees(c.Core(), h, c.Build(BoxMesh({-1, -1, z}, {1, 1, z + 1.0 / n}), Heuristic::kFewestSplits), u, nullptr);
-    v = kernel::MergeTrees(c.Core(), v, c.Build(BoxMesh({x, -0.9, -1.1}, {x + 1.0 / n, 0.9, 1.1}), Heuristic::kFewestSplits), u, nullptr);
+    h = kernel::MergeTrees(
+        c.Core(), h, c.Build(BoxMesh({-1, -1, z}, {1, 1, z + 1.0 / n}), Heuristic::kFewestSplits),
+        u, nullptr);
+    v = kernel::MergeTrees(
+        c.Core(), v,
+        c.Build(BoxMesh({x, -0.9, -1.1}, {x + 1.0 / n, 0.9, 1.1}), Heuristic::kFewestSplits), u,
+        nullptr);
   }
   const OpTable inter = kernel::TableOf(Op::kIntersection);
   NaylorStats st;
