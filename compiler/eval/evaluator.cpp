@@ -109,19 +109,17 @@ Value Interpreter::EvalIdent(const IdentExpr& e, const Scope& scope, bool silent
 
 const FunctionDefStmt* Interpreter::FindFunction(const Scope& scope, Symbol name, ScopePtr* where) {
   for (const Scope* s = &scope; s; s = s->parent.get()) {
-    for (auto it = s->functions.rbegin(); it != s->functions.rend(); ++it)
-      if (it->first == name) {
-        // The defining scope is s: find its owning pointer through the child that links it.
-        *where = nullptr;
-        return it->second;
-      }
+    if (const FunctionDefStmt* f = s->FindFunctionHere(name)) {
+      // The defining scope is s: find its owning pointer through the child that links it.
+      *where = nullptr;
+      return f;
+    }
     for (auto lit = s->libraries.rbegin(); lit != s->libraries.rend(); ++lit) {
       Library* lib = *lit;
-      for (auto it = lib->scope->functions.rbegin(); it != lib->scope->functions.rend(); ++it)
-        if (it->first == name) {
-          *where = lib->scope;
-          return it->second;
-        }
+      if (const FunctionDefStmt* f = lib->scope->FindFunctionHere(name)) {
+        *where = lib->scope;
+        return f;
+      }
     }
   }
   return nullptr;
@@ -129,18 +127,16 @@ const FunctionDefStmt* Interpreter::FindFunction(const Scope& scope, Symbol name
 
 const ModuleDefStmt* Interpreter::FindModule(const Scope& scope, Symbol name, ScopePtr* where) {
   for (const Scope* s = &scope; s; s = s->parent.get()) {
-    for (auto it = s->modules.rbegin(); it != s->modules.rend(); ++it)
-      if (it->first == name) {
-        *where = nullptr;
-        return it->second;
-      }
+    if (const ModuleDefStmt* m = s->FindModuleHere(name)) {
+      *where = nullptr;
+      return m;
+    }
     for (auto lit = s->libraries.rbegin(); lit != s->libraries.rend(); ++lit) {
       Library* lib = *lit;
-      for (auto it = lib->scope->modules.rbegin(); it != lib->scope->modules.rend(); ++it)
-        if (it->first == name) {
-          *where = lib->scope;
-          return it->second;
-        }
+      if (const ModuleDefStmt* m = lib->scope->FindModuleHere(name)) {
+        *where = lib->scope;
+        return m;
+      }
     }
   }
   return nullptr;
@@ -151,13 +147,8 @@ const ModuleDefStmt* Interpreter::FindModule(const Scope& scope, Symbol name, Sc
 static ScopePtr OwnerOf(const ScopePtr& self, Symbol name, bool module) {
   ScopePtr s = self;
   while (s) {
-    if (module) {
-      for (auto& p : s->modules)
-        if (p.first == name) return s;
-    } else {
-      for (auto& p : s->functions)
-        if (p.first == name) return s;
-    }
+    if (module ? s->FindModuleHere(name) != nullptr : s->FindFunctionHere(name) != nullptr)
+      return s;
     s = s->parent;
   }
   return self;

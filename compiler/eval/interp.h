@@ -34,6 +34,27 @@ struct ModuleFrame {
   size_t childCount = 0;
 };
 
+// Last entry of a (name, T) list by name: a linear scan for short lists, a hash index built
+// incrementally for long ones (a file scope with thousands of assignments must not make every
+// lookup linear).
+template <class T>
+struct NameIndex {
+  static constexpr size_t kMinIndexed = 32;  // below this a reverse scan is faster
+  mutable std::unordered_map<Symbol, uint32_t, front::SymbolHash> map;
+  mutable size_t built = 0;
+  int64_t Last(const std::vector<std::pair<Symbol, T>>& items, Symbol name) const {
+    if (items.size() < kMinIndexed) {
+      for (size_t i = items.size(); i-- > 0;)
+        if (items[i].first == name) return int64_t(i);
+      return -1;
+    }
+    if (built > items.size()) map.clear(), built = 0;
+    for (; built < items.size(); ++built) map[items[built].first] = uint32_t(built);
+    auto it = map.find(name);
+    return it == map.end() ? -1 : int64_t(it->second);
+  }
+};
+
 struct Scope {
   ScopePtr parent;
   Scope* caller = nullptr;
@@ -42,18 +63,28 @@ struct Scope {
   std::vector<std::pair<Symbol, const front::ModuleDefStmt*>> modules;
   std::vector<Library*> libraries;  // file scopes: the used files, in order
   const ModuleFrame* frame = nullptr;
+  NameIndex<Value> varIndex;
+  NameIndex<const front::FunctionDefStmt*> functionIndex;
+  NameIndex<const front::ModuleDefStmt*> moduleIndex;
 
   const Value* FindVar(Symbol name) const {
-    for (auto it = vars.rbegin(); it != vars.rend(); ++it)
-      if (it->first == name) return &it->second;
-    return nullptr;
+    int64_t i = varIndex.Last(vars, name);
+    return i < 0 ? nullptr : &vars[size_t(i)].second;
+  }
+  const front::FunctionDefStmt* FindFunctionHere(Symbol name) const {
+    int64_t i = functionIndex.Last(functions, name);
+    return i < 0 ? nullptr : functions[size_t(i)].second;
+  }
+  const front::ModuleDefStmt* FindModuleHere(Symbol name) const {
+    int64_t i = moduleIndex.Last(modules, name);
+    return i < 0 ? nullptr : modules[size_t(i)].second;
   }
   void Set(Symbol name, Value v) {
-    for (auto& p : vars)
-      if (p.first == name) {
-        p.second = std::move(v);
-        return;
-      }
+    int64_t i = varIndex.Last(vars, name);
+    if (i >= 0) {
+      vars[size_t(i)].second = std::move(v);
+      return;
+    }
     vars.emplace_back(name, std::move(v));
   }
   Scope* Dynamic() const { return caller ? caller : parent.get(); }
