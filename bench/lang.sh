@@ -21,7 +21,7 @@ while size < 10_000_000:
 lines.append("echo(a0);\n")
 open(sys.argv[1], "w").write("".join(lines))
 PY
-echo 'x = [for (i = [0 : 999999]) i * 2]; echo(len(x), x[999999]);' > "$tmp/lc.scad"
+echo 'x = [for (i = [0 : 999998]) i * 2]; echo(len(x), x[999998]);' > "$tmp/lc.scad"
 cpu() {  # user+sys CPU seconds of one run
   python3 - "$@" <<'PY'
 import resource, subprocess, sys
@@ -36,4 +36,4 @@ t2=$(cpu "$bin" "$tmp/lc.scad")
 echo "| workload | CPU (s) | rate |"
 echo "|---|---|---|"
 printf "| parse + evaluate %.1f MB script | %s | %.1f MB/s |\n" "$mb" "$t1" "$(python3 -c "print($mb / max($t1, 1e-9))")"
-printf "| 10^6-iteration list comprehension | %s | |\n" "$t2"
+printf "| 999,999-iteration list comprehension (OpenSCAD caps a range at 10^6 - 1 elements) | %s | |\n" "$t2"
