@@ -27,7 +27,7 @@ int ExportGeometry(const eval::Dag& dag, const ModelOptions& options, front::Dia
     if (r.error.find(": error: ") != std::string::npos) {
       std::fprintf(stderr, "%s\n", r.error.c_str());  // already names its file
     } else {
-      diags.Error(front::SourceLoc{}, r.error);
+      diags.Error(r.errorLoc, r.error);
     }
     return 1;
   }

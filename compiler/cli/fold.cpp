@@ -86,6 +86,8 @@ class Folder {
   std::vector<PlanNode> plan;
   std::vector<Color> palette{Color{}};
   std::string error;
+  front::SourceLoc errorLoc;
+  const Node* current = nullptr;  // the node being lowered, for error locations
 
   uint32_t MaterialOf(const std::array<double, 4>& rgba) {
     Color c;
@@ -127,12 +129,26 @@ class Folder {
   }
 
   bool Fail(const std::string& message) {
-    if (error.empty()) error = message;
+    if (error.empty()) {
+      error = message;
+      if (current) errorLoc = current->loc;
+    }
+    return false;
+  }
+  bool Adopt(const Folder& sub) {  // an error of a sub-fold, with its location
+    if (error.empty()) error = sub.error, errorLoc = sub.errorLoc;
     return false;
   }
 
   // ---- 2D ----
   bool Lower2(const Node& n, geom::Polygon2d* out) {
+    const Node* saved = current;
+    current = &n;
+    bool ok = Lower2At(n, out);
+    current = saved;
+    return ok;
+  }
+  bool Lower2At(const Node& n, geom::Polygon2d* out) {
     auto take = [&](auto result) {
       if (!result.Ok()) return Fail(std::string(eval::NodeKindName(n.kind)) + ": " + result.error);
       *out = std::move(result.value);
@@ -253,7 +269,10 @@ class Folder {
       *out = it->second;
       return true;
     }
+    const Node* saved = current;
+    current = &n;
     bool ok = Lower3Uncached(n, M, material, out);
+    current = saved;
     if (ok) memo.emplace(key, *out);
     return ok;
   }
@@ -385,7 +404,7 @@ class Folder {
       case NodeKind::kResize: {
         Folder probe;
         std::vector<int> kids;
-        if (!probe.Kids3(n, eval::Identity4(), material, &kids)) return Fail(probe.error);
+        if (!probe.Kids3(n, eval::Identity4(), material, &kids)) return Adopt(probe);
         std::vector<Vec3> pts;
         for (int k : kids) probe.CollectPoints(k, &pts);
         if (pts.empty()) return true;
@@ -430,16 +449,16 @@ class Folder {
     Folder sub;
     sub.palette = palette;
     int root;
-    if (!sub.Lower3(n, eval::Identity4(), 0, &root)) return Fail(sub.error);
-    if (!sub.Run(root, out)) return Fail(sub.error);
+    if (!sub.Lower3(n, eval::Identity4(), 0, &root)) return Adopt(sub);
+    if (!sub.Run(root, out)) return Adopt(sub);
     return true;
   }
   bool SubFold(const Node& n, TriMesh* out) {
     Folder sub;
     std::vector<int> kids;
-    if (!sub.Kids3(n, eval::Identity4(), 0, &kids)) return Fail(sub.error);
+    if (!sub.Kids3(n, eval::Identity4(), 0, &kids)) return Adopt(sub);
     int root = sub.AddOp(PlanNode::kUnion, kids);
-    if (!sub.Run(root, out)) return Fail(sub.error);
+    if (!sub.Run(root, out)) return Adopt(sub);
     return true;
   }
 
@@ -579,6 +598,7 @@ FoldResult FoldDag(const eval::Node& root) {
   int top;
   if (!f.Lower3(root, eval::Identity4(), 0, &top)) {
     res.error = f.error;
+    res.errorLoc = f.errorLoc;
     return res;
   }
   double t1 = Now();

@@ -27,6 +27,7 @@ struct FoldResult {
   TriMesh mesh;  // closed 2-manifold, triangleMaterial indexes mesh.materials
   int dim = 3;   // 2: the top level is 2D only (no mesh); 0: empty
   std::string error;  // non-empty: the model could not be built
+  front::SourceLoc errorLoc;  // the instantiation the error comes from (when known)
   FoldStats stats;
 };
 

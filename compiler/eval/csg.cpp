@@ -139,7 +139,7 @@ uint8_t KindDim(NodeKind kind) {
 }  // namespace
 
 const Node* Dag::Make(NodeKind kind, NodeParams params, std::vector<const Node*> children,
-                      uint8_t flags, uint8_t dim) {
+                      uint8_t flags, uint8_t dim, front::SourceLoc loc) {
   if (dim == 0) dim = KindDim(kind);
   if (dim == 0) {
     // Operations take the dimension of their first non-empty, non-background child.
@@ -159,6 +159,7 @@ const Node* Dag::Make(NodeKind kind, NodeParams params, std::vector<const Node*>
   node->flags = flags;
   node->params = std::move(params);
   node->children = std::move(children);
+  node->loc = loc;
   const Node* raw = node.get();
   nodes_.push_back(std::move(node));
   unique_.emplace(std::move(key), raw);

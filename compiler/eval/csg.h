@@ -16,6 +16,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "front/source.h"
+
 namespace bspcsg::eval {
 
 enum class NodeKind : uint8_t {
@@ -91,6 +93,7 @@ struct Node {
   uint8_t flags = 0;  // NodeFlags
   NodeParams params;
   std::vector<const Node*> children;
+  front::SourceLoc loc;  // where the first structurally identical instance was instantiated
   bool Highlight() const { return flags & kFlagHighlight; }
   bool Background() const { return flags & kFlagBackground; }
 };
@@ -106,7 +109,7 @@ class Dag {
   // The only way to create a node: returns the existing node if an identical one exists.
   // `dim` is computed from the kind and children when passed as 0 for non-primitives.
   const Node* Make(NodeKind kind, NodeParams params, std::vector<const Node*> children,
-                   uint8_t flags = kFlagNone, uint8_t dim = 0);
+                   uint8_t flags = kFlagNone, uint8_t dim = 0, front::SourceLoc loc = {});
 
   const Node* Root() const { return root_; }
   void SetRoot(const Node* root) { root_ = root; }

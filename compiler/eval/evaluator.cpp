@@ -852,7 +852,7 @@ std::vector<const Node*> Interpreter::Children(const StmtList& children, const S
 
 static const Node* WithFlags(Dag& dag, const Node* n, uint8_t flags) {
   if (!n || (n->flags & flags) == flags) return n;
-  return dag.Make(n->kind, n->params, n->children, n->flags | flags, n->dim);
+  return dag.Make(n->kind, n->params, n->children, n->flags | flags, n->dim, n->loc);
 }
 
 void Interpreter::Instantiate(const Stmt& s, const ScopePtr& scope, std::vector<const Node*>& out) {

@@ -130,7 +130,9 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
   Dag& dag = result_.dag;
   NodeParams np;
   *known = true;
-  auto make = [&](NodeKind k) { return dag.Make(k, std::move(np), std::move(children)); };
+  auto make = [&](NodeKind k) {
+    return dag.Make(k, std::move(np), std::move(children), kFlagNone, 0, loc);
+  };
   // Primitives: OpenSCAD 2021.01 clamps $fa/$fs below 0.01 here, with a warning.
   auto leaf = [&](NodeKind k) {
     if (k != NodeKind::kImport) {
@@ -140,7 +142,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     }
     if (np.frag.fa < kMinFragmentSetting) np.frag.fa = kMinFragmentSetting;
     if (np.frag.fs < kMinFragmentSetting) np.frag.fs = kMinFragmentSetting;
-    return dag.Make(k, std::move(np), {});
+    return dag.Make(k, std::move(np), {}, kFlagNone, 0, loc);
   };
 
   if (name == "group") return make(NodeKind::kGroup);
