@@ -36,6 +36,20 @@ struct OutPoly {
 };
 
 inline uint64_t EdgeKey(uint32_t a, uint32_t b) { return uint64_t(a) << 32 | b; }
+
+// Exact equality of two vertices' points: X_a W_b = X_b W_a per coordinate (up to 2^352).
+bool SamePoint(const VertexTable& verts, VertexId a, VertexId b) {
+  if (a == b) return true;
+  const Vertex& A = verts.Get(a);
+  const Vertex& B = verts.Get(b);
+  if (A.isGrid && B.isGrid) return A.grid == B.grid;
+  using Int512 = boost::multiprecision::int512_t;
+  const ExactPoint& P = verts.Exact(a);
+  Int512 pX(P.X), pY(P.Y), pZ(P.Z), pW(P.W);
+  const ExactPoint& Q = verts.Exact(b);  // (may grow the table: P is copied first)
+  Int512 qX(Q.X), qY(Q.Y), qZ(Q.Z), qW(Q.W);
+  return pX * qW == qX * pW && pY * qW == qY * pW && pZ * qW == qZ * pW;
+}
 }  // namespace
 
 namespace {
@@ -157,7 +171,9 @@ void SplitSheets(TriMesh* mesh) {
 
 TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep) {
   TriMesh mesh;
-  std::unordered_map<std::array<double, 3>, uint32_t, Key3Hash> weld;
+  // Output vertices by rounded position; a bucket holds the distinct exact points that round
+  // to it (rare: sub-ulp neighbours stay distinct vertices, so the topology stays exact).
+  std::unordered_map<std::array<double, 3>, std::vector<uint32_t>, Key3Hash> weld;
   std::vector<VertexId> rep;  // output vertex → one exact vertex at that point
   std::vector<OutPoly> polys;
   polys.reserve(faces.size());
@@ -166,9 +182,18 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
     for (size_t i = 0; i < f.v.size(); ++i) {
       const double* r = core.verts.Exact(f.v[i]).rounded;
       std::array<double, 3> key = {r[0], r[1], r[2]};
-      auto [it, fresh] = weld.emplace(key, uint32_t(rep.size()));
-      if (fresh) rep.push_back(f.v[i]);
-      uint32_t id = it->second;
+      auto& bucket = weld[key];
+      uint32_t id = UINT32_MAX;
+      for (uint32_t c : bucket)
+        if (SamePoint(core.verts, rep[c], f.v[i])) {
+          id = c;
+          break;
+        }
+      if (id == UINT32_MAX) {
+        id = uint32_t(rep.size());
+        rep.push_back(f.v[i]);
+        bucket.push_back(id);
+      }
       if (!p.v.empty() && p.v.back() == id) {
         p.e.back() = f.e[i];  // zero-length edge after rounding: keep the later edge plane
         continue;
