@@ -302,6 +302,14 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
   for (OutPoly& p : polys) {
     v = p.v;
     e = p.e;
+    // Consecutive edges on one line but on different planes (a 180-degree "corner"): give them
+    // one plane id, so the ear rule below sees the middle vertex as lying on an edge. Exact:
+    // v[i+1] lies on e[i-1]'s plane (and on the support), so on the line of edge i-1.
+    for (size_t round = 0; round < 2; ++round)
+      for (size_t i = 0; i < v.size(); ++i) {
+        size_t prev = (i + v.size() - 1) % v.size(), next = (i + 1) % v.size();
+        if (e[prev] != e[i] && core.verts.Side(e[prev], rep[v[next]]) == 0) e[i] = e[prev];
+      }
     while (v.size() > 3) {
       size_t n = v.size(), pick = n;
       for (size_t i = 0; i < n && pick == n; ++i) {
@@ -321,7 +329,7 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
       v.erase(v.begin() + pick);
       e.erase(e.begin() + pick);
     }
-    if (v.size() == 3) {
+    if (v.size() == 3 && !(e[0] == e[1] && e[1] == e[2])) {
       mesh.triangles.push_back({v[0], v[1], v[2]});
       mesh.triangleMaterial.push_back(p.tag);
     }
