@@ -13,7 +13,7 @@
 namespace bspcsg::kernel {
 
 namespace {
-constexpr int kAxisMaxDepth = 10;      // axis-aligned median splits at most this deep
+constexpr int kAxisMaxDepth = 24;      // axis-aligned median splits at most this deep
 constexpr size_t kAxisMinPolys = 48;   // ... and only for cells with at least this many faces
 constexpr int kBalancedLevels = 4;     // then this many levels of balanced random splits
 constexpr int kCandidates = 6;         // splitting-plane candidates scored per node
