@@ -31,7 +31,18 @@ constexpr const char* kUsage =
     "  -I dir         add an include/use search directory; repeatable (also BSPCSG_PATH)\n"
     "  -d FILE        write a make-style dependency file for -o\n"
     "  -q             quiet: only errors\n"
-    "Without -o or a dump option the script is run (echo output to stderr).\n";
+    "  --stats        BSP sizes, LP counters, output size and time per phase on stderr\n"
+    "  --export-format FMT   stl off obj ply glb gltf drc png (default: from -o's extension)\n"
+    "  --draco        KHR_draco_mesh_compression in .glb/.gltf; --draco-bits N (default 14)\n"
+    "  --camera=...   PNG view, as OpenSCAD (tx,ty,tz,rx,ry,rz,dist or eye,center)\n"
+    "  --imgsize=W,H  PNG size (default 800,600)\n"
+    "  -j N           accepted for OpenSCAD/CI habits; folding is single-threaded\n"
+    "Without -o or a dump option the script is run (echo output to stderr).\n"
+    "Other commands:\n"
+    "  bspcsg build MODEL... --out-dir DIR [--format glb] [options]   batch build\n"
+    "  bspcsg boolean union|intersection|difference|xor A B [C...] -o OUT [--stats]\n"
+    "  bspcsg diff A B [--tolerance T]   volumes of A, B, A-B, B-A as JSON; exit 3 if different\n"
+    "Exit codes: 0 ok, 1 model or input error, 2 usage error, 3 diff outside tolerance.\n";
 
 // Writes `text` to `path` through a temporary file and a rename: never half-written.
 bool WriteFileAtomic(const std::string& path, const std::string& text, std::string* error) {
