@@ -86,34 +86,6 @@ NodeId BenchCore::Build(const PolyMesh& mesh, Heuristic heuristic, uint32_t seed
   return BuildBsp(core_, std::move(polys), heuristic, seed);
 }
 
-SolidSizes TreeSizes(const Core& core, NodeId root) {
-  std::unordered_map<NodeId, double> memo;  // uncollapsed size of each distinct subtree
-  std::vector<std::pair<NodeId, bool>> work = {{root, false}};
-  while (!work.empty()) {
-    auto [n, expanded] = work.back();
-    work.pop_back();
-    if (memo.count(n)) continue;
-    if (IsLeaf(n)) {
-      memo[n] = 1;
-      continue;
-    }
-    const Node& N = core.nodes.Get(n);
-    if (!expanded) {
-      work.push_back({n, true});
-      if (!memo.count(N.below)) work.push_back({N.below, false});
-      if (!memo.count(N.above)) work.push_back({N.above, false});
-    } else {
-      memo[n] = 1 + memo[N.below] + memo[N.above];
-    }
-  }
-  SolidSizes s;
-  double total = memo[root];
-  s.treeSize = total > 1.8e19 ? UINT64_MAX : uint64_t(total);
-  s.collapsedSize = memo.size();
-  s.height = core.nodes.Height(root);
-  return s;
-}
-
 Membership ClassifyGrid(const Core& core, NodeId n, const GridPoint& g) {
   while (!IsLeaf(n)) {
     const Node& N = core.nodes.Get(n);

@@ -37,7 +37,7 @@ class BenchCore {
 };
 
 // Uncollapsed size (every path expanded), distinct nodes reachable (collapsed) and height.
-SolidSizes TreeSizes(const kernel::Core& core, kernel::NodeId root);
+using kernel::TreeSizes;  // the kernel's own size walk (internal.h)
 
 // Exact membership of a grid point: descends both children on a splitting plane through it.
 Membership ClassifyGrid(const kernel::Core& core, kernel::NodeId root, const kernel::GridPoint& g);

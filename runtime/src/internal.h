@@ -45,6 +45,8 @@ struct Core {
 NodeId BuildBsp(Core& core, std::vector<Poly> polys, Heuristic heuristic, uint64_t seed);
 NodeId MergeTrees(Core& core, NodeId a, NodeId b, OpTable op, KernelStats* stats);
 NodeId ComplementTree(Core& core, NodeId a);
+// Uncollapsed tree size, distinct reachable nodes and height of the tree under root.
+SolidSizes TreeSizes(const Core& core, NodeId root);
 
 // Fragments of ∂A kept in ∂(A op B) (asA) or of ∂B (B's faces, classified in A's tree).
 void ClipBoundary(Core& core, const std::vector<Poly>& faces, NodeId other, OpTable op,

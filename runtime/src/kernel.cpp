@@ -418,13 +418,13 @@ Membership Kernel::ClassifyGrid(const Solid& s, const std::array<int64_t, 3>& g)
   return Descend(impl_->core, s.root_, x, 0);
 }
 
-SolidSizes Kernel::Sizes(const Solid& s) const {
-  const Core& core = impl_->core;
-  SolidSizes r;
+SolidSizes Kernel::Sizes(const Solid& s) const { return TreeSizes(impl_->core, s.root_); }
+
+namespace kernel {
+SolidSizes TreeSizes(const Core& core, NodeId root) {
+  // Post-order DP for the uncollapsed size; the distinct count is the memo's size.
   std::unordered_map<NodeId, double> memo;
-  std::vector<NodeId> stack = {s.root_};
-  // Post-order DP for the uncollapsed size; distinct count = memo size.
-  std::vector<std::pair<NodeId, bool>> work = {{s.root_, false}};
+  std::vector<std::pair<NodeId, bool>> work = {{root, false}};
   while (!work.empty()) {
     auto [n, expanded] = work.back();
     work.pop_back();
@@ -442,12 +442,14 @@ SolidSizes Kernel::Sizes(const Solid& s) const {
       memo[n] = 1 + memo[N.below] + memo[N.above];
     }
   }
-  double total = memo[s.root_];
+  SolidSizes r;
+  double total = memo[root];
   r.treeSize = total > 1.8e19 ? UINT64_MAX : uint64_t(total);
   r.collapsedSize = memo.size();
-  r.height = core.nodes.Height(s.root_);
+  r.height = core.nodes.Height(root);
   return r;
 }
+}  // namespace kernel
 
 double Kernel::CellVolume(const Solid& s) {
   double v = kernel::CellVolume(impl_->core, s.root_, impl_->lo, impl_->hi);
