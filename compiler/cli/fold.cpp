@@ -154,15 +154,6 @@ class Folder {
       *out = std::move(result.value);
       return true;
     };
-    auto kids = [&](std::vector<geom::Polygon2d>* shapes) {
-      for (const Node* c : n.children) {
-        if (c->Background() || c->dim != 2) continue;
-        geom::Polygon2d p;
-        if (!Lower2(*c, &p)) return false;
-        shapes->push_back(std::move(p));
-      }
-      return true;
-    };
     const auto& P = n.params;
     geom::FragmentParams fp{P.frag.fn, P.frag.fs, P.frag.fa};
     switch (n.kind) {
@@ -185,7 +176,7 @@ class Folder {
       case NodeKind::kDifference:
       case NodeKind::kIntersection: {
         std::vector<geom::Polygon2d> shapes;
-        if (!kids(&shapes)) return false;
+        if (!Kids2(n, &shapes)) return false;
         if (shapes.empty()) return true;
         return take(geom::Boolean2d(n.kind == NodeKind::kDifference ? geom::Op2d::kDifference
                                                                      : geom::Op2d::kIntersection,
@@ -193,7 +184,7 @@ class Folder {
       }
       case NodeKind::kHull: {
         std::vector<geom::Polygon2d> shapes;
-        if (!kids(&shapes)) return false;
+        if (!Kids2(n, &shapes)) return false;
         return take(geom::Hull2d(shapes));
       }
       case NodeKind::kOffset: {
@@ -229,14 +220,20 @@ class Folder {
     }
   }
 
-  bool UnionKids2(const Node& n, geom::Polygon2d* out) {
-    std::vector<geom::Polygon2d> shapes;
+  // The 2D children (not background) of n, lowered.
+  bool Kids2(const Node& n, std::vector<geom::Polygon2d>* shapes) {
     for (const Node* c : n.children) {
       if (c->Background() || c->dim != 2) continue;
       geom::Polygon2d p;
       if (!Lower2(*c, &p)) return false;
-      shapes.push_back(std::move(p));
+      shapes->push_back(std::move(p));
     }
+    return true;
+  }
+
+  bool UnionKids2(const Node& n, geom::Polygon2d* out) {
+    std::vector<geom::Polygon2d> shapes;
+    if (!Kids2(n, &shapes)) return false;
     if (shapes.empty()) return true;
     if (shapes.size() == 1) {
       *out = std::move(shapes[0]);

@@ -51,7 +51,7 @@ Region::Constraint Region::MakeConstraint(HalfSpace h) const {
   return {{s * P.un[0], s * P.un[1], s * P.un[2]}, s * P.ud, h};
 }
 
-void Region::Pop() {
+void Region::UndoRecord() {
   const Undo& u = undo_.back();
   --planeCount_[PlaneOf(u.h)][u.h & 1];
   if (u.kind == Undo::kGeneral) {
@@ -61,6 +61,10 @@ void Region::Pop() {
     (u.slot & 1 ? lo_ : hi_)[u.slot >> 1] = u.oldValue;
   }
   undo_.pop_back();
+}
+
+void Region::Pop() {
+  UndoRecord();
   witness_.pop_back();
   witnessOk_.pop_back();
 }
@@ -341,13 +345,7 @@ bool Region::Push(HalfSpace h) {
   };
   auto reject = [&] {  // undo a box push
     ++stats.pruned;
-    if (boxed) {
-      const Undo& u = undo_.back();
-      --planeCount_[PlaneOf(u.h)][u.h & 1];
-      box_[u.slot] = u.oldBox;
-      (u.slot & 1 ? lo_ : hi_)[u.slot >> 1] = u.oldValue;
-      undo_.pop_back();
-    }
+    if (boxed) UndoRecord();  // the box push was recorded before the solve
     return false;
   };
   const double tolSmall = 1e-9 * scale_;

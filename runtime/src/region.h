@@ -47,6 +47,7 @@ class Region {
   };
   Constraint MakeConstraint(HalfSpace h) const;
   void Record(HalfSpace h, Undo::Kind kind, int slot, HalfSpace oldBox, int64_t oldValue);
+  void UndoRecord();  // reverts the last Record (not the witness stacks)
   bool StrictlyInside(const double x[3]) const;  // box and constraints, filter-certified
   bool CertifyEmpty(const HalfSpace* hs, int count) const;
   // Float LP over lp_ (box first, then the general constraints): minimise obj·x. Returns false
