@@ -349,6 +349,73 @@ Solid Kernel::Complement(const Solid& a) {
   return r;
 }
 
+bool Kernel::Import(const Kernel& from, const Solid& s, Solid* out) {
+  const Impl& src = *from.impl_;
+  Impl& dst = *impl_;
+  for (int k = 0; k < 3; ++k)
+    if (src.lo[k] != dst.lo[k] || src.hi[k] != dst.hi[k]) return false;
+  if (src.exponent != dst.exponent) return false;
+  const Core& a = src.core;
+  Core& b = dst.core;
+  std::vector<uint32_t> planeMap(a.planes.Size(), UINT32_MAX);  // source plane → half-space
+  auto plane = [&](uint32_t p) {
+    if (planeMap[p] == UINT32_MAX) {
+      const Plane& P = a.planes.Get(p);
+      planeMap[p] = b.planes.Intern(P.n, P.d);  // canonical in, canonical (unflipped) out
+    }
+    return planeMap[p];
+  };
+  auto half = [&](HalfSpace h) { return plane(PlaneOf(h)) ^ (h & 1u); };
+  std::unordered_map<NodeId, NodeId> nodeMap;
+  // Post-order without recursion: trees can be deep.
+  std::vector<std::pair<NodeId, bool>> stack{{s.root_, false}};
+  while (!stack.empty()) {
+    auto [n, expanded] = stack.back();
+    stack.pop_back();
+    if (IsLeaf(n) || nodeMap.count(n)) continue;
+    const Node& N = a.nodes.Get(n);
+    if (!expanded) {
+      stack.push_back({n, true});
+      stack.push_back({N.below, false});
+      stack.push_back({N.above, false});
+      continue;
+    }
+    auto get = [&](NodeId c) { return IsLeaf(c) ? c : nodeMap.at(c); };
+    nodeMap[n] = b.nodes.MakeNode(plane(N.plane), get(N.below), get(N.above));
+  }
+  std::unordered_map<VertexId, VertexId> vertMap;
+  auto vert = [&](VertexId v) {
+    auto it = vertMap.find(v);
+    if (it != vertMap.end()) return it->second;
+    const Vertex& V = a.verts.Get(v);
+    VertexId r = V.isGrid ? b.verts.AddGrid(V.grid)
+                          : b.verts.AddIntersection(plane(V.planes[0]) >> 1,
+                                                    plane(V.planes[1]) >> 1,
+                                                    plane(V.planes[2]) >> 1);
+    vertMap.emplace(v, r);
+    return r;
+  };
+  Solid r;
+  r.root_ = IsLeaf(s.root_) ? s.root_ : nodeMap.at(s.root_);
+  auto boundary = std::make_shared<Solid::Boundary>();
+  if (s.boundary_) {
+    boundary->faces.reserve(s.boundary_->faces.size());
+    for (const Poly& p : s.boundary_->faces) {
+      Poly q;
+      q.support = half(p.support);
+      q.tag = p.tag;
+      q.v.reserve(p.v.size());
+      for (VertexId v : p.v) q.v.push_back(vert(v));
+      q.e.reserve(p.e.size());
+      for (HalfSpace e : p.e) q.e.push_back(half(e));
+      boundary->faces.push_back(std::move(q));
+    }
+  }
+  r.boundary_ = std::move(boundary);
+  *out = std::move(r);
+  return true;
+}
+
 TriMesh Kernel::ToMesh(const Solid& s) {
   double t0 = Now();
   TriMesh m;

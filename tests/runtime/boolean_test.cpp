@@ -132,3 +132,45 @@ TEST(Sheets, CubesSharingAVertexStayManifold) {
   ExpectClosedManifold(t);
   EXPECT_DOUBLE_EQ(SignedVolume(t), 2.0);
 }
+
+TEST(Boolean, ImportFromOtherKernelKeepsSetAndBoundary) {
+  // A union built in one kernel, imported into another made with the same bounds, then
+  // combined there: same volumes and membership as building everything in one kernel.
+  PolyMesh ma = BoxMesh({0, 0, 0}, {2, 2, 2}), mb = OctaMesh({2, 1, 1}, {1.5, 0.75, 0.75});
+  PolyMesh mc = BoxMesh({1, 1, -1}, {3, 1.5, 3});
+  Box box = BoundsOf({&ma, &mb, &mc});
+  Kernel side(box), main(box);
+  Solid a, b, c, cMain;
+  std::string msg;
+  ASSERT_EQ(side.FromMesh(ma, 0, &a, &msg), Status::kOk);
+  ASSERT_EQ(side.FromMesh(mb, 1, &b, &msg), Status::kOk);
+  ASSERT_EQ(main.FromMesh(mc, 2, &cMain, &msg), Status::kOk);
+  Solid ab = side.Boolean(Op::kUnion, a, b);
+  Solid imported;
+  ASSERT_TRUE(main.Import(side, ab, &imported));
+  EXPECT_EQ(main.Sizes(imported).collapsedSize, side.Sizes(ab).collapsedSize);
+  Solid r = main.Boolean(Op::kDifference, imported, cMain);
+  TriMesh t = main.ToMesh(r);
+  ExpectClosedManifold(t);
+  // The reference: all in one kernel.
+  Kernel one(box);
+  Solid a1, b1, c1;
+  ASSERT_EQ(one.FromMesh(ma, 0, &a1, &msg), Status::kOk);
+  ASSERT_EQ(one.FromMesh(mb, 1, &b1, &msg), Status::kOk);
+  ASSERT_EQ(one.FromMesh(mc, 2, &c1, &msg), Status::kOk);
+  Solid r1 = one.Boolean(Op::kDifference, one.Boolean(Op::kUnion, a1, b1), c1);
+  TriMesh t1 = one.ToMesh(r1);
+  EXPECT_NEAR(SignedVolume(t), SignedVolume(t1), 1e-12);
+  EXPECT_EQ(t.triangles.size(), t1.triangles.size());
+  EXPECT_GT(SignedVolume(t), 7.0);
+  for (double x = -0.25; x < 3.6; x += 0.37)
+    for (double y = -0.2; y < 2.3; y += 0.29)
+      for (double z = -1.1; z < 3.2; z += 0.41)
+        ASSERT_EQ(main.Classify(r, {x, y, z}), one.Classify(r1, {x, y, z})) << x << " " << y << " " << z;
+  // A kernel with other bounds has another grid: refused.
+  Box far = box;
+  far.Extend(Vec3{1000, 0, 0});
+  Kernel other(far);
+  Solid dummy;
+  EXPECT_FALSE(other.Import(side, ab, &dummy));
+}

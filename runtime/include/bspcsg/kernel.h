@@ -100,6 +100,12 @@ class Kernel {
   Solid Boolean(Op op, const Solid& a, const Solid& b);
   Solid Complement(const Solid& a);  // within the kernel's bounding region
 
+  // Copies a solid made by another kernel into this one (planes, vertices and nodes
+  // re-interned exactly, so the result is the same set with the same boundary). Both kernels
+  // must have been made with the same bounds (same grid); returns false otherwise. This is
+  // how independent subtrees are built on other threads, each in its own kernel.
+  bool Import(const Kernel& from, const Solid& s, Solid* out);
+
   // The boundary as a closed, consistently oriented 2-manifold triangle mesh (empty when the
   // solid is empty). triangleMaterial holds the material of each triangle's source face.
   TriMesh ToMesh(const Solid& s);
