@@ -583,7 +583,8 @@ class Folder {
 };
 }  // namespace
 
-FoldResult FoldDag(const eval::Node& root) {
+FoldResult FoldDag(const eval::Node& root, const FoldOptions& options) {
+  (void)options;  // jobs and progress: see fold.h
   FoldResult res;
   Folder f;
   double t0 = Now();

@@ -7,6 +7,8 @@
 // one Kernel over the bounding box of all leaves, leaves → BSPs, booleans bottom-up with n-ary
 // unions balanced, each plan node once.
 #pragma once
+#include <cstddef>
+#include <functional>
 #include <string>
 
 #include "bspcsg/kernel.h"
@@ -31,6 +33,13 @@ struct FoldResult {
   FoldStats stats;
 };
 
-FoldResult FoldDag(const eval::Node& root);
+struct FoldOptions {
+  int jobs = 1;  // threads for independent subtrees (>= 1); output is the same for every value
+  // Called on the calling thread as work completes (done <= total; total may grow while the
+  // plan is lowered). Used for the CLI's progress bar; may be empty.
+  std::function<void(size_t done, size_t total)> progress;
+};
+
+FoldResult FoldDag(const eval::Node& root, const FoldOptions& options = {});
 
 }  // namespace bspcsg::cli
