@@ -349,27 +349,45 @@ Solid Kernel::Complement(const Solid& a) {
   return r;
 }
 
-bool Kernel::Import(const Kernel& from, const Solid& s, Solid* out) {
-  const Impl& src = *from.impl_;
-  Impl& dst = *impl_;
-  for (int k = 0; k < 3; ++k)
-    if (src.lo[k] != dst.lo[k] || src.hi[k] != dst.hi[k]) return false;
-  if (src.exponent != dst.exponent) return false;
-  const Core& a = src.core;
-  Core& b = dst.core;
+namespace {
+// The image of a solid of core `a` in core `b` under an exact map of space that sends planes to
+// planes and grid points to grid points: x -> P x + t with P a signed axis permutation (the
+// identity for Import). Planes, vertices and nodes are re-interned, so the copy is collapsed and
+// shares everything it can with what `b` already holds. Returns false when an image plane or
+// point leaves the grid's bit budget or bounds.
+struct AxisMap {
+  std::array<int, 3> axis{0, 1, 2}, sign{1, 1, 1};
+  GridPoint t{0, 0, 0};
+  bool Reflects() const {
+    int parity = (axis[0] > axis[1]) + (axis[0] > axis[2]) + (axis[1] > axis[2]);
+    return sign[0] * sign[1] * sign[2] * (parity % 2 ? -1 : 1) < 0;
+  }
+};
+constexpr exact::Int128 kMaxOffset = exact::Int128(3) << 78;  // |d| budget of exact.h
+
+bool CopySolid(const Core& a, Core& b, const AxisMap& m, const int64_t lo[3], const int64_t hi[3],
+               NodeId root, const std::vector<Poly>* faces, NodeId* outRoot,
+               std::vector<Poly>* outFaces) {
   std::vector<uint32_t> planeMap(a.planes.Size(), UINT32_MAX);  // source plane → half-space
+  bool ok = true;
   auto plane = [&](uint32_t p) {
     if (planeMap[p] == UINT32_MAX) {
       const Plane& P = a.planes.Get(p);
-      planeMap[p] = b.planes.Intern(P.n, P.d);  // canonical in, canonical (unflipped) out
+      int64_t n[3];
+      exact::Int128 d = P.d;
+      for (int i = 0; i < 3; ++i) {
+        n[i] = m.sign[i] * P.n[m.axis[i]];
+        d -= exact::Int128(n[i]) * m.t[i];
+      }
+      if (d > kMaxOffset || d < -kMaxOffset) ok = false, d = 0;
+      planeMap[p] = b.planes.Intern(n, d);
     }
     return planeMap[p];
   };
   auto half = [&](HalfSpace h) { return plane(PlaneOf(h)) ^ (h & 1u); };
   std::unordered_map<NodeId, NodeId> nodeMap;
-  // Post-order without recursion: trees can be deep.
-  std::vector<std::pair<NodeId, bool>> stack{{s.root_, false}};
-  while (!stack.empty()) {
+  std::vector<std::pair<NodeId, bool>> stack{{root, false}};  // post-order: trees can be deep
+  while (!stack.empty() && ok) {
     auto [n, expanded] = stack.back();
     stack.pop_back();
     if (IsLeaf(n) || nodeMap.count(n)) continue;
@@ -383,34 +401,94 @@ bool Kernel::Import(const Kernel& from, const Solid& s, Solid* out) {
     auto get = [&](NodeId c) { return IsLeaf(c) ? c : nodeMap.at(c); };
     nodeMap[n] = b.nodes.MakeNode(plane(N.plane), get(N.below), get(N.above));
   }
+  if (!ok) return false;
+  *outRoot = IsLeaf(root) ? root : nodeMap.at(root);
+  if (!faces) return true;
   std::unordered_map<VertexId, VertexId> vertMap;
   auto vert = [&](VertexId v) {
     auto it = vertMap.find(v);
     if (it != vertMap.end()) return it->second;
     const Vertex& V = a.verts.Get(v);
-    VertexId r = V.isGrid ? b.verts.AddGrid(V.grid)
-                          : b.verts.AddIntersection(plane(V.planes[0]) >> 1,
-                                                    plane(V.planes[1]) >> 1,
-                                                    plane(V.planes[2]) >> 1);
+    VertexId r;
+    if (V.isGrid) {
+      GridPoint g;
+      for (int i = 0; i < 3; ++i) {
+        g[i] = m.sign[i] * V.grid[m.axis[i]] + m.t[i];
+        if (g[i] < lo[i] || g[i] > hi[i]) ok = false;
+      }
+      r = b.verts.AddGrid(g);
+    } else {
+      for (int i = 0; i < 3; ++i) {  // approximate position: a bounds check, not a decision
+        double x = m.sign[i] * V.x[m.axis[i]] + double(m.t[i]);
+        if (x < double(lo[i]) - 1 || x > double(hi[i]) + 1) ok = false;
+      }
+      uint32_t p0 = V.planes[0], p1 = V.planes[1], p2 = V.planes[2];  // V dies on a regrow
+      r = b.verts.AddIntersection(PlaneOf(plane(p0)), PlaneOf(plane(p1)), PlaneOf(plane(p2)));
+    }
     vertMap.emplace(v, r);
     return r;
   };
-  Solid r;
-  r.root_ = IsLeaf(s.root_) ? s.root_ : nodeMap.at(s.root_);
-  auto boundary = std::make_shared<Solid::Boundary>();
-  if (s.boundary_) {
-    boundary->faces.reserve(s.boundary_->faces.size());
-    for (const Poly& p : s.boundary_->faces) {
-      Poly q;
-      q.support = half(p.support);
-      q.tag = p.tag;
-      q.v.reserve(p.v.size());
-      for (VertexId v : p.v) q.v.push_back(vert(v));
-      q.e.reserve(p.e.size());
-      for (HalfSpace e : p.e) q.e.push_back(half(e));
-      boundary->faces.push_back(std::move(q));
+  bool reflect = m.Reflects();
+  outFaces->reserve(outFaces->size() + faces->size());
+  for (const Poly& p : *faces) {
+    Poly q;
+    q.support = half(p.support);
+    q.tag = p.tag;
+    size_t k = p.v.size();
+    q.v.resize(k);
+    q.e.resize(k);
+    for (size_t i = 0; i < k; ++i) {
+      if (!reflect) {
+        q.v[i] = vert(p.v[i]);
+        q.e[i] = half(p.e[i]);
+      } else {  // a mirror turns the cycle around: v'[j] = v[k-1-j], edge (v'[j], v'[j+1]) = e[k-2-j]
+        q.v[i] = vert(p.v[k - 1 - i]);
+        q.e[i] = half(p.e[(2 * k - 2 - i) % k]);
+      }
     }
+    outFaces->push_back(std::move(q));
   }
+  return ok;
+}
+}  // namespace
+
+bool Kernel::Import(const Kernel& from, const Solid& s, Solid* out) {
+  const Impl& src = *from.impl_;
+  Impl& dst = *impl_;
+  for (int k = 0; k < 3; ++k)
+    if (src.lo[k] != dst.lo[k] || src.hi[k] != dst.hi[k]) return false;
+  if (src.exponent != dst.exponent) return false;
+  Solid r;
+  auto boundary = std::make_shared<Solid::Boundary>();
+  if (!CopySolid(src.core, dst.core, AxisMap{}, dst.lo, dst.hi, s.root_,
+                 s.boundary_ ? &s.boundary_->faces : nullptr, &r.root_, &boundary->faces))
+    return false;
+  r.boundary_ = std::move(boundary);
+  *out = std::move(r);
+  return true;
+}
+
+bool Kernel::Transform(const Solid& s, const std::array<int, 3>& axis,
+                       const std::array<int, 3>& sign, const std::array<int64_t, 3>& offset,
+                       Solid* out) {
+  AxisMap m;
+  m.axis = axis;
+  m.sign = sign;
+  m.t = offset;
+  bool seen[3] = {false, false, false};
+  for (int i = 0; i < 3; ++i) {
+    if (axis[i] < 0 || axis[i] > 2 || seen[axis[i]] || (sign[i] != 1 && sign[i] != -1))
+      return false;
+    seen[axis[i]] = true;
+  }
+  Impl& k = *impl_;
+  Solid r;
+  auto boundary = std::make_shared<Solid::Boundary>();
+  // Source and destination are one core: CopySolid reads the source tables while interning
+  // into them, so it works on a snapshot of the sizes it maps (new ids are only appended).
+  if (!CopySolid(k.core, k.core, m, k.lo, k.hi, s.root_,
+                 s.boundary_ ? &s.boundary_->faces : nullptr, &r.root_, &boundary->faces))
+    return false;
   r.boundary_ = std::move(boundary);
   *out = std::move(r);
   return true;

@@ -174,3 +174,69 @@ TEST(Boolean, ImportFromOtherKernelKeepsSetAndBoundary) {
   Solid dummy;
   EXPECT_FALSE(other.Import(side, ab, &dummy));
 }
+
+namespace {
+PolyMesh MapMesh(PolyMesh m, const std::array<int, 3>& axis, const std::array<int, 3>& sign,
+                 Vec3 t) {
+  for (Vec3& v : m.vertices) {
+    Vec3 x = v;
+    for (int i = 0; i < 3; ++i) v[i] = sign[i] * x[axis[i]] + t[i];
+  }
+  int parity = (axis[0] > axis[1]) + (axis[0] > axis[2]) + (axis[1] > axis[2]);
+  if (sign[0] * sign[1] * sign[2] * (parity % 2 ? -1 : 1) < 0)
+    for (auto& f : m.faces) std::reverse(f.begin(), f.end());  // keep faces outward
+  return m;
+}
+}  // namespace
+
+TEST(Boolean, TransformByGridVectorMirrorAndRotationEqualsRebuild) {
+  // (box − octahedron) mapped by translations, a mirror and a 90-degree turn, compared with the
+  // same solid rebuilt from the mapped meshes: same volume, same membership everywhere sampled.
+  PolyMesh ma = BoxMesh({0, 0, 0}, {2, 1.5, 1}), mb = OctaMesh({2, 1, 1}, {1.5, 0.75, 0.75});
+  struct Case {
+    std::array<int, 3> axis, sign;
+    Vec3 t;
+  } cases[] = {{{0, 1, 2}, {1, 1, 1}, {0.5, -0.25, 1}},
+               {{0, 1, 2}, {-1, 1, 1}, {3, 0, 0}},
+               {{1, 0, 2}, {-1, 1, 1}, {0, 2, -1}},
+               {{2, 0, 1}, {1, -1, -1}, {1, 1, 1}}};
+  for (const Case& c : cases) {
+    PolyMesh ta = MapMesh(ma, c.axis, c.sign, c.t), tb = MapMesh(mb, c.axis, c.sign, c.t);
+    Box box = BoundsOf({&ma, &mb, &ta, &tb});
+    Kernel k(box);
+    Solid a, b, a2, b2;
+    std::string msg;
+    ASSERT_EQ(k.FromMesh(ma, 0, &a, &msg), Status::kOk);
+    ASSERT_EQ(k.FromMesh(mb, 1, &b, &msg), Status::kOk);
+    ASSERT_EQ(k.FromMesh(ta, 0, &a2, &msg), Status::kOk);
+    ASSERT_EQ(k.FromMesh(tb, 1, &b2, &msg), Status::kOk);
+    Solid r = k.Boolean(Op::kDifference, a, b);
+    Solid rebuilt = k.Boolean(Op::kDifference, a2, b2);
+    std::array<int64_t, 3> off = k.ToGrid(c.t);
+    Solid mapped;
+    ASSERT_TRUE(k.Transform(r, c.axis, c.sign, off, &mapped));
+    TriMesh tm = k.ToMesh(mapped), tr = k.ToMesh(rebuilt);
+    ExpectClosedManifold(tm);
+    EXPECT_NEAR(SignedVolume(tm), SignedVolume(tr), 1e-12);
+    EXPECT_GT(SignedVolume(tm), 2.0);
+    // Unioned with its rebuild it is unchanged; the xor of the two is empty.
+    EXPECT_NEAR(SignedVolume(k.ToMesh(k.Boolean(Op::kUnion, mapped, rebuilt))), SignedVolume(tr),
+                1e-12);
+    EXPECT_TRUE(k.ToMesh(k.Boolean(Op::kXor, mapped, rebuilt)).triangles.empty());
+    for (double x = -3.1; x < 5; x += 0.43)
+      for (double y = -1.2; y < 4; y += 0.37)
+        for (double z = -2.3; z < 4; z += 0.41)
+          ASSERT_EQ(k.Classify(mapped, {x, y, z}), k.Classify(rebuilt, {x, y, z}))
+              << x << " " << y << " " << z;
+  }
+}
+
+TEST(Boolean, TransformOutOfGridRefused) {
+  PolyMesh m = BoxMesh({0, 0, 0}, {1, 1, 1});
+  Kernel k(BoundsOf({&m}));
+  Solid s, out;
+  std::string msg;
+  ASSERT_EQ(k.FromMesh(m, 0, &s, &msg), Status::kOk);
+  EXPECT_FALSE(k.Transform(s, {0, 1, 2}, {1, 1, 1}, {int64_t(1) << 30, 0, 0}, &out));
+  EXPECT_FALSE(k.Transform(s, {0, 0, 2}, {1, 1, 1}, {0, 0, 0}, &out));  // not a permutation
+}

@@ -106,6 +106,12 @@ class Kernel {
   // how independent subtrees are built on other threads, each in its own kernel.
   bool Import(const Kernel& from, const Solid& s, Solid* out);
 
+  // The exact image of a solid under y_i = sign[i] * x[axis[i]] + offset[i] (offset in grid
+  // units; axis a permutation of 0..2, sign ±1): translations by grid vectors, mirrors and
+  // 90-degree rotations, without rebuilding. Returns false when the image leaves the grid.
+  bool Transform(const Solid& s, const std::array<int, 3>& axis, const std::array<int, 3>& sign,
+                 const std::array<int64_t, 3>& offset, Solid* out);
+
   // The boundary as a closed, consistently oriented 2-manifold triangle mesh (empty when the
   // solid is empty). triangleMaterial holds the material of each triangle's source face.
   TriMesh ToMesh(const Solid& s);
