@@ -6,6 +6,7 @@ add_executable(bspcsg
   fold.cpp
   export.cpp
   build_cmd.cpp
+  progress.cpp
 )
 target_link_libraries(bspcsg PRIVATE bspcsg_runtime)
 foreach(lib bspcsg_front bspcsg_eval bspcsg_geom bspcsg_io bspcsg_backend)

@@ -30,6 +30,10 @@ int RunBuild(const std::vector<std::string>& args) {
       if (!value(&outDir)) return std::fprintf(stderr, "bspcsg build: --out-dir needs a value\n"), 2;
     } else if (a.rfind("--format", 0) == 0) {
       if (!value(&format)) return std::fprintf(stderr, "bspcsg build: --format needs a value\n"), 2;
+    } else if (a.rfind("-o", 0) == 0) {
+      std::fprintf(stderr, "bspcsg build: error: no -o here: each model is written to "
+                           "DIR/NAME.FORMAT (--out-dir, --format)\n");
+      return 2;
     } else if (a == "-D" || a == "-I" || a == "-j" || a == "--draco-bits" || a == "--camera" ||
                a == "--imgsize") {
       if (i + 1 >= args.size()) return std::fprintf(stderr, "bspcsg build: %s needs a value\n", a.c_str()), 2;

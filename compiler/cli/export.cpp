@@ -1,89 +1,145 @@
-// cli/export.cpp — ExportGeometry: fold the DAG (fold.h), then write the output file through
-// the mesh writers (io/) or the back ends (backend/). Every write is atomic.
+// cli/export.cpp — WriteOutputs: fold the DAG once (fold.h), then write each -o: .csg text, mesh
+// files through io/ and the back ends (backend/). Every write is atomic (io/atomic_file.h).
 #include "export.h"
 
 #include <cstdio>
 
-#include "backend/backend.h"
 #include "fold.h"
+#include "io/atomic_file.h"
 #include "io/mesh_io.h"
 
 namespace bspcsg::cli {
 
-int ExportGeometry(const eval::Dag& dag, const ModelOptions& options, front::Diagnostics& diags) {
-  std::optional<backend::Format> format = options.exportFormat.empty()
-                                              ? backend::FormatFromPath(options.output)
-                                              : backend::FormatFromName(options.exportFormat);
-  if (!format) {
-    diags.Error(front::SourceLoc{}, "unknown export format for '" + options.output + "'");
-    return 2;
-  }
-  if (!dag.Root()) {
-    diags.Error(front::SourceLoc{}, "nothing to export");
-    return 1;
-  }
-  FoldResult r = FoldDag(*dag.Root());
-  if (!r.error.empty()) {
-    if (r.error.find(": error: ") != std::string::npos) {
-      std::fprintf(stderr, "%s\n", r.error.c_str());  // already names its file
-    } else {
-      diags.Error(r.errorLoc, r.error);
-    }
-    return 1;
-  }
-  if (r.dim == 0) {
-    diags.Error(front::SourceLoc{}, "the top-level object is empty; nothing to export");
-    return 1;
-  }
-  if (options.stats) {
-    const FoldStats& s = r.stats;
-    const KernelStats& k = s.kernel;
-    double reduced = s.sizes.treeSize ? 100.0 * (1.0 - double(s.sizes.collapsedSize) /
-                                                          double(s.sizes.treeSize))
-                                      : 0.0;
-    std::fprintf(stderr,
-                 "stats: grid step %g, %zu leaves, %zu booleans\n"
-                 "stats: BSP uncollapsed %llu, collapsed %llu (%.1f%% reduced), height %u\n"
-                 "stats: LP calls %llu (witness %llu, solves %llu), pruned %llu, uncertified %llu\n"
-                 "stats: output %zu triangles, %zu vertices\n"
-                 "stats: time lower %.3fs, build %.3fs, merge %.3fs, boundary %.3fs, mesh %.3fs\n",
-                 s.gridStep, s.leaves, s.booleans, (unsigned long long)s.sizes.treeSize,
-                 (unsigned long long)s.sizes.collapsedSize, reduced, s.sizes.height,
-                 (unsigned long long)k.lpCalls, (unsigned long long)k.lpWitnessHits,
-                 (unsigned long long)k.lpSolves, (unsigned long long)k.prunedRegions,
-                 (unsigned long long)k.uncertified, r.mesh.triangles.size(),
-                 r.mesh.vertices.size(), s.secondsLower, k.secondsBuild, k.secondsMerge,
-                 k.secondsBoundary, k.secondsMesh);
-  }
-  std::string error;
-  bool ok;
-  if (backend::IsBackendFormat(*format)) {
-    backend::ExportOptions eo;
-    eo.gltf.draco = options.draco;
-    eo.gltf.dracoOptions.positionBits = options.dracoBits;
-    eo.draco.positionBits = options.dracoBits;
-    if (!options.camera.empty()) {
-      backend::Camera cam;
-      if (!backend::ParseCamera(options.camera, &cam, &error)) {
-        diags.Error(front::SourceLoc{}, "--camera: " + error);
-        return 2;
-      }
-      eo.render.camera = cam;
-    }
-    if (!options.imgsize.empty() &&
-        !backend::ParseImageSize(options.imgsize, &eo.render.width, &eo.render.height, &error)) {
-      diags.Error(front::SourceLoc{}, "--imgsize: " + error);
-      return 2;
-    }
-    ok = backend::WriteBackendFormat(r.mesh, *format, eo, options.output, &error);
+namespace {
+
+// Messages from io/ and the kernel already name their file ("x.stl: error: ..."); others get
+// the diagnostics' "error: " prefix.
+void ReportError(front::Diagnostics& diags, const std::string& message) {
+  if (message.find(": error: ") != std::string::npos) {
+    std::fprintf(stderr, "%s\n", message.c_str());
   } else {
-    ok = io::WriteMesh(options.output, r.mesh, &error);
+    diags.Error(front::SourceLoc{}, message);
   }
-  if (!ok) {
-    diags.Error(front::SourceLoc{}, error);
-    return 1;
+}
+
+void PrintStats(const FoldResult& r) {
+  const FoldStats& s = r.stats;
+  const KernelStats& k = s.kernel;
+  double reduced = s.sizes.treeSize ? 100.0 * (1.0 - double(s.sizes.collapsedSize) /
+                                                        double(s.sizes.treeSize))
+                                    : 0.0;
+  std::fprintf(stderr,
+               "stats: grid step %g, %zu leaves, %zu booleans\n"
+               "stats: BSP uncollapsed %llu, collapsed %llu (%.1f%% reduced), height %u\n"
+               "stats: LP calls %llu (witness %llu, solves %llu), pruned %llu, uncertified %llu\n"
+               "stats: output %zu triangles, %zu vertices\n"
+               "stats: time lower %.3fs, build %.3fs, merge %.3fs, boundary %.3fs, mesh %.3fs\n",
+               s.gridStep, s.leaves, s.booleans, (unsigned long long)s.sizes.treeSize,
+               (unsigned long long)s.sizes.collapsedSize, reduced, s.sizes.height,
+               (unsigned long long)k.lpCalls, (unsigned long long)k.lpWitnessHits,
+               (unsigned long long)k.lpSolves, (unsigned long long)k.prunedRegions,
+               (unsigned long long)k.uncertified, r.mesh.triangles.size(), r.mesh.vertices.size(),
+               s.secondsLower, k.secondsBuild, k.secondsMerge, k.secondsBoundary, k.secondsMesh);
+}
+
+// The back ends' options from the command line (--camera and --imgsize were checked when the
+// options were parsed).
+backend::ExportOptions BackendOptions(const ModelOptions& options) {
+  backend::ExportOptions eo;
+  eo.gltf.draco = options.draco;
+  eo.gltf.dracoOptions.positionBits = options.dracoBits;
+  eo.draco.positionBits = options.dracoBits;
+  std::string ignored;
+  if (!options.camera.empty()) {
+    backend::Camera cam;
+    if (backend::ParseCamera(options.camera, &cam, &ignored)) eo.render.camera = cam;
   }
-  return 0;
+  if (!options.imgsize.empty())
+    backend::ParseImageSize(options.imgsize, &eo.render.width, &eo.render.height, &ignored);
+  return eo;
+}
+
+// Writes one mesh output in `format` (whatever the path's extension, for --export-format).
+bool WriteMeshOutput(const TriMesh& mesh, backend::Format format, const std::string& path,
+                     const backend::ExportOptions& eo, std::string* error) {
+  if (backend::IsBackendFormat(format))
+    return backend::WriteBackendFormat(mesh, format, eo, path, error);
+  // io/ encodes by extension: name the format with its canonical one.
+  std::string bytes;
+  if (!io::EncodeMesh("output." + std::string(backend::FormatName(format)), mesh, &bytes, error))
+    return false;
+  std::string problem;
+  if (!io::WriteFileAtomically(path, bytes, &problem)) {
+    *error = path + ": error: " + problem;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<backend::Format> OutputFormat(const std::string& path,
+                                            const std::string& exportFormat) {
+  std::optional<backend::Format> f = exportFormat.empty() ? backend::FormatFromPath(path)
+                                                          : backend::FormatFromName(exportFormat);
+  if (f == backend::Format::kEcho) return std::nullopt;
+  return f;
+}
+
+int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const ModelOptions& options,
+                 front::Diagnostics& diags, ProgressBar* progress) {
+  std::vector<backend::Format> formats;
+  bool anyMesh = false;
+  for (const std::string& path : options.outputs) {
+    formats.push_back(*OutputFormat(path, options.exportFormat));  // checked by the parser
+    anyMesh |= formats.back() != backend::Format::kCsg;
+  }
+  FoldResult folded;
+  if (anyMesh) {
+    if (!meshRoot) {
+      diags.Error(front::SourceLoc{}, "nothing to export");
+      return 1;
+    }
+    FoldOptions fo;
+    fo.jobs = FoldJobs(options.jobs);
+    if (progress) fo.progress = [progress](size_t done, size_t total) {
+      progress->Update(done, total);
+    };
+    folded = FoldDag(*meshRoot, fo);
+    if (progress) progress->Finish();  // before any message on the same terminal
+    if (!folded.error.empty()) {
+      if (folded.error.find(": error: ") != std::string::npos) {
+        std::fprintf(stderr, "%s\n", folded.error.c_str());
+      } else {
+        diags.Error(folded.errorLoc, folded.error);
+      }
+      return 1;
+    }
+    if (folded.dim == 0) {
+      diags.Error(front::SourceLoc{}, "the top-level object is empty; nothing to export");
+      return 1;
+    }
+    if (options.stats) PrintStats(folded);
+  }
+  std::string csgText = csgRoot ? eval::DumpCsg(*csgRoot) : std::string();
+  backend::ExportOptions eo = BackendOptions(options);
+  int rc = 0;
+  for (size_t i = 0; i < options.outputs.size(); ++i) {
+    const std::string& path = options.outputs[i];
+    std::string error, problem;
+    bool ok;
+    if (formats[i] == backend::Format::kCsg) {
+      ok = io::WriteFileAtomically(path, csgText, &problem);
+      if (!ok) error = path + ": error: " + problem;
+    } else {
+      ok = WriteMeshOutput(folded.mesh, formats[i], path, eo, &error);
+    }
+    if (!ok) {
+      ReportError(diags, error);
+      rc = 1;
+    }
+  }
+  return rc;
 }
 
 }  // namespace bspcsg::cli

@@ -1,42 +1,44 @@
-// cli/model_cmd.cpp — `bspcsg MODEL [-o OUT] [--dump-csg] [--dump-dag] [-D n=v] [-I dir] [-q]`:
-// parse, evaluate (echo/warnings to stderr), then dump the CSG or hand the DAG to the exporter.
-#include <cstdlib>
+// cli/model_cmd.cpp — `bspcsg MODEL [-o OUT]... [--dump-csg] [--dump-dag] [-D n=v] [-I dir] [-q]
+// [-j N] [-d FILE]`: parse the options, evaluate (echo/warnings to stderr), dump the CSG, hand the
+// DAG to WriteOutputs (export.h) and write the depfile.
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <iostream>
-#include <sstream>
-
-#include <unistd.h>
+#include <thread>
 
 #include "commands.h"
 #include "eval/evaluator.h"
 #include "export.h"
 #include "front/diagnostics.h"
 #include "front/source.h"
+#include "io/atomic_file.h"
 #include "model_options.h"
+#include "progress.h"
 
 namespace bspcsg::cli {
 
 namespace {
 
 constexpr const char* kUsage =
-    "usage: bspcsg MODEL [-o OUT] [options]\n"
+    "usage: bspcsg MODEL [-o OUT]... [options]\n"
     "  -o FILE        write FILE: .csg (CSG tree) or a mesh (.stl .off .obj .ply .glb .gltf .drc "
-    ".png)\n"
+    ".png);\n"
+    "                 repeatable: the model is built once and every FILE written\n"
     "  --dump-csg     print the CSG tree in OpenSCAD's .csg form to stdout\n"
     "  --dump-dag     print each distinct CSG DAG node once, with ids, to stdout\n"
     "  -D name=value  set a top-level variable (value is an expression); repeatable\n"
     "  -I dir         add an include/use search directory; repeatable (also BSPCSG_PATH)\n"
-    "  -d FILE        write a make-style dependency file for -o\n"
+    "  -d FILE        write a make-style dependency file (every -o is a target)\n"
     "  -q             quiet: only errors\n"
     "  --stats        BSP sizes, LP counters, output size and time per phase on stderr\n"
-    "  --export-format FMT   stl off obj ply glb gltf drc png (default: from -o's extension)\n"
+    "  --export-format FMT   stl off obj ply glb gltf drc png csg (default: from -o's extension;\n"
+    "                 only with a single -o)\n"
     "  --draco        KHR_draco_mesh_compression in .glb/.gltf; --draco-bits N (default 14)\n"
     "  --camera=...   PNG view, as OpenSCAD (tx,ty,tz,rx,ry,rz,dist or eye,center)\n"
     "  --imgsize=W,H  PNG size (default 800,600)\n"
-    "  -j N           accepted for OpenSCAD/CI habits; folding is single-threaded\n"
+    "  -j N           fold independent subtrees on N threads (default and 0: all cores); the\n"
+    "                 output is the same for every N\n"
+    "A progress bar is drawn on stderr when it is a terminal and the build takes over 1 s.\n"
     "Without -o or a dump option the script is run (echo output to stderr).\n"
     "Other commands:\n"
     "  bspcsg build MODEL... --out-dir DIR [--format glb] [options]   batch build\n"
@@ -44,33 +46,22 @@ constexpr const char* kUsage =
     "  bspcsg diff A B [--tolerance T]   volumes of A, B, A-B, B-A as JSON; exit 3 if different\n"
     "Exit codes: 0 ok, 1 model or input error, 2 usage error, 3 diff outside tolerance.\n";
 
-// Writes `text` to `path` through a temporary file and a rename: never half-written.
-bool WriteFileAtomic(const std::string& path, const std::string& text, std::string* error) {
-  std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) {
-      *error = "cannot write '" + path + "'";
-      return false;
-    }
-    out << text;
-    out.close();
-    if (!out) {
-      std::remove(tmp.c_str());
-      *error = "cannot write '" + path + "'";
-      return false;
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    *error = "cannot write '" + path + "': " + ec.message();
-    return false;
-  }
+constexpr const char* kExtensions = ".csg, .stl, .off, .obj, .ply, .glb, .gltf, .drc or .png";
+constexpr const char* kFormatNames =
+    "stl, asciistl, binstl, off, obj, ply, glb, gltf, drc, draco, png or csg";
+
+// -j's value: a decimal count, 0 = all cores.
+bool ParseJobs(const std::string& text, int* jobs) {
+  // Far above any core count; keeps the value an int.
+  constexpr size_t kMaxJobsDigits = 6;
+  if (text.empty() || text.size() > kMaxJobsDigits) return false;
+  for (char c : text)
+    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+  *jobs = std::stoi(text);
   return true;
 }
 
+// Make's escaping of a file name in a rule.
 std::string EscapeDep(const std::string& p) {
   std::string out;
   for (char c : p) {
@@ -83,15 +74,9 @@ std::string EscapeDep(const std::string& p) {
 
 }  // namespace
 
-std::string OutputExtension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
-bool IsMeshFormat(const std::string& e) {
-  return e == ".stl" || e == ".off" || e == ".obj" || e == ".ply" || e == ".glb" ||
-         e == ".gltf" || e == ".drc" || e == ".png";
+int FoldJobs(int jobs) {
+  if (jobs > 0) return jobs;
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));  // 0: unknown
 }
 
 bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o,
@@ -116,7 +101,7 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o,
       return false;
     } else if (a.rfind("-o", 0) == 0) {
       if (!value("-o", &v)) return false;
-      o->output = v;
+      o->outputs.push_back(v);
     } else if (a.rfind("-D", 0) == 0) {
       if (!value("-D", &v)) return false;
       o->defines.push_back(v);
@@ -138,7 +123,10 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o,
       o->draco = true;
     } else if (a == "-j" || (a.rfind("-j", 0) == 0 && a.size() > 2 && isdigit((unsigned char)a[2]))) {
       if (!value("-j", &v)) return false;
-      o->jobs = std::atoi(v.c_str());
+      if (!ParseJobs(v, &o->jobs)) {
+        *error = "-j needs a thread count (0 or more), not '" + v + "'";
+        return false;
+      }
     } else if (a.rfind("--export-format", 0) == 0 || a.rfind("--draco-bits", 0) == 0 ||
                a.rfind("--camera", 0) == 0 || a.rfind("--imgsize", 0) == 0) {
       std::string flag = a.substr(0, a.find('='));
@@ -168,15 +156,36 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o,
     *error = "no input file";
     return false;
   }
-  if (!o->output.empty()) {
-    std::string ext = OutputExtension(o->output);
-    if (ext != ".csg" && !IsMeshFormat(ext)) {
-      *error = "unknown output format '" + ext + "' (use .csg, .stl, .off, .obj, .ply, .glb, " +
-               ".gltf, .drc or .png)";
+  if (!o->exportFormat.empty()) {
+    if (o->outputs.size() > 1) {
+      *error = "--export-format applies to a single -o; with several -o each format comes from "
+               "its file's extension";
+      return false;
+    }
+    if (!OutputFormat("", o->exportFormat)) {
+      *error = "unknown export format '" + o->exportFormat + "' (use " + kFormatNames + ")";
       return false;
     }
   }
-  if (!o->depfile.empty() && o->output.empty()) {
+  for (const std::string& out : o->outputs) {
+    if (!OutputFormat(out, o->exportFormat)) {
+      *error = "unknown output format for '" + out + "' (use " + kExtensions +
+               ", or --export-format)";
+      return false;
+    }
+  }
+  std::string why;
+  backend::Camera camera;
+  if (!o->camera.empty() && !backend::ParseCamera(o->camera, &camera, &why)) {
+    *error = "--camera: " + why;
+    return false;
+  }
+  int width, height;
+  if (!o->imgsize.empty() && !backend::ParseImageSize(o->imgsize, &width, &height, &why)) {
+    *error = "--imgsize: " + why;
+    return false;
+  }
+  if (!o->depfile.empty() && o->outputs.empty()) {
     *error = "-d needs -o (the dependency file names the output)";
     return false;
   }
@@ -214,39 +223,62 @@ int RunModel(const std::vector<std::string>& args) {
                  loadError.c_str());
     return 1;
   }
+  // The bar counts from here: parsing and evaluation are part of the wait.
+  ProgressBar progress = ProgressBar::OnStream(stderr, options.quiet);
+  bool anyCsg = false, anyMesh = false;
+  for (const std::string& out : options.outputs) {
+    bool csg = OutputFormat(out, options.exportFormat) == backend::Format::kCsg;
+    anyCsg |= csg;
+    anyMesh |= !csg;
+  }
   eval::EvalOptions eo;
   eo.defines = options.defines;
   eo.quiet = options.quiet;
-  std::string ext = OutputExtension(options.output);
   // OpenSCAD sets $preview only for previews; exports (mesh) render with $preview = false.
   // Its .csg export and plain runs evaluate as a preview.
-  eo.preview = options.output.empty() || ext == ".csg";
+  eo.preview = !anyMesh;
   eval::EvalResult result = eval::Evaluate(sources, diags, *file, eo);
   if (!result.ok) return 1;
   const eval::Node* root = result.dag.Root();
-  if (options.dumpCsg) std::fputs(eval::DumpCsg(*root).c_str(), stdout);
-  if (options.dumpDag) std::fputs(eval::DumpDag(*root).c_str(), stdout);
-  int rc = 0;
-  if (!options.output.empty()) {
-    if (ext == ".csg") {
-      if (!WriteFileAtomic(options.output, eval::DumpCsg(*root), &error)) {
-        diags.Error(front::SourceLoc{}, error);
-        return 1;
-      }
-    } else {
-      rc = ExportGeometry(result.dag, options, diags);
-    }
-  }
-  if (rc == 0 && !options.depfile.empty()) {
-    std::string dep = EscapeDep(options.output) + ":";
-    for (const std::string& f : result.filesRead) dep += " \\\n  " + EscapeDep(f);
-    dep += "\n";
-    if (!WriteFileAtomic(options.depfile, dep, &error)) {
-      diags.Error(front::SourceLoc{}, error);
+  // .csg next to mesh outputs: the .csg is the preview's tree, as in a run with that -o alone.
+  // The second evaluation is silent (its ECHOs and warnings repeat the first one's); its
+  // errors ($preview-dependent ones) are reported.
+  eval::EvalResult preview;
+  const eval::Node* csgRoot = anyMesh ? nullptr : root;
+  if (anyCsg && anyMesh) {
+    front::Diagnostics previewDiags(&sources);
+    previewDiags.SetQuiet(true);
+    eval::EvalOptions po = eo;
+    po.preview = true;
+    po.quiet = true;
+    preview = eval::Evaluate(sources, previewDiags, *file, po);
+    if (!preview.ok) {
+      for (const auto& d : previewDiags.All())
+        if (d.severity == front::Severity::kError) std::fputs(previewDiags.Format(d).c_str(), stderr);
       return 1;
     }
+    csgRoot = preview.dag.Root();
   }
-  return rc;
+  if (options.dumpCsg) std::fputs(eval::DumpCsg(*root).c_str(), stdout);
+  if (options.dumpDag) std::fputs(eval::DumpDag(*root).c_str(), stdout);
+  if (options.outputs.empty()) return 0;
+  int rc = WriteOutputs(csgRoot, anyMesh ? root : nullptr, options, diags, &progress);
+  if (rc != 0 || options.depfile.empty()) return rc;
+  // One rule for every output (make treats them as built together), each file read once.
+  std::vector<std::string> deps = result.filesRead;
+  for (const std::string& f : preview.filesRead)
+    if (std::find(deps.begin(), deps.end(), f) == deps.end()) deps.push_back(f);
+  std::string dep;
+  for (const std::string& out : options.outputs) dep += (dep.empty() ? "" : " ") + EscapeDep(out);
+  dep += ":";
+  for (const std::string& f : deps) dep += " \\\n  " + EscapeDep(f);
+  dep += "\n";
+  std::string problem;
+  if (!io::WriteFileAtomically(options.depfile, dep, &problem)) {
+    std::fprintf(stderr, "%s: error: %s\n", options.depfile.c_str(), problem.c_str());
+    return 1;
+  }
+  return 0;
 }
 
 }  // namespace bspcsg::cli

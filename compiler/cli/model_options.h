@@ -7,16 +7,16 @@ namespace bspcsg::cli {
 
 struct ModelOptions {
   std::string input;                     // the script (.scad / .bspcsg)
-  std::string output;                    // -o FILE ("" = none: only run the script)
-  std::string depfile;                   // -d FILE: make-style dependency list of `output`
+  std::vector<std::string> outputs;      // -o FILE, repeatable (none: only run the script)
+  std::string depfile;                   // -d FILE: make-style dependency list of `outputs`
   std::vector<std::string> defines;      // -D name=value (repeatable; value is an expression)
   std::vector<std::string> includeDirs;  // -I dir (repeatable)
   bool dumpCsg = false;                  // --dump-csg: the CSG tree (OpenSCAD .csg) to stdout
   bool dumpDag = false;                  // --dump-dag: each distinct DAG node once, to stdout
   bool quiet = false;                    // -q: no ECHO/warnings, errors only
   bool stats = false;                    // --stats: BSP sizes, LP counters, times to stderr
-  int jobs = 0;                          // -j N (0: all cores)
-  std::string exportFormat;              // --export-format FMT (else from the extension)
+  int jobs = 0;                          // -j N (0: all cores), see FoldJobs
+  std::string exportFormat;              // --export-format FMT (one -o only; else extensions)
   bool draco = false;                    // --draco: KHR_draco_mesh_compression in .glb/.gltf
   int dracoBits = 14;                    // --draco-bits N: position quantization
   std::string camera;                    // --camera=... (PNG)
@@ -27,9 +27,7 @@ struct ModelOptions {
 bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* options,
                        std::string* error);
 
-// Lower-case extension of a path including the dot ("" if none).
-std::string OutputExtension(const std::string& path);
-// True for the mesh formats ExportGeometry writes (.stl .off .obj .ply .glb .gltf .drc .png).
-bool IsMeshFormat(const std::string& extension);
+// The thread count for FoldOptions::jobs: `jobs`, or all cores for 0; at least 1.
+int FoldJobs(int jobs);
 
 }  // namespace bspcsg::cli
