@@ -2,7 +2,7 @@
 //   1. weld: fragment vertices → output vertices by their exact point (correctly rounded
 //      coordinates are a function of the exact rational point, so equal points meet);
 //   2. T-junctions: an edge whose twin is missing gets the vertices of the neighbouring
-//      fragments that lie exactly on it (exact on-line test, ordered along the edge);
+//      fragments that lie strictly inside it (exact on-line and betweenness tests, exact order);
 //   3. triangulate each convex fragment by ear clipping that never cuts a degenerate ear;
 //   4. sheets: where the solid touches itself along an edge or at a vertex, pair the faces
 //      around each such edge by angle (the solid lies between a face and its twin) and give
@@ -49,6 +49,24 @@ bool SamePoint(const VertexTable& verts, VertexId a, VertexId b) {
   const ExactPoint& Q = verts.Exact(b);  // (may grow the table: P is copied first)
   Int512 qX(Q.X), qY(Q.Y), qZ(Q.Z), qW(Q.W);
   return pX * qW == qX * pW && pY * qW == qY * pW && pZ * qW == qZ * pW;
+}
+
+// Sign of a_k − b_k for two exact points. The correctly rounded coordinates decide when they
+// differ (rounding is monotone); equal roundings compare X_a W_b with X_b W_a in 512 bits.
+int CompareCoord(const VertexTable& verts, VertexId a, VertexId b, int k) {
+  if (a == b) return 0;
+  const ExactPoint& P0 = verts.Exact(a);
+  double ra = P0.rounded[k];
+  const ExactPoint& Q0 = verts.Exact(b);  // (may grow the table: P0 is not used below)
+  double rb = Q0.rounded[k];
+  if (ra != rb) return ra < rb ? -1 : 1;
+  using Int512 = boost::multiprecision::int512_t;
+  const ExactPoint& P = verts.Exact(a);
+  const ExactPoint& Q = verts.Exact(b);
+  const exact::Int256& pk = k == 0 ? P.X : (k == 1 ? P.Y : P.Z);
+  const exact::Int256& qk = k == 0 ? Q.X : (k == 1 ? Q.Y : Q.Z);
+  Int512 l = Int512(pk) * Int512(Q.W), r = Int512(qk) * Int512(P.W);
+  return l < r ? -1 : (l > r ? 1 : 0);
 }
 }  // namespace
 
@@ -242,15 +260,11 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
         nv.push_back(a);
         ne.push_back(p.e[i]);
         if (!marked[a] && !marked[b]) continue;
-        const Vertex& A = core.verts.Get(rep[a]);
-        const Vertex& B = core.verts.Get(rep[b]);
-        double d[3] = {B.x[0] - A.x[0], B.x[1] - A.x[1], B.x[2] - A.x[2]};
-        double len2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        auto param = [&](uint32_t w) {
-          const double* x = core.verts.Get(rep[w]).x;
-          return ((x[0] - A.x[0]) * d[0] + (x[1] - A.x[1]) * d[1] + (x[2] - A.x[2]) * d[2]) /
-                 len2;
-        };
+        // Order along the line exactly: by one coordinate in which a and b differ (along a
+        // line every coordinate is affine in the line parameter).
+        int axis = 0;
+        while (axis < 2 && CompareCoord(core.verts, rep[a], rep[b], axis) == 0) ++axis;
+        int dir = CompareCoord(core.verts, rep[a], rep[b], axis);  // -1: coordinate grows a → b
         auto onLine = [&](uint32_t w) {
           return core.verts.Side(p.support, rep[w]) == 0 && core.verts.Side(p.e[i], rep[w]) == 0;
         };
@@ -266,17 +280,19 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
           for (uint32_t w : it->second) {
             if (seen.count(w)) continue;
             seen[w] = 1;
-            double t = param(w);
             // Walk the whole run of edges on this line: a covering edge on the other side may
             // start beyond this edge's ends.
             if (!onLine(w)) continue;
-            if (t > 0 && t < 1) found.push_back(w);
+            if (CompareCoord(core.verts, rep[w], rep[a], axis) == -dir &&
+                CompareCoord(core.verts, rep[w], rep[b], axis) == dir)
+              found.push_back(w);  // strictly between a and b
             stack.push_back(w);
           }
         }
         if (found.empty()) continue;
-        std::sort(found.begin(), found.end(),
-                  [&](uint32_t x, uint32_t y) { return param(x) < param(y); });
+        std::sort(found.begin(), found.end(), [&](uint32_t x, uint32_t y) {
+          return CompareCoord(core.verts, rep[x], rep[y], axis) == dir;
+        });
         for (uint32_t w : found) {
           nv.push_back(w);
           ne.push_back(p.e[i]);

@@ -240,3 +240,53 @@ TEST(Boolean, TransformOutOfGridRefused) {
   EXPECT_FALSE(k.Transform(s, {0, 1, 2}, {1, 1, 1}, {int64_t(1) << 30, 0, 0}, &out));
   EXPECT_FALSE(k.Transform(s, {0, 0, 2}, {1, 1, 1}, {0, 0, 0}, &out));  // not a permutation
 }
+
+namespace {
+// OpenSCAD's sphere tessellation, fan-triangulated as bench/peers/peers.py writes it: `rings` =
+// (segs + 1) / 2 rings at polar angles (i + 0.5) / rings * 180 degrees.
+PolyMesh ScadSphere(Vec3 c, double r, int segs) {
+  PolyMesh m;
+  int rings = (segs + 1) / 2;
+  for (int i = 0; i < rings; ++i) {
+    double phi = M_PI * (i + 0.5) / rings, rr = r * std::sin(phi), z = r * std::cos(phi);
+    for (int j = 0; j < segs; ++j) {
+      double t = 2 * M_PI * j / segs;
+      m.vertices.push_back({c[0] + rr * std::cos(t), c[1] + rr * std::sin(t), c[2] + z});
+    }
+  }
+  std::vector<uint32_t> cap;
+  for (int j = 0; j < segs; ++j) cap.push_back(uint32_t(j));
+  m.faces.push_back(cap);
+  for (int i = 0; i + 1 < rings; ++i)
+    for (int j = 0; j < segs; ++j) {
+      uint32_t a = uint32_t(i * segs), b = uint32_t((i + 1) * segs), k = uint32_t((j + 1) % segs);
+      m.faces.push_back({a + j, b + j, b + k, a + k});
+    }
+  cap.clear();
+  for (int j = segs - 1; j >= 0; --j) cap.push_back(uint32_t((rings - 1) * segs + j));
+  m.faces.push_back(cap);
+  std::vector<std::vector<uint32_t>> fan;
+  for (const auto& f : m.faces)
+    for (size_t i = 1; i + 1 < f.size(); ++i) fan.push_back({f[0], f[i], f[i + 1]});
+  m.faces.swap(fan);
+  return m;
+}
+}  // namespace
+
+TEST(Boolean, TJunctionVertexSubGridBeyondEdgeEnd) {
+  // Two 48-segment spheres of the peers benchmark (#5 and #6 of the ring of 20). One face of
+  // the second sphere gets a corner fragment whose vertices are 4e-11 apart (1/1000 of a grid
+  // step): a vertex on the edge's line just beyond its end must not be inserted into it. An
+  // insertion decided by float positions made a folded double sliver (a non-manifold edge).
+  auto at = [](int i) {
+    double a = 2 * M_PI * i / 20;
+    return Vec3{std::cos(a), std::sin(a), 0.15 * std::sin(3 * a)};
+  };
+  PolyMesh ma = ScadSphere(at(5), 0.45, 48), mb = ScadSphere(at(6), 0.45, 48);
+  Pair p = MakePair(ma, mb);
+  Solid u = p.k->Boolean(Op::kUnion, p.a, p.b);
+  TriMesh t = p.k->ToMesh(u);
+  ExpectClosedManifold(t);
+  EXPECT_NEAR(SignedVolume(t), p.k->CellVolume(u), 1e-8);
+  EXPECT_NEAR(SignedVolume(t), 0.5724941, 1e-6);  // manifold3d on the same two meshes
+}
