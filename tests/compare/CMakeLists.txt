@@ -2,9 +2,8 @@
 # package, installed by scripts/setup.sh) and by bspcsg; `bspcsg diff` must find them equal to
 # 1e-5 relative symmetric difference. (1e-5, not 1e-6: OpenSCAD 2021.01 writes OFF/STL with 6
 # significant digits, which alone moves curved models' volumes by about 1e-6.)
-# Known failure, kept visible as DISABLED: re-importing our own output of intersecting spheres
-# (sub-grid slivers fold when snapped), see the README's known limits.
-set(compare_disabled intersection_spheres)
+# Known failures, kept visible as DISABLED (none today).
+set(compare_disabled)
 file(GLOB models CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/*.scad)
 foreach(m ${models})
   get_filename_component(name ${m} NAME_WE)
