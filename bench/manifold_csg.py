@@ -721,9 +721,12 @@ class Builder:
             # OpenSCAD's rings sit at 180° − j·360°/n, Manifold's at j·360°/n.
             turn = 0.0 if min_x < 0 else 180.0
         else:
-            # Manifold makes ceil(d·|angle|/360) segments from d divisions: pick d for `segments`.
-            d = max(int(math.floor(segments * 360.0 / abs(angle))), 3)
-            solid = self.m.Manifold.revolve(cs, d, abs(angle))
+            # manifold3d 3.5.5 makes exactly circular_segments segments over a partial angle,
+            # but no fewer than 3.
+            if segments < 3:
+                raise Unsupported("rotate_extrude(angle=%g) with %d segment(s) (line %d): "
+                                  "Manifold's revolve makes at least 3" % (angle, segments, n.line))
+            solid = self.m.Manifold.revolve(cs, segments, abs(angle))
             if angle < 0:
                 solid = solid.mirror([0, 1, 0])
             turn = 180.0 if min_x < 0 else 0.0
