@@ -9,6 +9,7 @@ add_executable(bspcsg
   progress.cpp
 )
 target_link_libraries(bspcsg PRIVATE bspcsg_runtime)
+target_link_libraries(bspcsg PRIVATE Threads::Threads)
 foreach(lib bspcsg_front bspcsg_eval bspcsg_geom bspcsg_io bspcsg_backend)
   if(TARGET ${lib})
     target_link_libraries(bspcsg PRIVATE ${lib})

@@ -2,12 +2,19 @@
 #include "fold.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <climits>
 #include <cmath>
+#include <condition_variable>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
+#include <queue>
 #include <string>
+#include <thread>
 #include <unordered_map>
 #include <vector>
 
@@ -28,8 +35,7 @@ using eval::Node;
 using eval::NodeKind;
 
 double Now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 Mat4 Mul(const Mat4& a, const Mat4& b) {
@@ -76,6 +82,326 @@ struct PlanNode {
   enum Kind { kLeaf, kUnion, kIntersection, kDifference } kind;
   int leaf = -1;
   std::vector<int> children;
+  // The first (DAG node, material, transform) lowered to this plan node, if any: instances of
+  // one DAG node under grid-compatible transforms are built once (see GridMapBetween).
+  bool hasOrigin = false;
+  uint32_t originNode = 0, originMaterial = 0;
+  Mat4 originMatrix{};
+};
+
+// ---- folding: exact grid maps between instances ----
+
+// y_i = sign[i] * x[axis[i]] + offset[i] * step: an exact map of the grid (Kernel::Transform).
+struct GridMap {
+  std::array<int, 3> axis{0, 1, 2}, sign{1, 1, 1};
+  std::array<int64_t, 3> offset{0, 0, 0};
+};
+
+// Offsets beyond this many steps cannot be inside any grid (coordinates have kGridBits bits);
+// the bound keeps the conversion to int64 exact.
+constexpr double kMaxGridOffset = 0x1p40;
+
+// a - b, or false when the difference is not exactly representable (TwoSum's error term).
+bool ExactDifference(double a, double b, double* out) {
+  double s = a - b;
+  double bb = s - a;
+  double err = (a - (s - bb)) + (-b - bb);
+  if (err != 0 || !std::isfinite(s)) return false;
+  *out = s;
+  return true;
+}
+
+// Whether m2 = P m1 + d exactly, with P a signed axis permutation (each row of m2's linear part
+// is ± a row of m1's, compared as doubles) and d whole grid steps (computed without rounding).
+// Then the instance under m2 is the image of the instance under m1 by y = P x + d.
+bool GridMapBetween(const Mat4& m1, const Mat4& m2, double step, GridMap* out) {
+  GridMap g;
+  bool used[3] = {false, false, false};
+  for (int i = 0; i < 3; ++i) {
+    int axis = -1, sign = 0;
+    for (int j = 0; j < 3 && axis < 0; ++j) {
+      if (used[j]) continue;
+      for (int sg : {1, -1}) {
+        bool same = true;
+        for (int k = 0; k < 3; ++k) same = same && m2[i][k] == sg * m1[j][k];
+        if (same) {
+          axis = j, sign = sg;
+          break;
+        }
+      }
+    }
+    if (axis < 0) return false;
+    used[axis] = true;
+    double d;
+    if (!ExactDifference(m2[i][3], sign * m1[axis][3], &d)) return false;
+    double q = d / step;  // step is a power of two: exact unless it underflows (checked)
+    if (q * step != d || std::floor(q) != q || std::fabs(q) > kMaxGridOffset) return false;
+    g.axis[i] = axis, g.sign[i] = sign, g.offset[i] = int64_t(q);
+  }
+  *out = g;
+  return true;
+}
+
+// ---- folding: tasks ----
+// n-ary unions and intersections: operands ordered spatially (k-d splits) rather than as written.
+// Measured on samples/ and arrays of spheres (see the fold2 report in git log): faster.
+constexpr bool kSpatialOrder = true;
+// Earlier instances of one DAG node a new instance is compared against (each comparison is a
+// few double compares; the cap keeps thousands of distinct rotations from costing n^2).
+constexpr size_t kMaxReuseCandidates = 64;
+
+// The plan becomes a DAG of tasks: build a leaf, one binary boolean, or the grid image of another
+// task. Each task result lives in its own Kernel (all made from one bounds box: one grid). A task
+// takes over the kernel of an operand it alone uses (the larger, by estimate) and imports the
+// other; otherwise it starts a fresh kernel. The tasks, their kernels and the order of every
+// operation inside each kernel depend only on the plan, never on the number of threads or on
+// timing, so the output is byte-identical for every -j.
+struct Task {
+  enum Kind : uint8_t { kBuild, kBoolean, kTransform } kind = kBuild;
+  Op op = Op::kUnion;
+  int a = -1, b = -1;  // operand tasks (kTransform: a is the source)
+  int leaf = -1;       // kBuild
+  int plan = -1;       // kTransform: the plan node to build when the image leaves the grid
+  GridMap map;
+  int users = 0;    // static count of uses (the fold's output is one)
+  double cost = 0;  // estimated size (source faces), to choose which operand's kernel to keep
+};
+
+struct TaskCounts {
+  size_t leaves = 0, booleans = 0, reuses = 0, fallbacks = 0;
+  void Add(const TaskCounts& o) {
+    leaves += o.leaves, booleans += o.booleans, reuses += o.reuses, fallbacks += o.fallbacks;
+  }
+};
+
+void AddKernelStats(const KernelStats& s, KernelStats* t) {
+  t->mergeCalls += s.mergeCalls, t->lpCalls += s.lpCalls, t->lpWitnessHits += s.lpWitnessHits;
+  t->lpSolves += s.lpSolves, t->prunedRegions += s.prunedRegions, t->uncertified += s.uncertified;
+  t->exactFallbacks += s.exactFallbacks, t->fragments += s.fragments;
+  t->secondsBuild += s.secondsBuild, t->secondsMerge += s.secondsMerge;
+  t->secondsBoundary += s.secondsBoundary, t->secondsMesh += s.secondsMesh;
+}
+
+// Progress is reported at most this often (and once at the end): enough for a bar.
+constexpr auto kProgressInterval = std::chrono::milliseconds(50);
+
+class Executor {
+ public:
+  // Builds the plan node `plan` inside kernel k without tasks (the fallback of a transform).
+  using InlineBuild =
+      std::function<bool(Kernel& k, int plan, Solid* out, std::string* error, TaskCounts* counts)>;
+
+  Executor(const std::vector<Task>& tasks, const std::vector<Leaf>& leaves, const Box& box,
+           InlineBuild inlineBuild)
+      : tasks_(tasks),
+        leaves_(leaves),
+        box_(box),
+        inline_(std::move(inlineBuild)),
+        values_(tasks.size()) {
+    for (size_t t = 0; t < tasks.size(); ++t) values_[t].remaining = tasks[t].users;
+  }
+
+  // Runs every task; false on the first failing task (in task order, whatever the threads).
+  bool Run(int jobs, const std::function<void(size_t, size_t)>& progress) {
+    size_t n = tasks_.size();
+    auto last = std::chrono::steady_clock::now();
+    auto report = [&](size_t done, bool force) {
+      if (!progress) return;
+      auto now = std::chrono::steady_clock::now();
+      if (!force && now - last < kProgressInterval) return;
+      last = now;
+      progress(done, n);
+    };
+    if (jobs <= 1 || n <= 1) {
+      for (size_t t = 0; t < n; ++t) {
+        if (!RunTask(int(t))) {
+          failed_ = int(t);
+          return false;
+        }
+        report(t + 1, t + 1 == n);
+      }
+      return true;
+    }
+    pending_.assign(n, 0);
+    dependents_.assign(n, {});
+    for (size_t t = 0; t < n; ++t) {
+      for (int o : {tasks_[t].a, tasks_[t].b})
+        if (o >= 0) ++pending_[t], dependents_[o].push_back(int(t));
+      if (!pending_[t]) ready_.push(int(t));
+    }
+    std::vector<std::thread> workers;
+    for (size_t i = 0; i < std::min(size_t(jobs), n); ++i) workers.emplace_back([this] { Work(); });
+    {
+      std::unique_lock lock(mu_);
+      while (!finished_) {
+        cv_.wait_for(lock, kProgressInterval);
+        size_t done = done_;
+        lock.unlock();
+        report(done, false);
+        lock.lock();
+      }
+    }
+    for (auto& w : workers) w.join();
+    if (failed_ < int(n)) return false;
+    report(n, true);
+    return true;
+  }
+
+  const std::string& Error() const { return values_[failed_].error; }
+  Kernel& KernelOf(int t) { return *values_[t].kernel; }
+  const Solid& SolidOf(int t) const { return values_[t].solid; }
+  TaskCounts Counts() const {
+    TaskCounts c;
+    for (const Value& v : values_) c.Add(v.counts);
+    return c;
+  }
+  // Kernel statistics summed over every kernel (live ones included).
+  KernelStats Stats() {
+    KernelStats s = freed_;
+    for (Value& v : values_)
+      if (v.kernel) AddKernelStats(v.kernel->Stats(), &s);
+    return s;
+  }
+
+ private:
+  struct Value {
+    std::unique_ptr<Kernel> kernel;
+    Solid solid;
+    int remaining = 0;     // uses not yet served
+    std::mutex importing;  // imports from one kernel are serialised (kernels are not thread-safe)
+    std::string error;
+    TaskCounts counts;
+  };
+
+  void Work() {
+    std::unique_lock lock(mu_);
+    for (;;) {
+      cv_.wait(lock, [&] { return !ready_.empty() || finished_; });
+      if (finished_) return;
+      int t = ready_.top();
+      ready_.pop();
+      if (t < failed_) {  // after a failure, only earlier tasks still run (to find the first)
+        ++running_;
+        lock.unlock();
+        bool ok = RunTask(t);
+        lock.lock();
+        --running_;
+        ++done_;
+        if (!ok) {
+          failed_ = std::min(failed_, t);
+        } else {
+          for (int u : dependents_[t])
+            if (--pending_[u] == 0) ready_.push(u);
+        }
+      }
+      if (ready_.empty() && running_ == 0) finished_ = true;
+      cv_.notify_all();
+    }
+  }
+
+  // The operand's kernel, when this task is its only user: the task keeps building in it.
+  bool Owns(int operand) const { return tasks_[operand].users == 1; }
+
+  // Operand o's solid inside kernel k (k is o's own kernel when `owned`).
+  bool Bring(Kernel& k, int o, bool owned, Solid* out) {
+    Value& v = values_[o];
+    if (owned) {
+      *out = v.solid;
+      return true;
+    }
+    std::lock_guard lock(v.importing);
+    return k.Import(*v.kernel, v.solid, out);
+  }
+
+  // One use of operand o is over; the last one frees its kernel.
+  void Release(int o) {
+    std::lock_guard lock(mu_);
+    Value& v = values_[o];
+    if (--v.remaining > 0) return;
+    if (v.kernel) {
+      AddKernelStats(v.kernel->Stats(), &freed_);
+      v.kernel.reset();
+    }
+    v.solid = Solid();
+  }
+
+  std::unique_ptr<Kernel> KernelFor(int owned) {
+    if (owned >= 0) return std::move(values_[owned].kernel);
+    return std::make_unique<Kernel>(box_);
+  }
+
+  bool RunTask(int t) {
+    const Task& T = tasks_[t];
+    Value& out = values_[t];
+    if (T.kind == Task::kBuild) {
+      out.kernel = std::make_unique<Kernel>(box_);
+      const Leaf& l = leaves_[T.leaf];
+      std::string msg;
+      Status st = out.kernel->FromMesh(l.mesh, l.material, &out.solid, &msg);
+      if (st != Status::kOk) {
+        out.error = "geometry error: " + msg;
+        return false;
+      }
+      ++out.counts.leaves;
+      return true;
+    }
+    if (T.kind == Task::kTransform) {
+      bool owned = Owns(T.a);
+      out.kernel = KernelFor(owned ? T.a : -1);
+      Solid src;
+      bool ok = Bring(*out.kernel, T.a, owned, &src);
+      Release(T.a);
+      if (!ok) {
+        out.error = "internal error: a solid could not be imported";
+        return false;
+      }
+      if (out.kernel->Transform(src, T.map.axis, T.map.sign, T.map.offset, &out.solid)) {
+        ++out.counts.reuses;
+        return true;
+      }
+      ++out.counts.fallbacks;  // the image leaves the grid: build this instance itself
+      return inline_(*out.kernel, T.plan, &out.solid, &out.error, &out.counts);
+    }
+    // A boolean: keep the kernel of the larger operand this task alone uses.
+    int keep = -1;
+    if (T.a != T.b) {
+      bool ownA = Owns(T.a), ownB = Owns(T.b);
+      if (ownA && (!ownB || tasks_[T.a].cost >= tasks_[T.b].cost))
+        keep = T.a;
+      else if (ownB)
+        keep = T.b;
+    }
+    out.kernel = KernelFor(keep);
+    Solid sa, sb;
+    bool ok = Bring(*out.kernel, T.a, keep == T.a, &sa);
+    ok = Bring(*out.kernel, T.b, keep == T.b, &sb) && ok;
+    Release(T.a);
+    Release(T.b);
+    if (!ok) {
+      out.error = "internal error: a solid could not be imported";
+      return false;
+    }
+    out.solid = out.kernel->Boolean(T.op, sa, sb);
+    ++out.counts.booleans;
+    return true;
+  }
+
+  const std::vector<Task>& tasks_;
+  const std::vector<Leaf>& leaves_;
+  Box box_;
+  InlineBuild inline_;
+  std::vector<Value> values_;
+  KernelStats freed_;  // statistics of kernels already freed
+
+  std::mutex mu_;  // guards everything below, and Value::remaining
+  std::condition_variable cv_;
+  std::vector<int> pending_;  // operands not yet done
+  std::vector<std::vector<int>> dependents_;
+  std::priority_queue<int, std::vector<int>, std::greater<int>> ready_;  // lowest task first
+  size_t done_ = 0;
+  int running_ = 0;
+  int failed_ = INT_MAX;
+  bool finished_ = false;
 };
 
 constexpr int kEmpty = -1;  // plan index of the empty set
@@ -157,8 +483,10 @@ class Folder {
     const auto& P = n.params;
     geom::FragmentParams fp{P.frag.fn, P.frag.fs, P.frag.fa};
     switch (n.kind) {
-      case NodeKind::kSquare: return take(geom::Square({P.size[0], P.size[1]}, P.center));
-      case NodeKind::kCircle: return take(geom::Circle(P.r, fp));
+      case NodeKind::kSquare:
+        return take(geom::Square({P.size[0], P.size[1]}, P.center));
+      case NodeKind::kCircle:
+        return take(geom::Circle(P.r, fp));
       case NodeKind::kPolygon: {
         std::vector<geom::Vec2> pts;
         for (const auto& p : P.points) pts.push_back({p[0], p[1]});
@@ -178,9 +506,9 @@ class Folder {
         std::vector<geom::Polygon2d> shapes;
         if (!Kids2(n, &shapes)) return false;
         if (shapes.empty()) return true;
-        return take(geom::Boolean2d(n.kind == NodeKind::kDifference ? geom::Op2d::kDifference
-                                                                     : geom::Op2d::kIntersection,
-                                    shapes));
+        return take(geom::Boolean2d(
+            n.kind == NodeKind::kDifference ? geom::Op2d::kDifference : geom::Op2d::kIntersection,
+            shapes));
       }
       case NodeKind::kHull: {
         std::vector<geom::Polygon2d> shapes;
@@ -208,15 +536,19 @@ class Folder {
         double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
         for (const auto& o : u.outlines)
           for (const auto& v : o.vertices)
-            for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
+            for (int k = 0; k < 2; ++k)
+              lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
         if (u.outlines.empty()) return true;
         auto s = geom::ResizeScale({hi[0] - lo[0], hi[1] - lo[1], 0}, P.newsize, P.autosize, 2);
         if (!s.Ok()) return Fail("resize: " + s.error);
         return take(geom::Transform(u, geom::Affine2{s.value[0], 0, 0, 0, s.value[1], 0}));
       }
-      case NodeKind::kMinkowski: return Fail("minkowski() of 2D shapes is not supported");
-      case NodeKind::kImport: return Fail("import(): 2D formats are not supported ('" + P.file + "')");
-      default: return UnionKids2(n, out);  // group, union, render, color, root
+      case NodeKind::kMinkowski:
+        return Fail("minkowski() of 2D shapes is not supported");
+      case NodeKind::kImport:
+        return Fail("import(): 2D formats are not supported ('" + P.file + "')");
+      default:
+        return UnionKids2(n, out);  // group, union, render, color, root
     }
   }
 
@@ -270,8 +602,13 @@ class Folder {
     current = &n;
     bool ok = Lower3Uncached(n, M, material, out);
     current = saved;
-    if (ok) memo.emplace(key, *out);
-    return ok;
+    if (!ok) return false;
+    memo.emplace(key, *out);
+    if (*out != kEmpty && !plan[*out].hasOrigin) {
+      PlanNode& p = plan[*out];
+      p.hasOrigin = true, p.originNode = n.id, p.originMaterial = material, p.originMatrix = M;
+    }
+    return true;
   }
 
   bool Kids3(const Node& n, const Mat4& M, uint32_t material, std::vector<int>* out) {
@@ -284,8 +621,7 @@ class Folder {
     return true;
   }
 
-  bool LeafOf(geom::Result<PolyMesh> r, const Node& n, const Mat4& M, uint32_t material,
-              int* out) {
+  bool LeafOf(geom::Result<PolyMesh> r, const Node& n, const Mat4& M, uint32_t material, int* out) {
     if (!r.Ok()) return Fail(std::string(eval::NodeKindName(n.kind)) + ": " + r.error);
     *out = AddLeaf(Transformed(std::move(r.value), M), material);
     return true;
@@ -296,8 +632,10 @@ class Folder {
     const auto& P = n.params;
     geom::FragmentParams fp{P.frag.fn, P.frag.fs, P.frag.fa};
     switch (n.kind) {
-      case NodeKind::kCube: return LeafOf(geom::Cube(P.size, P.center), n, M, material, out);
-      case NodeKind::kSphere: return LeafOf(geom::Sphere(P.r, fp), n, M, material, out);
+      case NodeKind::kCube:
+        return LeafOf(geom::Cube(P.size, P.center), n, M, material, out);
+      case NodeKind::kSphere:
+        return LeafOf(geom::Sphere(P.r, fp), n, M, material, out);
       case NodeKind::kCylinder:
         return LeafOf(geom::Cylinder(P.h, P.r1, P.r2, P.center, fp), n, M, material, out);
       case NodeKind::kPolyhedron: {
@@ -350,9 +688,9 @@ class Folder {
         std::vector<int> kids;
         if (!Kids3(n, M, material, &kids)) return false;
         if (kids.empty()) return true;
-        *out = AddOp(n.kind == NodeKind::kDifference ? PlanNode::kDifference
-                                                     : PlanNode::kIntersection,
-                     kids);
+        *out =
+            AddOp(n.kind == NodeKind::kDifference ? PlanNode::kDifference : PlanNode::kIntersection,
+                  kids);
         return true;
       }
       case NodeKind::kHull: {
@@ -386,6 +724,7 @@ class Folder {
             for (auto& piece : r.value) pieces.push_back(AddLeaf(Transformed(piece, M), material));
           } else {
             Folder sub;
+            sub.jobs = jobs;
             std::vector<int> subPieces;
             for (auto& piece : r.value) subPieces.push_back(sub.AddLeaf(piece, material));
             int root = sub.AddOp(PlanNode::kUnion, subPieces);
@@ -430,7 +769,8 @@ class Folder {
     if (idx == kEmpty) return;
     const PlanNode& p = plan[idx];
     if (p.kind == PlanNode::kLeaf) {
-      pts->insert(pts->end(), leaves[p.leaf].mesh.vertices.begin(), leaves[p.leaf].mesh.vertices.end());
+      pts->insert(pts->end(), leaves[p.leaf].mesh.vertices.begin(),
+                  leaves[p.leaf].mesh.vertices.end());
       return;
     }
     // Intersections and differences lie inside their first child.
@@ -444,6 +784,7 @@ class Folder {
   // A 3D child folded on its own (its own grid), in its local coordinates.
   bool SubFoldNode(const Node& n, TriMesh* out) {
     Folder sub;
+    sub.jobs = jobs;
     sub.palette = palette;
     int root;
     if (!sub.Lower3(n, eval::Identity4(), 0, &root)) return Adopt(sub);
@@ -452,6 +793,7 @@ class Folder {
   }
   bool SubFold(const Node& n, TriMesh* out) {
     Folder sub;
+    sub.jobs = jobs;
     std::vector<int> kids;
     if (!sub.Kids3(n, eval::Identity4(), 0, &kids)) return Adopt(sub);
     int root = sub.AddOp(PlanNode::kUnion, kids);
@@ -460,54 +802,176 @@ class Folder {
   }
 
   // ---- folding ----
-  std::unique_ptr<Kernel> kernel;
-  std::vector<Solid> solids;
-  std::vector<uint8_t> done;
+  int jobs = 1;
   FoldStats stats;
+  std::vector<Task> tasks;
+  std::vector<int> taskOf;       // plan node → the task computing it (-1: not needed yet)
+  std::vector<int> reuseSource;  // plan node → an earlier instance it is the grid image of
+  std::vector<GridMap> reuseMap;
+  std::vector<Box> planBox;  // world bounding boxes of the plan nodes (float, from the leaves)
+  std::vector<double> planCost;
 
-  bool Solve(int idx, Solid* out) {
-    if (done[idx]) {
-      *out = solids[idx];
+  // Instances of one DAG node (same material) whose transforms differ by a signed axis
+  // permutation and whole grid steps are built once; the others are its exact images.
+  void PlanReuse(double step) {
+    reuseSource.assign(plan.size(), -1);
+    reuseMap.assign(plan.size(), GridMap());
+    std::map<std::pair<uint32_t, uint32_t>, std::vector<int>> built;  // (node, material) → plans
+    for (size_t p = 0; p < plan.size(); ++p) {
+      if (!plan[p].hasOrigin) continue;
+      auto& list = built[{plan[p].originNode, plan[p].originMaterial}];
+      for (int r : list)
+        if (GridMapBetween(plan[r].originMatrix, plan[p].originMatrix, step, &reuseMap[p])) {
+          reuseSource[p] = r;
+          break;
+        }
+      if (reuseSource[p] < 0 && list.size() < kMaxReuseCandidates) list.push_back(int(p));
+    }
+  }
+
+  // Plan nodes are made children first, so one pass in index order sees children before parents.
+  void PlanBounds() {
+    planBox.assign(plan.size(), Box());
+    planCost.assign(plan.size(), 0);
+    for (size_t p = 0; p < plan.size(); ++p) {
+      const PlanNode& n = plan[p];
+      Box& b = planBox[p];
+      if (n.kind == PlanNode::kLeaf) {
+        for (const Vec3& v : leaves[n.leaf].mesh.vertices) b.Extend(v);
+        planCost[p] = double(leaves[n.leaf].mesh.faces.size());
+        continue;
+      }
+      for (int c : n.children) planCost[p] += planCost[c];
+      if (n.kind == PlanNode::kUnion) {
+        for (int c : n.children) b.Extend(planBox[c]);
+      } else if (n.kind == PlanNode::kDifference) {
+        b = planBox[n.children[0]];
+      } else {
+        b = planBox[n.children[0]];
+        for (int c : n.children)
+          for (int k = 0; k < 3; ++k)
+            b.min[k] = std::max(b.min[k], planBox[c].min[k]),
+            b.max[k] = std::min(b.max[k], planBox[c].max[k]);
+      }
+    }
+  }
+
+  int NewTask(Task t) {
+    for (int o : {t.a, t.b})
+      if (o >= 0) ++tasks[o].users;
+    if (t.kind == Task::kBoolean) t.cost = tasks[t.a].cost + tasks[t.b].cost;
+    tasks.push_back(t);
+    return int(tasks.size() - 1);
+  }
+
+  // The task computing plan node p, made (with its operands, children first) on first use.
+  int TaskOf(int p) {
+    if (taskOf[p] >= 0) return taskOf[p];
+    const PlanNode& n = plan[p];
+    Task t;
+    int id;
+    if (reuseSource[p] >= 0) {
+      t.kind = Task::kTransform;
+      t.a = TaskOf(reuseSource[p]);
+      t.map = reuseMap[p];
+      t.plan = p;
+      t.cost = tasks[t.a].cost;
+      id = NewTask(t);
+    } else if (n.kind == PlanNode::kLeaf) {
+      t.kind = Task::kBuild;
+      t.leaf = n.leaf;
+      t.cost = planCost[p];
+      id = NewTask(t);
+    } else if (n.kind == PlanNode::kDifference) {
+      int a = TaskOf(n.children[0]);
+      std::vector<int> rest(n.children.begin() + 1, n.children.end());
+      int b = Combine(Op::kUnion, Distinct(rest));
+      t.kind = Task::kBoolean, t.op = Op::kDifference, t.a = a, t.b = b;
+      id = NewTask(t);
+    } else {
+      id = Combine(n.kind == PlanNode::kUnion ? Op::kUnion : Op::kIntersection,
+                   Distinct(n.children));
+    }
+    taskOf[p] = id;
+    return id;
+  }
+
+  static std::vector<int> Distinct(const std::vector<int>& v) {  // first occurrences, in order
+    std::vector<int> r;
+    for (int x : v)
+      if (std::find(r.begin(), r.end(), x) == r.end()) r.push_back(x);
+    return r;
+  }
+
+  // An n-ary union or intersection as a balanced tree of binary tasks. With kSpatialOrder, each
+  // level splits the operands at the median of their box centres along the longest axis of those
+  // centres (a k-d tree), so neighbours are merged first.
+  int Combine(Op op, std::vector<int> parts) {
+    if (parts.size() == 1) return TaskOf(parts[0]);
+    if (kSpatialOrder) {
+      Box centres;
+      auto centre = [&](int p, int k) { return 0.5 * (planBox[p].min[k] + planBox[p].max[k]); };
+      for (int p : parts)
+        if (!planBox[p].Empty()) centres.Extend(Vec3{centre(p, 0), centre(p, 1), centre(p, 2)});
+      if (!centres.Empty()) {
+        int axis = 0;
+        for (int k = 1; k < 3; ++k)
+          if (centres.max[k] - centres.min[k] > centres.max[axis] - centres.min[axis]) axis = k;
+        std::stable_sort(parts.begin(), parts.end(), [&](int x, int y) {
+          bool ex = planBox[x].Empty(), ey = planBox[y].Empty();
+          if (ex || ey) return !ex && ey;
+          return centre(x, axis) < centre(y, axis);
+        });
+      }
+    }
+    size_t half = parts.size() / 2;
+    Task t;
+    t.kind = Task::kBoolean, t.op = op;
+    t.a = Combine(op, std::vector<int>(parts.begin(), parts.begin() + half));
+    t.b = Combine(op, std::vector<int>(parts.begin() + half, parts.end()));
+    return NewTask(t);
+  }
+
+  // Plan node p built directly in kernel k, ignoring reuse: the fallback when a grid image
+  // leaves the grid (rare: the images of snapped leaves can pass the box by a step).
+  bool BuildInline(Kernel& k, int p, std::map<int, Solid>* memo, Solid* out, std::string* error,
+                   TaskCounts* counts) const {
+    auto it = memo->find(p);
+    if (it != memo->end()) {
+      *out = it->second;
       return true;
     }
-    const PlanNode& p = plan[idx];
+    const PlanNode& n = plan[p];
     Solid r;
-    if (p.kind == PlanNode::kLeaf) {
+    if (n.kind == PlanNode::kLeaf) {
       std::string msg;
-      Status st = kernel->FromMesh(leaves[p.leaf].mesh, leaves[p.leaf].material, &r, &msg);
-      if (st != Status::kOk) return Fail("geometry error: " + msg);
-      ++stats.leaves;
+      Status st = k.FromMesh(leaves[n.leaf].mesh, leaves[n.leaf].material, &r, &msg);
+      if (st != Status::kOk) {
+        *error = "geometry error: " + msg;
+        return false;
+      }
+      ++counts->leaves;
     } else {
       std::vector<Solid> kids;
-      for (int c : p.children) {
+      for (int c : n.children) {
         Solid s;
-        if (!Solve(c, &s)) return false;
+        if (!BuildInline(k, c, memo, &s, error, counts)) return false;
         kids.push_back(s);
       }
-      auto balanced = [&](Op op, std::vector<Solid> v) {
-        while (v.size() > 1) {  // pairwise rounds: a balanced tree of merges
-          std::vector<Solid> next;
-          for (size_t i = 0; i + 1 < v.size(); i += 2) {
-            next.push_back(kernel->Boolean(op, v[i], v[i + 1]));
-            ++stats.booleans;
-          }
-          if (v.size() % 2) next.push_back(v.back());
-          v.swap(next);
-        }
-        return v[0];
-      };
-      if (p.kind == PlanNode::kUnion) {
-        r = balanced(Op::kUnion, kids);
-      } else if (p.kind == PlanNode::kIntersection) {
-        r = balanced(Op::kIntersection, kids);
-      } else {
-        std::vector<Solid> rest(kids.begin() + 1, kids.end());
-        r = kernel->Boolean(Op::kDifference, kids[0], balanced(Op::kUnion, rest));
-        ++stats.booleans;
+      Op op = n.kind == PlanNode::kIntersection ? Op::kIntersection : Op::kUnion;
+      size_t first = n.kind == PlanNode::kDifference ? 1 : 0;
+      Solid acc;
+      for (size_t i = first; i < kids.size(); ++i) {
+        acc = i == first ? kids[i] : k.Boolean(op, acc, kids[i]);
+        if (i != first) ++counts->booleans;
       }
+      if (n.kind == PlanNode::kDifference) {
+        acc = k.Boolean(Op::kDifference, kids[0], acc);
+        ++counts->booleans;
+      }
+      r = acc;
     }
-    solids[idx] = r;
-    done[idx] = 1;
+    memo->emplace(p, r);
     *out = r;
     return true;
   }
@@ -535,7 +999,8 @@ class Folder {
         const Vec3& c = l.mesh.vertices[f[(i + 2) % f.size()]];
         double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
         double w[3] = {c[0] - b[0], c[1] - b[1], c[2] - b[2]};
-        double t[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
+        double t[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                       u[0] * w[1] - u[1] * w[0]};
         if (!(t[0] * n[0] + t[1] * n[1] + t[2] * n[2] > 0)) return false;
       }
     }
@@ -547,7 +1012,8 @@ class Folder {
     std::vector<Vec3> used;
     for (auto& t : out->triangles)
       for (uint32_t& v : t) {
-        if (remap[v] == UINT32_MAX) remap[v] = uint32_t(used.size()), used.push_back(out->vertices[v]);
+        if (remap[v] == UINT32_MAX)
+          remap[v] = uint32_t(used.size()), used.push_back(out->vertices[v]);
         v = remap[v];
       }
     out->vertices.swap(used);
@@ -557,7 +1023,7 @@ class Folder {
     return true;
   }
 
-  bool Run(int root, TriMesh* out) {
+  bool Run(int root, TriMesh* out, const std::function<void(size_t, size_t)>& progress = {}) {
     *out = TriMesh();
     if (root == kEmpty) return true;
     if (LoneLeaf(root, out)) return true;
@@ -568,25 +1034,41 @@ class Folder {
           if (!std::isfinite(x)) return Fail("geometry error: non-finite vertex coordinate");
         box.Extend(v);
       }
-    kernel = std::make_unique<Kernel>(box);
-    solids.assign(plan.size(), Solid());
-    done.assign(plan.size(), 0);
-    Solid s;
-    if (!Solve(root, &s)) return false;
-    *out = kernel->ToMesh(s);
+    double step = Kernel(box).GridStep();  // every task's kernel has this grid
+    PlanReuse(step);
+    PlanBounds();
+    tasks.clear();
+    taskOf.assign(plan.size(), -1);
+    int top = TaskOf(root);
+    ++tasks[top].users;  // the output
+    Executor exec(tasks, leaves, box,
+                  [this](Kernel& k, int p, Solid* s, std::string* error, TaskCounts* counts) {
+                    std::map<int, Solid> memo;
+                    return BuildInline(k, p, &memo, s, error, counts);
+                  });
+    if (!exec.Run(jobs, progress)) return Fail(exec.Error());
+    Kernel& kernel = exec.KernelOf(top);
+    const Solid& s = exec.SolidOf(top);
+    *out = kernel.ToMesh(s);
     out->materials = palette;
-    stats.sizes = kernel->Sizes(s);
-    stats.kernel = kernel->Stats();
-    stats.gridStep = kernel->GridStep();
+    TaskCounts counts = exec.Counts();
+    stats.leaves = counts.leaves;
+    stats.booleans = counts.booleans;
+    stats.transformReuses = counts.reuses;
+    stats.transformFallbacks = counts.fallbacks;
+    stats.tasks = tasks.size();
+    stats.sizes = kernel.Sizes(s);
+    stats.kernel = exec.Stats();
+    stats.gridStep = step;
     return true;
   }
 };
 }  // namespace
 
 FoldResult FoldDag(const eval::Node& root, const FoldOptions& options) {
-  (void)options;  // jobs and progress: see fold.h
   FoldResult res;
   Folder f;
+  f.jobs = options.jobs > 0 ? options.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
   double t0 = Now();
   if (root.dim == 2) {
     res.dim = 2;
@@ -600,7 +1082,7 @@ FoldResult FoldDag(const eval::Node& root, const FoldOptions& options) {
     return res;
   }
   double t1 = Now();
-  if (!f.Run(top, &res.mesh)) {
+  if (!f.Run(top, &res.mesh, options.progress)) {
     res.error = f.error;
     return res;
   }

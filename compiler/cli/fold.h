@@ -4,8 +4,12 @@
 // is built in world coordinates), 2D subtrees are evaluated with the 2D library and extruded,
 // hull/minkowski/projection/resize are resolved (a sub-fold where they need a 3D result); the
 // outcome is a plan of booleans over leaf meshes, each distinct (node, transform) once. Folding:
-// one Kernel over the bounding box of all leaves, leaves → BSPs, booleans bottom-up with n-ary
-// unions balanced, each plan node once.
+// one grid over the bounding box of all leaves; an instance of a DAG node whose transform is an
+// earlier instance's composed with a signed axis permutation and whole grid steps is that
+// instance's exact image (Kernel::Transform), not rebuilt; the rest becomes tasks (leaf → BSP,
+// binary booleans, n-ary ones as k-d-ordered balanced trees, images), each in its own Kernel,
+// run on `jobs` threads and imported into their users' kernels. Tasks and kernels depend only
+// on the plan, so the output is byte-identical for every `jobs`.
 #pragma once
 #include <cstddef>
 #include <functional>
@@ -18,7 +22,10 @@
 namespace bspcsg::cli {
 
 struct FoldStats {
-  size_t leaves = 0, booleans = 0;
+  size_t leaves = 0, booleans = 0;  // leaf meshes built into BSPs, binary booleans run
+  size_t transformReuses = 0;       // instances made as exact grid images of an earlier one
+  size_t transformFallbacks = 0;    // images that left the grid (those instances were built)
+  size_t tasks = 0;                 // units of work (builds, booleans, images): progress total
   SolidSizes sizes;
   KernelStats kernel;
   double gridStep = 0;
@@ -26,15 +33,15 @@ struct FoldStats {
 };
 
 struct FoldResult {
-  TriMesh mesh;  // closed 2-manifold, triangleMaterial indexes mesh.materials
-  int dim = 3;   // 2: the top level is 2D only (no mesh); 0: empty
-  std::string error;  // non-empty: the model could not be built
+  TriMesh mesh;               // closed 2-manifold, triangleMaterial indexes mesh.materials
+  int dim = 3;                // 2: the top level is 2D only (no mesh); 0: empty
+  std::string error;          // non-empty: the model could not be built
   front::SourceLoc errorLoc;  // the instantiation the error comes from (when known)
   FoldStats stats;
 };
 
 struct FoldOptions {
-  int jobs = 1;  // threads for independent subtrees (>= 1); output is the same for every value
+  int jobs = 1;  // threads for independent tasks (<= 0: all cores); output is the same for all
   // Called on the calling thread as work completes (done <= total; total may grow while the
   // plan is lowered). Used for the CLI's progress bar; may be empty.
   std::function<void(size_t done, size_t total)> progress;
