@@ -27,16 +27,19 @@ int RunBuild(const std::vector<std::string>& args) {
       return true;
     };
     if (a.rfind("--out-dir", 0) == 0) {
-      if (!value(&outDir)) return std::fprintf(stderr, "bspcsg build: --out-dir needs a value\n"), 2;
+      if (!value(&outDir))
+        return std::fprintf(stderr, "bspcsg build: --out-dir needs a value\n"), 2;
     } else if (a.rfind("--format", 0) == 0) {
       if (!value(&format)) return std::fprintf(stderr, "bspcsg build: --format needs a value\n"), 2;
     } else if (a.rfind("-o", 0) == 0) {
-      std::fprintf(stderr, "bspcsg build: error: no -o here: each model is written to "
-                           "DIR/NAME.FORMAT (--out-dir, --format)\n");
+      std::fprintf(stderr,
+                   "bspcsg build: error: no -o here: each model is written to "
+                   "DIR/NAME.FORMAT (--out-dir, --format)\n");
       return 2;
     } else if (a == "-D" || a == "-I" || a == "-j" || a == "--draco-bits" || a == "--camera" ||
                a == "--imgsize") {
-      if (i + 1 >= args.size()) return std::fprintf(stderr, "bspcsg build: %s needs a value\n", a.c_str()), 2;
+      if (i + 1 >= args.size())
+        return std::fprintf(stderr, "bspcsg build: %s needs a value\n", a.c_str()), 2;
       passthrough.push_back(a);
       passthrough.push_back(args[++i]);
     } else if (!a.empty() && a[0] == '-') {
@@ -46,9 +49,10 @@ int RunBuild(const std::vector<std::string>& args) {
     }
   }
   if (models.empty() || outDir.empty()) {
-    std::fprintf(stderr,
-                 "usage: bspcsg build MODEL... --out-dir DIR [--format glb|gltf|stl|off|obj|ply|drc|png]"
-                 " [model options]\n");
+    std::fprintf(
+        stderr,
+        "usage: bspcsg build MODEL... --out-dir DIR [--format glb|gltf|stl|off|obj|ply|drc|png]"
+        " [model options]\n");
     return 2;
   }
   std::error_code ec;
@@ -60,8 +64,9 @@ int RunBuild(const std::vector<std::string>& args) {
   }
   int worst = 0, failed = 0;
   for (const std::string& m : models) {
-    std::string out = (std::filesystem::path(outDir) /
-                       (std::filesystem::path(m).stem().string() + "." + format)).string();
+    std::string out =
+        (std::filesystem::path(outDir) / (std::filesystem::path(m).stem().string() + "." + format))
+            .string();
     std::vector<std::string> a = {m, "-o", out};
     a.insert(a.end(), passthrough.begin(), passthrough.end());
     int rc = RunModel(a);

@@ -25,9 +25,9 @@ void ReportError(front::Diagnostics& diags, const std::string& message) {
 void PrintStats(const FoldResult& r) {
   const FoldStats& s = r.stats;
   const KernelStats& k = s.kernel;
-  double reduced = s.sizes.treeSize ? 100.0 * (1.0 - double(s.sizes.collapsedSize) /
-                                                        double(s.sizes.treeSize))
-                                    : 0.0;
+  double reduced = s.sizes.treeSize
+                       ? 100.0 * (1.0 - double(s.sizes.collapsedSize) / double(s.sizes.treeSize))
+                       : 0.0;
   std::fprintf(stderr,
                "stats: grid step %g, %zu leaves, %zu booleans\n"
                "stats: BSP uncollapsed %llu, collapsed %llu (%.1f%% reduced), height %u\n"
@@ -80,8 +80,8 @@ bool WriteMeshOutput(const TriMesh& mesh, backend::Format format, const std::str
 
 std::optional<backend::Format> OutputFormat(const std::string& path,
                                             const std::string& exportFormat) {
-  std::optional<backend::Format> f = exportFormat.empty() ? backend::FormatFromPath(path)
-                                                          : backend::FormatFromName(exportFormat);
+  std::optional<backend::Format> f =
+      exportFormat.empty() ? backend::FormatFromPath(path) : backend::FormatFromName(exportFormat);
   if (f == backend::Format::kEcho) return std::nullopt;
   return f;
 }
@@ -102,9 +102,8 @@ int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const Mo
     }
     FoldOptions fo;
     fo.jobs = FoldJobs(options.jobs);
-    if (progress) fo.progress = [progress](size_t done, size_t total) {
-      progress->Update(done, total);
-    };
+    if (progress)
+      fo.progress = [progress](size_t done, size_t total) { progress->Update(done, total); };
     folded = FoldDag(*meshRoot, fo);
     if (progress) progress->Finish();  // before any message on the same terminal
     if (!folded.error.empty()) {

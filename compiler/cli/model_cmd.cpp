@@ -79,8 +79,7 @@ int FoldJobs(int jobs) {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));  // 0: unknown
 }
 
-bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o,
-                       std::string* error) {
+bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o, std::string* error) {
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const char* flag, std::string* out) {
@@ -121,7 +120,8 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o,
       o->stats = true;
     } else if (a == "--draco") {
       o->draco = true;
-    } else if (a == "-j" || (a.rfind("-j", 0) == 0 && a.size() > 2 && isdigit((unsigned char)a[2]))) {
+    } else if (a == "-j" ||
+               (a.rfind("-j", 0) == 0 && a.size() > 2 && isdigit((unsigned char)a[2]))) {
       if (!value("-j", &v)) return false;
       if (!ParseJobs(v, &o->jobs)) {
         *error = "-j needs a thread count (0 or more), not '" + v + "'";
@@ -138,10 +138,14 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o,
         *error = "option " + flag + " needs a value";
         return false;
       }
-      if (flag == "--export-format") o->exportFormat = v;
-      else if (flag == "--draco-bits") o->dracoBits = std::atoi(v.c_str());
-      else if (flag == "--camera") o->camera = v;
-      else o->imgsize = v;
+      if (flag == "--export-format")
+        o->exportFormat = v;
+      else if (flag == "--draco-bits")
+        o->dracoBits = std::atoi(v.c_str());
+      else if (flag == "--camera")
+        o->camera = v;
+      else
+        o->imgsize = v;
     } else if (!a.empty() && a[0] == '-' && a != "-") {
       *error = "unknown option '" + a + "'";
       return false;
@@ -158,8 +162,9 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o,
   }
   if (!o->exportFormat.empty()) {
     if (o->outputs.size() > 1) {
-      *error = "--export-format applies to a single -o; with several -o each format comes from "
-               "its file's extension";
+      *error =
+          "--export-format applies to a single -o; with several -o each format comes from "
+          "its file's extension";
       return false;
     }
     if (!OutputFormat("", o->exportFormat)) {
@@ -169,8 +174,8 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o,
   }
   for (const std::string& out : o->outputs) {
     if (!OutputFormat(out, o->exportFormat)) {
-      *error = "unknown output format for '" + out + "' (use " + kExtensions +
-               ", or --export-format)";
+      *error =
+          "unknown output format for '" + out + "' (use " + kExtensions + ", or --export-format)";
       return false;
     }
   }
@@ -254,7 +259,8 @@ int RunModel(const std::vector<std::string>& args) {
     preview = eval::Evaluate(sources, previewDiags, *file, po);
     if (!preview.ok) {
       for (const auto& d : previewDiags.All())
-        if (d.severity == front::Severity::kError) std::fputs(previewDiags.Format(d).c_str(), stderr);
+        if (d.severity == front::Severity::kError)
+          std::fputs(previewDiags.Format(d).c_str(), stderr);
       return 1;
     }
     csgRoot = preview.dag.Root();

@@ -49,7 +49,7 @@ class ProgressBar {
   Sink sink_;
   Clock clock_;
   double start_;
-  double lastDraw_ = -1;  // clock() of the last redraw, < 0: never drawn
+  double lastDraw_ = -1;   // clock() of the last redraw, < 0: never drawn
   size_t drawnWidth_ = 0;  // characters of the line on screen (to erase or overwrite it)
 };
 

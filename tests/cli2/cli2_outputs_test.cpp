@@ -26,9 +26,7 @@ class Cli2Outputs : public ::testing::Test {
     WriteText(dir_ / "m.scad", kModel);
     WriteText(dir_ / "inc.scad", "w = 3;\n");
   }
-  bool Exists(const std::string& name) const {
-    return std::filesystem::exists(dir_ / name);
-  }
+  bool Exists(const std::string& name) const { return std::filesystem::exists(dir_ / name); }
   TempDir dir_;
 };
 
@@ -71,8 +69,8 @@ TEST_F(Cli2Outputs, DepfileListsEveryOutputAsATarget) {
                                  "-o", dir_ / "a.csg", "-d", dir_ / "a.d"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   std::string d = dir_.path();
-  EXPECT_EQ(ReadText(dir_ / "a.d"), d + "/a.glb " + d + "/a\\ b.stl " + d + "/a.csg: \\\n  " +
-                                        d + "/m.scad \\\n  " + d + "/inc.scad\n");
+  EXPECT_EQ(ReadText(dir_ / "a.d"), d + "/a.glb " + d + "/a\\ b.stl " + d + "/a.csg: \\\n  " + d +
+                                        "/m.scad \\\n  " + d + "/inc.scad\n");
 }
 
 TEST_F(Cli2Outputs, ExportFormatWithTwoOutputsIsAUsageError) {
@@ -88,8 +86,8 @@ TEST_F(Cli2Outputs, ExportFormatWithTwoOutputsIsAUsageError) {
 }
 
 TEST_F(Cli2Outputs, ExportFormatWithOneOutputOverridesTheExtension) {
-  RunResult r = RunBspcsg(dir_, {dir_ / "m.scad", "-o", dir_ / "mesh.bin", "--export-format",
-                                 "off"});
+  RunResult r =
+      RunBspcsg(dir_, {dir_ / "m.scad", "-o", dir_ / "mesh.bin", "--export-format", "off"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   ASSERT_EQ(RunBspcsg(dir_, {dir_ / "m.scad", "-o", dir_ / "mesh.off"}).exitCode, 0);
   EXPECT_EQ(ReadText(dir_ / "mesh.bin"), ReadText(dir_ / "mesh.off"));
@@ -110,8 +108,8 @@ TEST_F(Cli2Outputs, UnknownExtensionAmongSeveralIsAUsageError) {
 TEST_F(Cli2Outputs, FailingModelLeavesNeitherFile) {
   WriteText(dir_ / "bad.scad", "cube(1);\nassert(false, \"boom\");\n");
   WriteText(dir_ / "old.stl", "good old file");
-  RunResult r = RunBspcsg(dir_, {dir_ / "bad.scad", "-o", dir_ / "old.stl", "-o",
-                                 dir_ / "new.glb", "-d", dir_ / "bad.d"});
+  RunResult r = RunBspcsg(dir_, {dir_ / "bad.scad", "-o", dir_ / "old.stl", "-o", dir_ / "new.glb",
+                                 "-d", dir_ / "bad.d"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("bad.scad:2:1: error: Assertion 'false' failed"), std::string::npos)
       << r.err;
@@ -124,8 +122,7 @@ TEST_F(Cli2Outputs, FailingModelLeavesNeitherFile) {
 TEST_F(Cli2Outputs, FoldFailureWritesNoCsgEither) {
   WriteText(dir_ / "open.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   WriteText(dir_ / "imp.scad", "import(\"open.off\");\n");
-  RunResult r =
-      RunBspcsg(dir_, {dir_ / "imp.scad", "-o", dir_ / "i.csg", "-o", dir_ / "i.stl"});
+  RunResult r = RunBspcsg(dir_, {dir_ / "imp.scad", "-o", dir_ / "i.csg", "-o", dir_ / "i.stl"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("open.off: error: mesh is not closed"), std::string::npos) << r.err;
   EXPECT_FALSE(Exists("i.csg"));
@@ -213,8 +210,8 @@ TEST_F(Cli2Outputs, BatchBuildStillWorks) {
     ASSERT_EQ(RunBspcsg(dir_, {dir_ / (std::string(m) + ".scad"), "-o", single}).exitCode, 0);
     EXPECT_EQ(ReadText(dir_ / ("out/" + std::string(m) + ".off")), ReadText(single)) << m;
   }
-  RunResult withO = RunBspcsg(dir_, {"build", dir_ / "m.scad", "--out-dir", dir_ / "out2",
-                                     "-o", dir_ / "x.stl"});
+  RunResult withO =
+      RunBspcsg(dir_, {"build", dir_ / "m.scad", "--out-dir", dir_ / "out2", "-o", dir_ / "x.stl"});
   EXPECT_EQ(withO.exitCode, 2);
   EXPECT_NE(withO.err.find("bspcsg build: error: no -o here"), std::string::npos);
 }

@@ -2,14 +2,13 @@
 // clock: nothing within the first second, a bar redrawn with '\r' after it, rate-limited,
 // erased at the end; nothing at all on a stream that is not a terminal (or with -q); a real
 // pseudo-terminal enables it.
-#include "cli/progress.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
+#include "cli/progress.h"
 #include "cli2/pty_util.h"
 
 namespace bspcsg::cli {
