@@ -113,6 +113,8 @@ os_ratio, mf_ratio, mf_fold_ratio = [], [], []
 
 
 def T(x):
+    if x == 0:
+        return "< 0.001"  # below the millisecond resolution of --stats
     return "%.3f" % x if x >= 0.001 else "%.4f" % x
 
 
