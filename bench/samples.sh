@@ -100,7 +100,7 @@ done
 load1=$(cut -d' ' -f1-3 /proc/loadavg)
 
 mver=$("$venv/bin/python" -c 'import importlib.metadata as m; print(m.version("manifold3d"))' 2>/dev/null || echo "not installed")
-echo "Machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); load average $load0 at the start, $load1 at the end; $(openscad --version 2>&1 | head -1); manifold3d $mver; bspcsg $(git rev-parse --short HEAD 2>/dev/null || echo '?'). CPU seconds, median of $runs runs."
+echo "Machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'); load average $load0 at the start, $load1 at the end; $(openscad --version 2>&1 | head -1); manifold3d $mver; $("$bin" --version 2>/dev/null | head -1) (binary of $(date -u -r "$bin" '+%F %H:%M UTC'), tree at $(git rev-parse --short HEAD 2>/dev/null || echo '?')). CPU seconds, median of $runs runs."
 echo
 python3 - "$results" <<'EOF'
 import json, statistics, sys
@@ -109,7 +109,7 @@ rows = [json.loads(l) for l in open(sys.argv[1])]
 print("| sample | bspcsg (s) | bspcsg fold (s, wall) | OpenSCAD 2021.01 (s) | Manifold (s) | OpenSCAD ÷ bspcsg"
       " | Manifold ÷ bspcsg | triangles bspcsg / OpenSCAD / Manifold | volume check (rel. Δvolume, rel. sym. diff.) |")
 print("|---|---:|---:|---:|---:|---:|---:|---|---|")
-os_ratio, mf_ratio, mf_fold_ratio = [], [], []
+os_ratio, mf_ratio = [], []
 
 
 def T(x):
@@ -133,8 +133,6 @@ for r in rows:
         if ok:
             mf_ratio.append(m["cpu"] / r["bspcsg"])
             ratio_mf = "%.2f" % mf_ratio[-1]
-            if r["fold"]:
-                mf_fold_ratio.append(m["cpu"] / r["fold"])
         mtris = str(m["triangles"])
         check = "%.1e, %s" % (m["rel_volume_diff"], "%.1e" % m["rel_sym_diff"]
                               if "rel_sym_diff" in m else "– (%s)" % m.get("ref_status", "?"))
@@ -148,8 +146,8 @@ if os_ratio:
     print("Median OpenSCAD ÷ bspcsg: %.1f× (%.1f× to %.1f×, %d samples)." %
           (statistics.median(os_ratio), min(os_ratio), max(os_ratio), len(os_ratio)))
 if mf_ratio:
-    print("Median Manifold ÷ bspcsg: %.2f end to end (%.2f to %.2f), %.2f against bspcsg's fold"
-          " time alone (%d samples; above 1 means bspcsg is faster)." %
-          (statistics.median(mf_ratio), min(mf_ratio), max(mf_ratio),
-           statistics.median(mf_fold_ratio) if mf_fold_ratio else float("nan"), len(mf_ratio)))
+    print("Median Manifold ÷ bspcsg: %.2f (%.2f to %.2f, %d samples; above 1 means bspcsg is"
+          " faster); bspcsg faster on %d." %
+          (statistics.median(mf_ratio), min(mf_ratio), max(mf_ratio), len(mf_ratio),
+           sum(1 for x in mf_ratio if x > 1)))
 EOF
