@@ -3,10 +3,15 @@
 //      coordinates are a function of the exact rational point, so equal points meet);
 //   2. T-junctions: an edge whose twin is missing gets the vertices of the neighbouring
 //      fragments that lie strictly inside it (exact on-line and betweenness tests, exact order);
-//   3. triangulate each convex fragment by ear clipping that never cuts a degenerate ear;
-//   4. sheets: where the solid touches itself along an edge or at a vertex, pair the faces
-//      around each such edge by angle (the solid lies between a face and its twin) and give
-//      each fan of faces around a vertex its own copy of the vertex, as Manifold does.
+//   3. re-merge: fragments of one face (same oriented plane and material) sharing an edge run
+//      are joined while the union stays convex, and vertices left in the middle of a straight
+//      edge on both of their faces are dropped, so outputs have about as many triangles as
+//      the inputs (all tests exact);
+//   4. triangulate each convex polygon by ear clipping that never cuts a degenerate ear;
+//   5. sheets: where the solid touches itself along an edge or at a vertex, pair the faces
+//      around each such edge by angle (from the support planes: the solid lies between a face
+//      and its twin) and give each fan of faces around a vertex its own copy of the vertex, as
+//      Manifold does.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -71,6 +76,165 @@ int CompareCoord(const VertexTable& verts, VertexId a, VertexId b, int k) {
 }  // namespace
 
 namespace {
+// Joins fragments that lie on one oriented plane with one material and share a run of edges,
+// whenever the union is still convex (Hertel–Mehlhorn: the union of two convex polygons along a
+// shared boundary run is convex iff both corners at the run's ends are convex or straight; each
+// corner test is one exact Side). Clipping cuts a source face at every plane of the other tree
+// it spans; this gives the pieces back, so outputs have about as many triangles as the inputs.
+// Runs after T-junction removal, so shared boundaries are subdivided identically on both sides.
+// Deterministic: polygons are visited in order and each grows as long as it can.
+void MergeFragments(const VertexTable& verts, const std::vector<VertexId>& rep,
+                    std::vector<OutPoly>* polysIn) {
+  std::vector<OutPoly>& polys = *polysIn;
+  constexpr uint32_t kShared = UINT32_MAX - 1;  // directed edge used twice: never merge across
+  std::unordered_map<uint64_t, uint32_t> owner;  // directed edge → the polygon that has it
+  owner.reserve(polys.size() * 4);
+  for (uint32_t i = 0; i < polys.size(); ++i) {
+    const auto& v = polys[i].v;
+    for (size_t k = 0; k < v.size(); ++k) {
+      auto [it, fresh] = owner.emplace(EdgeKey(v[k], v[(k + 1) % v.size()]), i);
+      if (!fresh) it->second = kShared;
+    }
+  }
+  std::vector<uint8_t> dead(polys.size(), 0);
+  OutPoly merged;
+  for (uint32_t i = 0; i < polys.size(); ++i) {
+    if (dead[i]) continue;
+    for (bool grew = true; grew;) {
+      grew = false;
+      OutPoly& A = polys[i];
+      const size_t nA = A.v.size();
+      for (size_t ka = 0; ka < nA && !grew; ++ka) {
+        auto it = owner.find(EdgeKey(A.v[(ka + 1) % nA], A.v[ka]));
+        if (it == owner.end() || it->second == kShared || it->second == i) continue;
+        uint32_t j = it->second;
+        OutPoly& B = polys[j];
+        if (dead[j] || B.support != A.support || B.tag != A.tag) continue;
+        const size_t nB = B.v.size();
+        size_t kb = 0;
+        while (kb < nB && !(B.v[kb] == A.v[(ka + 1) % nA] && B.v[(kb + 1) % nB] == A.v[ka])) ++kb;
+        if (kb == nB) continue;
+        // The shared run: A's edges s..t, B's edges u..w (the same edges reversed).
+        auto at = [](size_t i, long d, size_t n) { return size_t((long(i) + d % long(n) + long(n)) % long(n)); };
+        size_t s = ka, t = ka, u = kb, w = kb, len = 1;
+        while (len + 1 < std::min(nA, nB) && A.v[at(t, 2, nA)] == B.v[at(u, -1, nB)])
+          t = at(t, 1, nA), u = at(u, -1, nB), ++len;
+        while (len + 1 < std::min(nA, nB) && A.v[at(s, -1, nA)] == B.v[at(w, 2, nB)])
+          s = at(s, -1, nA), w = at(w, 1, nB), ++len;
+        // Corners of the union at the run's ends: p0 = A[s] = B[w+1], pk = A[t+1] = B[u].
+        if (verts.Side(A.e[at(s, -1, nA)], rep[B.v[at(w, 2, nB)]]) > 0) continue;
+        if (verts.Side(B.e[at(u, -1, nB)], rep[A.v[at(t, 2, nA)]]) > 0) continue;
+        merged.support = A.support;
+        merged.tag = A.tag;
+        merged.v.clear();
+        merged.e.clear();
+        for (size_t k = at(t, 1, nA); k != s; k = at(k, 1, nA)) {  // pk … before p0, along A
+          merged.v.push_back(A.v[k]);
+          merged.e.push_back(A.e[k]);
+        }
+        merged.v.push_back(A.v[s]);  // p0, leaving along B
+        merged.e.push_back(B.e[at(w, 1, nB)]);
+        for (size_t k = at(w, 2, nB); k != u; k = at(k, 1, nB)) {  // after p0 … before pk, B
+          merged.v.push_back(B.v[k]);
+          merged.e.push_back(B.e[k]);
+        }
+        if (merged.v.size() < 3) continue;
+        auto drop = [&](const OutPoly& P) {
+          for (size_t k = 0; k < P.v.size(); ++k) {
+            auto e = owner.find(EdgeKey(P.v[k], P.v[(k + 1) % P.v.size()]));
+            if (e != owner.end() && e->second != kShared) owner.erase(e);
+          }
+        };
+        drop(A);
+        drop(B);
+        for (size_t k = 0; k < merged.v.size(); ++k) {
+          auto [e, fresh] = owner.emplace(EdgeKey(merged.v[k], merged.v[(k + 1) % merged.v.size()]), i);
+          if (!fresh && e->second != kShared) e->second = i;
+        }
+        std::swap(A, merged);
+        dead[j] = 1;
+        B.v.clear();
+        B.e.clear();
+        grew = true;
+      }
+    }
+  }
+  size_t out = 0;
+  for (size_t i = 0; i < polys.size(); ++i)
+    if (!dead[i]) {
+      if (out != i) polys[out] = std::move(polys[i]);
+      ++out;
+    }
+  polys.resize(out);
+}
+
+// A vertex in the middle of a straight run on both faces that hold it (u → v → w on one, w → v →
+// u on the other, and nothing else at v) is only there because clipping split the edge: drop it
+// from both, keeping the edges paired. Collinearity is exact (v's neighbour on the previous
+// edge's plane); fragments with fewer than three corners are left alone.
+void DropStraightVertices(const VertexTable& verts, const std::vector<VertexId>& rep,
+                          std::vector<OutPoly>* polysIn) {
+  std::vector<OutPoly>& polys = *polysIn;
+  struct Use {
+    uint32_t poly, index;
+  };
+  std::vector<uint8_t> count(rep.size(), 0);
+  std::vector<std::array<Use, 2>> uses(rep.size());
+  std::vector<std::vector<uint8_t>> straight(polys.size());
+  std::vector<uint8_t> enoughCorners(polys.size(), 0);
+  for (uint32_t i = 0; i < polys.size(); ++i) {
+    const OutPoly& P = polys[i];
+    const size_t n = P.v.size();
+    straight[i].assign(n, 0);
+    size_t corners = 0;
+    for (uint32_t k = 0; k < n; ++k) {
+      uint32_t v = P.v[k];
+      if (count[v] < 2) uses[v][count[v]] = {i, k};
+      if (count[v] < 255) ++count[v];
+      size_t prev = (k + n - 1) % n, next = (k + 1) % n;
+      straight[i][k] = P.e[prev] == P.e[k] || verts.Side(P.e[prev], rep[P.v[next]]) == 0;
+      corners += !straight[i][k];
+    }
+    enoughCorners[i] = corners >= 3;
+  }
+  std::vector<std::vector<uint8_t>> drop(polys.size());
+  bool any = false;
+  for (uint32_t v = 0; v < rep.size(); ++v) {
+    if (count[v] != 2) continue;
+    auto [p, k] = uses[v][0];
+    auto [q, l] = uses[v][1];
+    if (p == q || !enoughCorners[p] || !enoughCorners[q] || !straight[p][k] || !straight[q][l])
+      continue;
+    const OutPoly& P = polys[p];
+    const OutPoly& Q = polys[q];
+    size_t np = P.v.size(), nq = Q.v.size();
+    uint32_t u = P.v[(k + np - 1) % np], w = P.v[(k + 1) % np];
+    if (Q.v[(l + nq - 1) % nq] != w || Q.v[(l + 1) % nq] != u) continue;
+    if (drop[p].empty()) drop[p].assign(np, 0);
+    if (drop[q].empty()) drop[q].assign(nq, 0);
+    drop[p][k] = drop[q][l] = 1;
+    any = true;
+  }
+  if (!any) return;
+  for (uint32_t i = 0; i < polys.size(); ++i) {
+    if (drop[i].empty()) continue;
+    OutPoly& P = polys[i];
+    std::vector<uint32_t> v;
+    std::vector<HalfSpace> e;
+    const size_t n = P.v.size();
+    size_t start = 0;  // begin at a kept vertex, so each kept edge plane starts its run
+    while (drop[i][start]) ++start;
+    for (size_t c = 0; c < n; ++c) {
+      size_t k = (start + c) % n;
+      if (drop[i][k]) continue;
+      v.push_back(P.v[k]);
+      e.push_back(P.e[k]);
+    }
+    P.v.swap(v);
+    P.e.swap(e);
+  }
+}
+
 // Union-find over triangle corners (3 * triangle + corner).
 struct Dsu {
   std::vector<uint32_t> parent;
@@ -84,7 +248,7 @@ struct Dsu {
   void Join(uint32_t a, uint32_t b) { parent[Find(a)] = Find(b); }
 };
 
-void SplitSheets(TriMesh* mesh) {
+void SplitSheets(const PlaneTable& planes, const std::vector<HalfSpace>& support, TriMesh* mesh) {
   const size_t nt = mesh->triangles.size();
   auto from = [&](uint32_t h) { return mesh->triangles[h / 3][h % 3]; };
   auto to = [&](uint32_t h) { return mesh->triangles[h / 3][(h % 3 + 1) % 3]; };
@@ -104,11 +268,36 @@ void SplitSheets(TriMesh* mesh) {
     }
     nonManifold = true;
     if (hs.size() % 2) continue;  // cannot pair: leave as is
-    // Angles of the faces around the axis a → b (a < b).
+    // Angles of the faces around the axis a → b (a < b), from the faces' support planes, not
+    // their apexes (a sliver's apex is nearly on the edge): a face running a → b lies to the
+    // left of the edge seen along its normal, i.e. in direction n × (b − a).
     uint32_t a = uint32_t(key >> 32), b = uint32_t(key);
     const Vec3& A = mesh->vertices[a];
     const Vec3& B = mesh->vertices[b];
+    auto normal = [&](uint32_t h, double n[3]) {
+      const Plane& P = planes.Get(PlaneOf(support[h / 3]));
+      double sg = IsFlipped(support[h / 3]) ? -1 : 1;
+      for (int k = 0; k < 3; ++k) n[k] = sg * P.un[k];
+    };
+    // The axis: perpendicular to every face normal; from two non-parallel normals when there
+    // are (always, unless all faces are coplanar), oriented along B − A.
     double ax[3] = {B[0] - A[0], B[1] - A[1], B[2] - A[2]};
+    {
+      double n0[3], best[3] = {0, 0, 0}, bestLen = 0;
+      normal(hs[0], n0);
+      for (uint32_t h : hs) {
+        double n1[3];
+        normal(h, n1);
+        double c[3] = {n0[1] * n1[2] - n0[2] * n1[1], n0[2] * n1[0] - n0[0] * n1[2],
+                       n0[0] * n1[1] - n0[1] * n1[0]};
+        double l = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+        if (l > bestLen) bestLen = l, best[0] = c[0], best[1] = c[1], best[2] = c[2];
+      }
+      if (bestLen > 1e-6) {
+        double sg = best[0] * ax[0] + best[1] * ax[1] + best[2] * ax[2] < 0 ? -1 : 1;
+        for (int k = 0; k < 3; ++k) ax[k] = sg * best[k];
+      }
+    }
     double len = std::sqrt(ax[0] * ax[0] + ax[1] * ax[1] + ax[2] * ax[2]);
     for (double& x : ax) x /= len;
     double ref[3] = {1, 0, 0};
@@ -121,8 +310,11 @@ void SplitSheets(TriMesh* mesh) {
                    ax[0] * u[1] - ax[1] * u[0]};
     std::vector<std::pair<double, uint32_t>> around;
     for (uint32_t h : hs) {
-      const Vec3& P = mesh->vertices[apex(h)];
-      double d[3] = {P[0] - A[0], P[1] - A[1], P[2] - A[2]};
+      double n[3];
+      normal(h, n);
+      double sg = from(h) == a ? 1 : -1;
+      double d[3] = {sg * (n[1] * ax[2] - n[2] * ax[1]), sg * (n[2] * ax[0] - n[0] * ax[2]),
+                     sg * (n[0] * ax[1] - n[1] * ax[0])};
       around.push_back({std::atan2(d[0] * w[0] + d[1] * w[1] + d[2] * w[2],
                                    d[0] * u[0] + d[1] * u[1] + d[2] * u[2]),
                         h});
@@ -306,12 +498,22 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
     }
   }
 
-  // 3. Output vertices and triangles.
-  mesh.vertices.resize(rep.size());
+  // 2b. Re-merge fragments of one source face (see MergeFragments).
+  MergeFragments(core.verts, rep, &polys);
+
+  DropStraightVertices(core.verts, rep, &polys);
+
+  // 3. Output vertices (those still used, in weld order) and triangles.
+  std::vector<uint32_t> outId(rep.size(), UINT32_MAX);
+  for (const OutPoly& p : polys)
+    for (uint32_t v : p.v) outId[v] = 0;
   for (size_t i = 0; i < rep.size(); ++i) {
+    if (outId[i] == UINT32_MAX) continue;
+    outId[i] = uint32_t(mesh.vertices.size());
     const double* x = core.verts.Exact(rep[i]).rounded;
-    mesh.vertices[i] = {x[0] * gridStep, x[1] * gridStep, x[2] * gridStep};
+    mesh.vertices.push_back({x[0] * gridStep, x[1] * gridStep, x[2] * gridStep});
   }
+  std::vector<HalfSpace> triSupport;  // each triangle's oriented support plane
   HalfSpace diagonal = 0xFFFFFFFEu;  // fresh ids for cut diagonals: never equal to a plane
   std::vector<uint32_t> v;
   std::vector<HalfSpace> e;
@@ -339,18 +541,20 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
         if (e[(i + n - 1) % n] != e[i]) pick = i;
       if (pick == n) break;  // all collinear: degenerate fragment
       size_t prev = (pick + n - 1) % n, next = (pick + 1) % n;
-      mesh.triangles.push_back({v[prev], v[pick], v[next]});
+      mesh.triangles.push_back({outId[v[prev]], outId[v[pick]], outId[v[next]]});
       mesh.triangleMaterial.push_back(p.tag);
+      triSupport.push_back(p.support);
       e[prev] = diagonal--;
       v.erase(v.begin() + pick);
       e.erase(e.begin() + pick);
     }
     if (v.size() == 3 && !(e[0] == e[1] && e[1] == e[2])) {
-      mesh.triangles.push_back({v[0], v[1], v[2]});
+      mesh.triangles.push_back({outId[v[0]], outId[v[1]], outId[v[2]]});
       mesh.triangleMaterial.push_back(p.tag);
+      triSupport.push_back(p.support);
     }
   }
-  SplitSheets(&mesh);
+  SplitSheets(core.planes, triSupport, &mesh);
   return mesh;
 }
 
