@@ -164,9 +164,13 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
         return fail(Status::kOutOfRange, "vertex " + std::to_string(i) + " lies outside the model bounds");
   }
   // Snapping can fold a sliver triangle over (its grid orientation opposes its float one) or
-  // flatten it; a folded face makes the mesh self-intersecting. Collapse the shortest edge of
-  // each such triangle (its ends become one grid point) until none is left: edge collapses
-  // keep the surface closed.
+  // flatten it; a folded face makes the mesh self-intersecting. Each snap moves a vertex by at
+  // most half a grid diagonal, so a folded triangle is either a needle (a short edge: collapse
+  // it, its ends become one grid point) or a cap (its apex within a grid step of the long
+  // edge's line: flip the long edge with the neighbour across it, which puts the apex into
+  // that neighbour's corner, as the unsnapped surface had it). Both keep the surface closed.
+  // Repeat until nothing is folded (bounded by kMaxSnapRepairPasses).
+  std::vector<std::vector<uint32_t>> meshFaces = mesh.faces;
   {
     std::vector<uint32_t> rep(grid.size());
     for (size_t i = 0; i < rep.size(); ++i) rep[i] = uint32_t(i);
@@ -174,40 +178,81 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
       while (rep[x] != x) x = rep[x] = rep[rep[x]];
       return x;
     };
+    for (const auto& f : meshFaces)
+      for (uint32_t i : f)
+        if (i >= grid.size()) return fail(Status::kNonManifold, "face index out of range");
+    auto folded = [&](uint32_t a, uint32_t b, uint32_t c, bool* flat) {
+      const GridPoint &A = grid[a], &B = grid[b], &C = grid[c];
+      exact::Int128 u[3], w[3];
+      for (int k = 0; k < 3; ++k) u[k] = B[k] - A[k], w[k] = C[k] - A[k];
+      exact::Int128 n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+                            u[0] * w[1] - u[1] * w[0]};
+      const Vec3 &x = mesh.vertices[a], &y = mesh.vertices[b], &z = mesh.vertices[c];
+      double p[3] = {y[0] - x[0], y[1] - x[1], y[2] - x[2]};
+      double q[3] = {z[0] - x[0], z[1] - x[1], z[2] - x[2]};
+      double m[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]};
+      double dot = double(n[0]) * m[0] + double(n[1]) * m[1] + double(n[2]) * m[2];
+      *flat = n[0] == 0 && n[1] == 0 && n[2] == 0;
+      return !*flat && !(dot > 0);
+    };
+    auto len2 = [&](uint32_t i, uint32_t j) {
+      double s = 0;
+      for (int k = 0; k < 3; ++k) s += double(grid[i][k] - grid[j][k]) * double(grid[i][k] - grid[j][k]);
+      return s;
+    };
+    constexpr double kNeedleEdge2 = 12;  // (2 * sqrt(3))^2 grid units: two snap displacements
+    std::unordered_map<uint64_t, uint32_t> byEdge;  // directed edge of a triangle → triangle
+    std::vector<uint32_t> touched(meshFaces.size(), UINT32_MAX);  // pass that last changed it
     for (int pass = 0; pass < kMaxSnapRepairPasses; ++pass) {
       bool changed = false;
-      for (const auto& f : mesh.faces) {
+      byEdge.clear();
+      for (uint32_t t = 0; t < meshFaces.size(); ++t) {
+        auto& f = meshFaces[t];
         if (f.size() != 3) continue;
+        for (uint32_t& i : f) i = find(i);
+        for (int k = 0; k < 3; ++k) byEdge[uint64_t(f[k]) << 32 | f[(k + 1) % 3]] = t;
+      }
+      for (uint32_t t = 0; t < meshFaces.size(); ++t) {
+        auto& f = meshFaces[t];
+        if (f.size() != 3 || touched[t] == uint32_t(pass)) continue;
         uint32_t a = find(f[0]), b = find(f[1]), c = find(f[2]);
         if (a == b || b == c || c == a) continue;
-        const GridPoint &A = grid[a], &B = grid[b], &C = grid[c];
-        exact::Int128 u[3], w[3];
-        for (int k = 0; k < 3; ++k) u[k] = B[k] - A[k], w[k] = C[k] - A[k];
-        exact::Int128 n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
-                              u[0] * w[1] - u[1] * w[0]};
-        const Vec3 &x = mesh.vertices[f[0]], &y = mesh.vertices[f[1]], &z = mesh.vertices[f[2]];
-        double p[3] = {y[0] - x[0], y[1] - x[1], y[2] - x[2]};
-        double q[3] = {z[0] - x[0], z[1] - x[1], z[2] - x[2]};
-        double m[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]};
-        double dot = double(n[0]) * m[0] + double(n[1]) * m[1] + double(n[2]) * m[2];
-        bool flat = n[0] == 0 && n[1] == 0 && n[2] == 0;
-        if (flat || !(dot > 0)) {
-          if (flat) continue;  // a flat triangle is dropped below; nothing folds
-          // Collapse the shortest edge (in grid units).
-          auto len2 = [&](uint32_t i, uint32_t j) {
-            double s = 0;
-            for (int k = 0; k < 3; ++k) s += double(grid[i][k] - grid[j][k]) * double(grid[i][k] - grid[j][k]);
-            return s;
-          };
-          double ab = len2(a, b), bc = len2(b, c), ca = len2(c, a);
-          if (ab <= bc && ab <= ca) rep[b] = a;
-          else if (bc <= ca) rep[c] = b;
-          else rep[a] = c;
-          changed = true;
+        bool flat;
+        if (!folded(a, b, c, &flat)) continue;  // (a flat triangle is dropped below)
+        double ab = len2(a, b), bc = len2(b, c), ca = len2(c, a);
+        double shortest = std::min({ab, bc, ca});
+        if (shortest > kNeedleEdge2) {
+          // A cap: long edge p → q, apex r; the neighbour (q, p, s) becomes (p, s, r), (r, s, q).
+          uint32_t p = a, q = b, r = c;
+          if (bc >= ab && bc >= ca) p = b, q = c, r = a;
+          else if (ca >= ab && ca >= bc) p = c, q = a, r = b;
+          auto it = byEdge.find(uint64_t(q) << 32 | p);
+          if (it != byEdge.end() && it->second != t && touched[it->second] != uint32_t(pass)) {
+            auto& g = meshFaces[it->second];
+            uint32_t sv = UINT32_MAX;
+            for (int k = 0; k < 3; ++k)
+              if (find(g[k]) != p && find(g[k]) != q) sv = find(g[k]);
+            if (sv != UINT32_MAX && sv != r && !byEdge.count(uint64_t(r) << 32 | sv) &&
+                !byEdge.count(uint64_t(sv) << 32 | r)) {
+              f = {p, sv, r};
+              g = {r, sv, q};
+              touched[t] = touched[it->second] = uint32_t(pass);
+              changed = true;
+              continue;
+            }
+          }
         }
+        // A needle (or a cap that cannot flip): collapse the shortest edge.
+        if (ab <= bc && ab <= ca) rep[b] = a;
+        else if (bc <= ca) rep[c] = b;
+        else rep[a] = c;
+        touched[t] = uint32_t(pass);
+        changed = true;
       }
       if (!changed) break;
     }
+    for (auto& f : meshFaces)
+      for (uint32_t& i : f) i = find(i);
     for (size_t i = 0; i < grid.size(); ++i) grid[i] = grid[find(uint32_t(i))];
   }
   // Faces → convex planar polygons (or triangles), on grid vertex ids.
@@ -215,9 +260,7 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
     std::vector<VertexId> v;
   };
   std::vector<Face> faces;
-  for (const auto& f : mesh.faces) {
-    for (uint32_t i : f)
-      if (i >= grid.size()) return fail(Status::kNonManifold, "face index out of range");
+  for (const auto& f : meshFaces) {
     std::vector<VertexId> ids;
     std::vector<GridPoint> pts;
     for (uint32_t i : f) {

@@ -290,3 +290,57 @@ TEST(Boolean, TJunctionVertexSubGridBeyondEdgeEnd) {
   EXPECT_NEAR(SignedVolume(t), p.k->CellVolume(u), 1e-8);
   EXPECT_NEAR(SignedVolume(t), 0.5724941, 1e-6);  // manifold3d on the same two meshes
 }
+
+namespace {
+// The lattice sample (a 48-segment sphere ∩ 12 bars) written as doubles and read back into a
+// fresh kernel. Its sub-grid cap slivers (an apex a fraction of a grid step from the long
+// edge's line) fold when snapped.
+struct Reimported {
+  double meshVolume = 0;
+  std::unique_ptr<Kernel> k;
+  Solid r;
+};
+Reimported ReimportLattice() {
+  std::vector<PolyMesh> in = {ScadSphere({0, 0, 0}, 20, 48)};
+  for (double i = -20; i <= 20; i += 8) {
+    in.push_back(BoxMesh({i - 1.5, -25, -25}, {i + 1.5, 25, 25}));
+    in.push_back(BoxMesh({-25, i - 1.5, -25}, {25, i + 1.5, 25}));
+  }
+  std::vector<const PolyMesh*> ptrs;
+  for (auto& m : in) ptrs.push_back(&m);
+  Kernel k(BoundsOf(ptrs));
+  std::vector<Solid> s(in.size());
+  std::string msg;
+  for (size_t i = 0; i < in.size(); ++i) EXPECT_EQ(k.FromMesh(in[i], 0, &s[i], &msg), Status::kOk);
+  Solid bars = s[1];
+  for (size_t i = 2; i < s.size(); ++i) bars = k.Boolean(Op::kUnion, bars, s[i]);
+  TriMesh t = k.ToMesh(k.Boolean(Op::kIntersection, s[0], bars));
+  ExpectClosedManifold(t);
+  Reimported out;
+  out.meshVolume = SignedVolume(t);
+  PolyMesh back;
+  back.vertices = t.vertices;
+  for (auto& tri : t.triangles) back.faces.push_back({tri[0], tri[1], tri[2]});
+  out.k = std::make_unique<Kernel>(BoundsOf({&back}));
+  EXPECT_EQ(out.k->FromMesh(back, 0, &out.r, &msg), Status::kOk) << msg;
+  return out;
+}
+}  // namespace
+
+TEST(Boolean, ReimportOfCurvedResultWithCapSliversKeepsBoundary) {
+  // Repair must flip folded caps into their neighbours; collapsing their shortest edge (several
+  // grid units long) moved vertices far: the boundary gained ~2.8 of volume.
+  Reimported re = ReimportLattice();
+  TriMesh t2 = re.k->ToMesh(re.k->Boolean(Op::kUnion, re.r, re.r));
+  ExpectClosedManifold(t2);
+  EXPECT_NEAR(SignedVolume(t2), re.meshVolume, 1e-7 * re.meshVolume);
+  EXPECT_NEAR(re.meshVolume, 19903.5186, 1e-3);  // Manifold's volume of the same model
+}
+
+// Known bug (issue 2): the BSP built from the re-imported lattice labels some cell wrongly, so
+// its IN-cell volume (and point membership there) is ~10% too large although its boundary is
+// right. Kept visible as DISABLED until construction from snapped meshes is robust.
+TEST(Boolean, DISABLED_ReimportOfCurvedResultCellVolumeMatchesBoundary) {
+  Reimported re = ReimportLattice();
+  EXPECT_NEAR(re.k->CellVolume(re.r), re.meshVolume, 1e-7 * re.meshVolume);
+}
