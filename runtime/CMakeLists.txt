@@ -8,6 +8,7 @@ add_library(bspcsg_runtime
   src/build.cpp
   src/merge.cpp
   src/boundary.cpp
+  src/extract.cpp
   src/assemble.cpp
   src/cells.cpp
   src/kernel.cpp

@@ -71,4 +71,45 @@ void ClipBoundary(Core& core, const std::vector<Poly>& faces, NodeId other, OpTa
   for (const Poly& f : faces) c.Descend(f, other, other);
 }
 
+namespace {
+// Same descent, no output: false as soon as a piece of a face does not separate OUT in front
+// from IN behind in `root` (the face's solid and the tree disagree there).
+struct Checker {
+  const Core& core;
+  bool Descend(Poly f, NodeId nf, NodeId nb) {
+    Poly back, front;
+    for (;;) {
+      NodeId n = !IsLeaf(nf) ? nf : nb;
+      if (IsLeaf(n)) return nf == kOut && nb == kIn;
+      const Node N = core.nodes.Get(n);
+      if (PlaneOf(f.support) == N.plane) {
+        if (nf == n) nf = core.nodes.InFront(n, f.support);
+        if (nb == n) nb = core.nodes.Behind(n, f.support);
+        continue;
+      }
+      // The split may add intersection vertices to the table: harmless (they are exact).
+      PolySide side = SplitPoly(f, N.plane << 1, const_cast<VertexTable&>(core.verts), &back, &front);
+      auto step = [&](NodeId cur, NodeId child) { return cur == n ? child : cur; };
+      if (side == PolySide::kBack) {
+        nf = step(nf, N.below), nb = step(nb, N.below);
+      } else if (side == PolySide::kFront) {
+        nf = step(nf, N.above), nb = step(nb, N.above);
+      } else {
+        if (!Descend(std::move(back), step(nf, N.below), step(nb, N.below))) return false;
+        f = std::move(front);
+        back = Poly(), front = Poly();
+        nf = step(nf, N.above), nb = step(nb, N.above);
+      }
+    }
+  }
+};
+}  // namespace
+
+bool BoundaryMatchesTree(Core& core, const std::vector<Poly>& faces, NodeId root) {
+  Checker c{core};
+  for (const Poly& f : faces)
+    if (!c.Descend(f, root, root)) return false;
+  return true;
+}
+
 }  // namespace bspcsg::kernel

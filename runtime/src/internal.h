@@ -2,6 +2,7 @@
 //   build.cpp     mesh polygons → BSP (autopartition heuristics)
 //   merge.cpp     Alg. 2 merge with the region LP (region.cpp), complement
 //   boundary.cpp  incremental boundary clipping of ∂A against B and ∂B against A
+//   extract.cpp   the boundary of a tree from its own planes (fallback of ToMesh)
 //   assemble.cpp  fragments → welded, T-junction-free, triangulated 2-manifold mesh
 //   kernel.cpp    the public API (bspcsg/kernel.h)
 #pragma once
@@ -51,6 +52,15 @@ SolidSizes TreeSizes(const Core& core, NodeId root);
 // Fragments of ∂A kept in ∂(A op B) (asA) or of ∂B (B's faces, classified in A's tree).
 void ClipBoundary(Core& core, const std::vector<Poly>& faces, NodeId other, OpTable op,
                   bool facesAreA, std::vector<Poly>* out);
+
+// True when every piece of every face separates OUT (in front) from IN (behind) in `root`:
+// the faces are the tree's boundary, as booleans assume. False for a self-intersecting input.
+bool BoundaryMatchesTree(Core& core, const std::vector<Poly>& faces, NodeId root);
+
+// The boundary of the IN cells of `root` from the tree alone (extract.cpp): always closed;
+// the fallback when the incremental boundary does not assemble to a closed mesh. Materials
+// come from `hint` (faces on the same plane).
+std::vector<Poly> ExtractBoundary(Core& core, NodeId root, const std::vector<Poly>& hint);
 
 double CellVolume(const Core& core, NodeId root, const int64_t lo[3], const int64_t hi[3]);
 

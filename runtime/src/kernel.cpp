@@ -356,6 +356,12 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
   auto boundary = std::make_shared<Solid::Boundary>();
   boundary->faces = polys;
   s.root_ = BuildBsp(core, std::move(polys), impl_->options.heuristic, impl_->options.seed);
+  if (!BoundaryMatchesTree(core, boundary->faces, s.root_)) {
+    // Snapping (or the input itself) made the mesh self-intersect: the tree is still a solid,
+    // but the faces are not its boundary. Booleans need them to be: take the tree's own.
+    boundary->faces = ExtractBoundary(core, s.root_, boundary->faces);
+    ++impl_->stats.boundaryFallbacks;
+  }
   s.boundary_ = std::move(boundary);
   *out = s;
   impl_->stats.secondsBuild += Now() - t0;
@@ -540,7 +546,18 @@ bool Kernel::Transform(const Solid& s, const std::array<int, 3>& axis,
 TriMesh Kernel::ToMesh(const Solid& s) {
   double t0 = Now();
   TriMesh m;
+  if (s.root_ == kOut) return m;  // empty, whatever fragments a boolean left
   if (s.boundary_) m = AssembleMesh(impl_->core, s.boundary_->faces, impl_->step);
+  if (!IsLeaf(s.root_) && !CheckEdges(m).ClosedManifold()) {
+    // The incremental boundary did not close (a self-intersecting snapped input): take the
+    // boundary of the tree itself, which always does.
+    static const std::vector<Poly> kNone;
+    std::vector<Poly> faces =
+        ExtractBoundary(impl_->core, s.root_, s.boundary_ ? s.boundary_->faces : kNone);
+    TriMesh x = AssembleMesh(impl_->core, faces, impl_->step);
+    ++impl_->stats.boundaryFallbacks;
+    if (CheckEdges(x).ClosedManifold()) m = std::move(x);
+  }
   impl_->stats.secondsMesh += Now() - t0;
   return m;
 }

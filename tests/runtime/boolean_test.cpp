@@ -344,3 +344,40 @@ TEST(Boolean, DISABLED_ReimportOfCurvedResultCellVolumeMatchesBoundary) {
   Reimported re = ReimportLattice();
   EXPECT_NEAR(re.k->CellVolume(re.r), re.meshVolume, 1e-7 * re.meshVolume);
 }
+
+TEST(Boolean, SelfIntersectingInputBecomesTheTreesSolid) {
+  // One mesh made of two overlapping boxes: its faces are not the boundary of any solid. The
+  // kernel keeps the BSP built from them as the solid and takes that tree's own boundary, so
+  // the output is closed, matches membership, and booleans with it stay consistent.
+  PolyMesh a = BoxMesh({0, 0, 0}, {2, 2, 2}), b = BoxMesh({1, 1, 1}, {3, 3, 3});
+  PolyMesh m = a;
+  for (const Vec3& v : b.vertices) m.vertices.push_back(v);
+  for (auto f : b.faces) {
+    for (uint32_t& i : f) i += uint32_t(a.vertices.size());
+    m.faces.push_back(f);
+  }
+  Kernel k(BoundsOf({&m}));
+  Solid s;
+  std::string msg;
+  ASSERT_EQ(k.FromMesh(m, 0, &s, &msg), Status::kOk) << msg;
+  EXPECT_EQ(k.Stats().boundaryFallbacks, 1u);
+  TriMesh t = k.ToMesh(s);
+  ExpectClosedManifold(t);
+  const double v = SignedVolume(t);
+  EXPECT_DOUBLE_EQ(v, k.CellVolume(s));
+  EXPECT_GE(v, 1.0);  // at least the overlap, at most the union
+  EXPECT_LE(v, 15.0);
+  EXPECT_TRUE(k.ToMesh(k.Boolean(Op::kDifference, s, s)).triangles.empty());
+  EXPECT_DOUBLE_EQ(SignedVolume(k.ToMesh(k.Boolean(Op::kUnion, s, s))), v);
+  PolyMesh back;  // the output read back is a valid solid with the same points inside
+  back.vertices = t.vertices;
+  for (auto& tri : t.triangles) back.faces.push_back({tri[0], tri[1], tri[2]});
+  Kernel k2(BoundsOf({&m}));
+  Solid s2;
+  ASSERT_EQ(k2.FromMesh(back, 0, &s2, &msg), Status::kOk) << msg;
+  EXPECT_EQ(k2.Stats().boundaryFallbacks, 0u);
+  for (double x = -0.25; x < 3.3; x += 0.5)
+    for (double y = -0.25; y < 3.3; y += 0.5)
+      for (double z = -0.25; z < 3.3; z += 0.5)
+        ASSERT_EQ(k2.Classify(s2, {x, y, z}), k.Classify(s, {x, y, z})) << x << " " << y << " " << z;
+}
