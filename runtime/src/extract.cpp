@@ -18,8 +18,9 @@ struct Extractor {
   std::vector<Poly>* out;
   std::vector<HalfSpace> path;  // half-spaces whose intersection is the current cell
 
-  // h ∩ the kernel's box as a polygon on support h (unflipped), or false if they miss.
-  bool BoxSection(HalfSpace h, Poly* p) {
+  // h ∩ the kernel's box as a polygon on support h (unflipped), or false if they miss. For a
+  // box plane itself (onBox) that is the box's face.
+  bool BoxSection(HalfSpace h, Poly* p, bool onBox = false) {
     const Plane& P = core.planes.Get(PlaneOf(h));
     int k = 0;
     for (int a = 1; a < 3; ++a)
@@ -43,7 +44,7 @@ struct Extractor {
       p->v.swap(v);
       p->e.swap(e);
     }
-    return Keep(p, core.box[2 * k]) && Keep(p, core.box[2 * k + 1]);
+    return onBox || (Keep(p, core.box[2 * k]) && Keep(p, core.box[2 * k + 1]));
   }
 
   // Cuts p to the part behind e; false if nothing with area is left.
@@ -122,6 +123,13 @@ std::vector<Poly> ExtractBoundary(Core& core, NodeId root, const std::vector<Pol
   std::vector<Poly> out;
   Extractor x{core, tags, &out, {}};
   x.Walk(root);
+  // Where IN cells reach the box, the box's faces close them (outside the box is OUT).
+  for (HalfSpace b : core.box) {
+    Poly p;
+    x.BoxSection(b & ~1u, &p, true);
+    if (IsFlipped(b)) FlipPoly(&p);  // made on the unflipped plane: face out of the box
+    x.Descend(std::move(p), kOut, root);
+  }
   return out;
 }
 

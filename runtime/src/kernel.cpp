@@ -1,3 +1,4 @@
+#include <cstdio>
 // kernel.cpp — the public API of bspcsg/kernel.h over the private core (internal.h):
 // grid choice, mesh validation and import, booleans, point membership, sizes, cell volume.
 #include "bspcsg/kernel.h"
@@ -195,16 +196,47 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
       *flat = n[0] == 0 && n[1] == 0 && n[2] == 0;
       return !*flat && !(dot > 0);
     };
+    auto gridNormal = [&](uint32_t a, uint32_t b, uint32_t c, exact::Int128 n[3]) {
+      const GridPoint &A = grid[a], &B = grid[b], &C = grid[c];
+      exact::Int128 u[3], w[3];
+      for (int k = 0; k < 3; ++k) u[k] = B[k] - A[k], w[k] = C[k] - A[k];
+      n[0] = u[1] * w[2] - u[2] * w[1];
+      n[1] = u[2] * w[0] - u[0] * w[2];
+      n[2] = u[0] * w[1] - u[1] * w[0];
+    };
+    std::unordered_map<uint64_t, uint32_t> byEdge;  // directed edge of a triangle → triangle
+    std::vector<uint32_t> touched(meshFaces.size(), UINT32_MAX);  // pass that last changed it
+    int currentPass = 0;
+    auto OpposedNeighbour = [&](uint32_t t, uint32_t a, uint32_t b, uint32_t c) {
+      exact::Int128 n[3];
+      gridNormal(a, b, c, n);  // |n_i| < 2^53: products below < 2^107
+      const uint32_t v[3] = {a, b, c};
+      for (int k = 0; k < 3; ++k) {
+        auto it = byEdge.find(uint64_t(v[(k + 1) % 3]) << 32 | v[k]);
+        if (it == byEdge.end() || it->second == t || touched[it->second] == uint32_t(currentPass))
+          continue;
+        const auto& g = meshFaces[it->second];
+        exact::Int128 m[3];
+        gridNormal(find(g[0]), find(g[1]), find(g[2]), m);
+        bool parallel = n[1] * m[2] == n[2] * m[1] && n[2] * m[0] == n[0] * m[2] &&
+                        n[0] * m[1] == n[1] * m[0];
+        exact::Int128 dot = n[0] * m[0] + n[1] * m[1] + n[2] * m[2];
+        if (!parallel || dot >= 0) continue;
+        double ln = 0, lm = 0;
+        for (int i = 0; i < 3; ++i) ln += double(n[i]) * double(n[i]), lm += double(m[i]) * double(m[i]);
+        if (ln < lm) return true;
+      }
+      return false;
+    };
     auto len2 = [&](uint32_t i, uint32_t j) {
       double s = 0;
       for (int k = 0; k < 3; ++k) s += double(grid[i][k] - grid[j][k]) * double(grid[i][k] - grid[j][k]);
       return s;
     };
     constexpr double kNeedleEdge2 = 12;  // (2 * sqrt(3))^2 grid units: two snap displacements
-    std::unordered_map<uint64_t, uint32_t> byEdge;  // directed edge of a triangle → triangle
-    std::vector<uint32_t> touched(meshFaces.size(), UINT32_MAX);  // pass that last changed it
     for (int pass = 0; pass < kMaxSnapRepairPasses; ++pass) {
       bool changed = false;
+      currentPass = pass;
       byEdge.clear();
       for (uint32_t t = 0; t < meshFaces.size(); ++t) {
         auto& f = meshFaces[t];
@@ -218,9 +250,12 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
         uint32_t a = find(f[0]), b = find(f[1]), c = find(f[2]);
         if (a == b || b == c || c == a) continue;
         bool flat;
-        if (!folded(a, b, c, &flat)) continue;  // (a flat triangle is dropped below)
         double ab = len2(a, b), bc = len2(b, c), ca = len2(c, a);
         double shortest = std::min({ab, bc, ca});
+        // Folded: against its own float orientation, or (when the float triangle was a sliver
+        // already turned over by rounding) exactly coplanar with a larger neighbour that faces
+        // the other way — never so in a closed, consistently oriented surface.
+        if (!folded(a, b, c, &flat) && (flat || !OpposedNeighbour(t, a, b, c))) continue;
         if (shortest > kNeedleEdge2) {
           // A cap: long edge p → q, apex r; the neighbour (q, p, s) becomes (p, s, r), (r, s, q).
           uint32_t p = a, q = b, r = c;

@@ -1,6 +1,8 @@
 // Booleans of boxes: exact analytic volumes, closed manifold output, membership.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "bspcsg/kernel.h"
 #include "shapes.h"
 
@@ -380,4 +382,48 @@ TEST(Boolean, SelfIntersectingInputBecomesTheTreesSolid) {
     for (double y = -0.25; y < 3.3; y += 0.5)
       for (double z = -0.25; z < 3.3; z += 0.5)
         ASSERT_EQ(k2.Classify(s2, {x, y, z}), k.Classify(s, {x, y, z})) << x << " " << y << " " << z;
+}
+
+TEST(Boolean, ReimportWithFoldedSliversGivesAClosedConsistentSolid) {
+  // bspcsg's own output of samples/import_mesh.bspcsg (a tetrahedron minus a sphere), read
+  // back. Rounding to doubles turned some of its needle triangles over already, and snapping
+  // folds more: the faces do not bound the tree built from them. The kernel keeps that tree
+  // and its own boundary: closed, equal to the cell volume, stable under A op A. (The tree is
+  // 0.24 % off the file's volume: sub-grid slivers cannot all be repaired; see the README.)
+  std::ifstream in(std::string(BSPCSG_TEST_DATA) + "/runtime/reimport_tetra_minus_sphere.off");
+  ASSERT_TRUE(in.good());
+  std::string head;
+  size_t nv = 0, nf = 0, ne = 0;
+  in >> head >> nv >> nf >> ne;
+  PolyMesh m;
+  m.vertices.resize(nv);
+  for (auto& v : m.vertices) in >> v[0] >> v[1] >> v[2];
+  for (size_t i = 0; i < nf; ++i) {
+    size_t n = 0;
+    in >> n;
+    std::vector<uint32_t> f(n);
+    for (auto& x : f) in >> x;
+    m.faces.push_back(f);
+  }
+  ASSERT_EQ(m.faces.size(), 1658u);
+  double fileVolume = 0;
+  for (const auto& f : m.faces) {
+    const Vec3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
+    fileVolume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                   a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
+  }
+  Kernel k(BoundsOf({&m}));
+  Solid s;
+  std::string msg;
+  ASSERT_EQ(k.FromMesh(m, 0, &s, &msg), Status::kOk) << msg;
+  EXPECT_EQ(k.Stats().boundaryFallbacks, 1u);
+  TriMesh t = k.ToMesh(s);
+  ExpectClosedManifold(t);
+  const double v = SignedVolume(t);
+  EXPECT_NEAR(v, k.CellVolume(s), 1e-6 * v);
+  EXPECT_NEAR(v, fileVolume, 0.01 * fileVolume);
+  EXPECT_TRUE(k.ToMesh(k.Boolean(Op::kDifference, s, s)).triangles.empty());
+  TriMesh u = k.ToMesh(k.Boolean(Op::kUnion, s, s));
+  ExpectClosedManifold(u);
+  EXPECT_NEAR(SignedVolume(u), v, 1e-9 * v);
 }
