@@ -78,7 +78,18 @@ struct CellWalker {
   void Walk(NodeId n, const Polytope& cell) {
     if (cell.size() < 4) return;
     if (n == kIn) {
-      for (const Face& f : cell) volume += FaceVolume(f);
+      // Relative to a point of the cell: an ill-ordered cap of a sliver cell then costs about
+      // its area times the cell's thickness, not times its distance from the origin.
+      P3 c = {0, 0, 0};
+      size_t k = 0;
+      for (const Face& f : cell)
+        for (const P3& p : f) c[0] += p[0], c[1] += p[1], c[2] += p[2], ++k;
+      for (double& x : c) x /= double(k);
+      for (const Face& f : cell) {
+        Face g = f;
+        for (P3& p : g) p[0] -= c[0], p[1] -= c[1], p[2] -= c[2];
+        volume += FaceVolume(g);
+      }
       return;
     }
     if (n == kOut) return;

@@ -339,9 +339,11 @@ TEST(Boolean, ReimportOfCurvedResultWithCapSliversKeepsBoundary) {
   EXPECT_NEAR(re.meshVolume, 19903.5186, 1e-3);  // Manifold's volume of the same model
 }
 
-// Known bug (issue 2): the BSP built from the re-imported lattice labels some cell wrongly, so
-// its IN-cell volume (and point membership there) is ~10% too large although its boundary is
-// right. Kept visible as DISABLED until construction from snapped meshes is robust.
+// Known limit of the test oracle (issue 2): CellVolume clips cells in doubles, and the tree of
+// the re-imported lattice has sliver cells it mangles (its IN + OUT volumes do not even add up
+// to the box's: 63,983 of 64,000), so it reads 3% high although the boundary is right and
+// membership agrees with the original solid at 250,000 sampled points. Kept visible as
+// DISABLED until CellVolume clips exactly.
 TEST(Boolean, DISABLED_ReimportOfCurvedResultCellVolumeMatchesBoundary) {
   Reimported re = ReimportLattice();
   EXPECT_NEAR(re.k->CellVolume(re.r), re.meshVolume, 1e-7 * re.meshVolume);
