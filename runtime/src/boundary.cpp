@@ -112,4 +112,36 @@ bool BoundaryMatchesTree(Core& core, const std::vector<Poly>& faces, NodeId root
   return true;
 }
 
+bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId root) {
+  for (const Poly& f : faces) {
+    // 3 × the centroid of the first three vertices, when they are grid points: an integer
+    // point (|x| < 3 · 2^25) on the face, exact against any plane in 128 bits.
+    if (f.v.size() < 3) continue;
+    const Vertex &A = core.verts.Get(f.v[0]), &B = core.verts.Get(f.v[1]), &C = core.verts.Get(f.v[2]);
+    if (!A.isGrid || !B.isGrid || !C.isGrid) continue;
+    exact::Int128 p[3];
+    for (int k = 0; k < 3; ++k) p[k] = exact::Int128(A.grid[k]) + B.grid[k] + C.grid[k];
+    NodeId nf = root, nb = root;
+    bool known = true;
+    while (known) {
+      NodeId n = !IsLeaf(nf) ? nf : nb;
+      if (IsLeaf(n)) break;
+      const Node& N = core.nodes.Get(n);
+      if (PlaneOf(f.support) == N.plane) {
+        if (nf == n) nf = core.nodes.InFront(n, f.support);
+        if (nb == n) nb = core.nodes.Behind(n, f.support);
+        continue;
+      }
+      const Plane& P = core.planes.Get(N.plane);
+      exact::Int128 v = P.n[0] * p[0] + P.n[1] * p[1] + P.n[2] * p[2] + 3 * P.d;
+      if (v == 0) known = false;  // the point lies on another plane: no verdict from it
+      NodeId child = v < 0 ? N.below : N.above;
+      if (nf == n) nf = child;
+      if (nb == n) nb = child;
+    }
+    if (known && !(nf == kOut && nb == kIn)) return false;
+  }
+  return true;
+}
+
 }  // namespace bspcsg::kernel

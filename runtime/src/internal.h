@@ -56,6 +56,8 @@ void ClipBoundary(Core& core, const std::vector<Poly>& faces, NodeId other, OpTa
 // True when every piece of every face separates OUT (in front) from IN (behind) in `root`:
 // the faces are the tree's boundary, as booleans assume. False for a self-intersecting input.
 bool BoundaryMatchesTree(Core& core, const std::vector<Poly>& faces, NodeId root);
+// The cheap version: one point per face (its first three vertices' centroid), O(depth) each.
+bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId root);
 
 // The boundary of the IN cells of `root` from the tree alone (extract.cpp): always closed;
 // the fallback when the incremental boundary does not assemble to a closed mesh. Materials

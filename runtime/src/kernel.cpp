@@ -172,6 +172,7 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
   // that neighbour's corner, as the unsnapped surface had it). Both keep the surface closed.
   // Repeat until nothing is folded (bounded by kMaxSnapRepairPasses).
   std::vector<std::vector<uint32_t>> meshFaces = mesh.faces;
+  bool snapChanged = false;  // snapping merged, folded or flattened something
   {
     std::vector<uint32_t> rep(grid.size());
     for (size_t i = 0; i < rep.size(); ++i) rep[i] = uint32_t(i);
@@ -272,7 +273,7 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
               f = {p, sv, r};
               g = {r, sv, q};
               touched[t] = touched[it->second] = uint32_t(pass);
-              changed = true;
+              changed = snapChanged = true;
               continue;
             }
           }
@@ -282,7 +283,7 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
         else if (bc <= ca) rep[c] = b;
         else rep[a] = c;
         touched[t] = uint32_t(pass);
-        changed = true;
+        changed = snapChanged = true;
       }
       if (!changed) break;
     }
@@ -300,12 +301,18 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
     std::vector<GridPoint> pts;
     for (uint32_t i : f) {
       VertexId id = core.verts.AddGrid(grid[i]);
-      if (!ids.empty() && ids.back() == id) continue;
+      if (!ids.empty() && ids.back() == id) {
+        snapChanged = true;
+        continue;
+      }
       ids.push_back(id);
       pts.push_back(grid[i]);
     }
     while (ids.size() > 1 && ids.front() == ids.back()) ids.pop_back(), pts.pop_back();
-    if (ids.size() < 3) continue;
+    if (ids.size() < 3) {
+      snapChanged = true;
+      continue;
+    }
     bool convexPlanar = false;
     if (ids.size() > 3) {
       HalfSpace h;
@@ -361,7 +368,10 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
     for (size_t k = 2; k < f.v.size() && !ok; ++k)
       ok = core.planes.FromPoints(core.verts.Get(f.v[0]).grid, core.verts.Get(f.v[1]).grid,
                                   core.verts.Get(f.v[k]).grid, &p.support);
-    if (!ok) continue;  // degenerate (collinear) face: no area
+    if (!ok) {  // degenerate (collinear) face: no area
+      snapChanged = true;
+      continue;
+    }
     const Plane& S = core.planes.Get(PlaneOf(p.support));
     int axis = 0;
     for (int a = 1; a < 3; ++a)
@@ -391,9 +401,13 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
   auto boundary = std::make_shared<Solid::Boundary>();
   boundary->faces = polys;
   s.root_ = BuildBsp(core, std::move(polys), impl_->options.heuristic, impl_->options.seed);
-  if (!BoundaryMatchesTree(core, boundary->faces, s.root_)) {
-    // Snapping (or the input itself) made the mesh self-intersect: the tree is still a solid,
-    // but the faces are not its boundary. Booleans need them to be: take the tree's own.
+  if (!CentroidsMatchTree(core, boundary->faces, s.root_) ||
+      (snapChanged && !BoundaryMatchesTree(core, boundary->faces, s.root_))) {
+    // The mesh self-intersects (as given, or once snapped): the tree is still a solid, but the
+    // faces are not its boundary. Booleans need them to be: take the tree's own. The full check
+    // (every piece of every face) costs about a third of a build, so it runs only when snapping
+    // changed the mesh; otherwise one point per face is tested, and whatever that misses is
+    // caught by ToMesh's own fallback.
     boundary->faces = ExtractBoundary(core, s.root_, boundary->faces);
     ++impl_->stats.boundaryFallbacks;
   }
