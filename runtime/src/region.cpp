@@ -79,6 +79,10 @@ bool Region::StrictlyInside(const double x[3]) const {
   return true;
 }
 
+namespace {
+constexpr double kFilterEps = 1.1102230246251565e-16;  // 2^-53, unit roundoff
+}  // namespace
+
 bool Region::CertifyEmpty(const HalfSpace* hsIn, int count) const {
   // Pad with box half-spaces (a zero multiplier is allowed) to exactly four constraints.
   std::vector<std::array<HalfSpace, 4>> tries;
@@ -100,6 +104,50 @@ bool Region::CertifyEmpty(const HalfSpace* hsIn, int count) const {
       int64_t s = IsFlipped(t[j]) ? -1 : 1;
       for (int k = 0; k < 3; ++k) m[j][k] = s * P.n[k];
       e[j] = s * P.d;
+    }
+    // Float filter: each λ_j = ±det of three normals (entries |x| <= 2^53, exact in double)
+    // within 8 eps of its permanent, Σ λ_j e_j likewise; the exact path below only when a sign
+    // is uncertain.
+    {
+      double lf[4], lerr[4];
+      bool sure = true;
+      int fpos = 0, fneg = 0;
+      for (int j = 0; j < 4 && sure; ++j) {
+        const int64_t* r[3];
+        int q = 0;
+        for (int k = 0; k < 4; ++k)
+          if (k != j) r[q++] = m[k];
+        double a[3], b[3], c[3];
+        for (int k = 0; k < 3; ++k) a[k] = double(r[0][k]), b[k] = double(r[1][k]), c[k] = double(r[2][k]);
+        double d = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                   a[2] * (b[0] * c[1] - b[1] * c[0]);
+        double perm = std::fabs(a[0]) * (std::fabs(b[1] * c[2]) + std::fabs(b[2] * c[1])) +
+                      std::fabs(a[1]) * (std::fabs(b[0] * c[2]) + std::fabs(b[2] * c[0])) +
+                      std::fabs(a[2]) * (std::fabs(b[0] * c[1]) + std::fabs(b[1] * c[0]));
+        lerr[j] = 8 * kFilterEps * perm;
+        lf[j] = (j & 1) ? -d : d;
+        if (std::fabs(lf[j]) <= lerr[j]) {
+          sure = lf[j] == 0 && lerr[j] == 0;  // exactly zero only if every term is
+          if (!sure) break;
+          continue;
+        }
+        fpos += lf[j] > 0;
+        fneg += lf[j] < 0;
+      }
+      if (sure) {
+        if ((fpos && fneg) || (!fpos && !fneg)) continue;  // not a certificate
+        double sum = 0, serr = 0;
+        for (int j = 0; j < 4; ++j) {
+          double ej = double(e[j]);
+          double t = lf[j] * ej;
+          sum += t;
+          serr += lerr[j] * std::fabs(ej) + 4 * kFilterEps * std::fabs(t);
+        }
+        serr = (serr + 8 * kFilterEps * std::fabs(sum)) * (1 + 8 * kFilterEps);
+        if (fneg) sum = -sum;
+        if (sum > serr) return true;
+        if (sum < -serr) continue;
+      }
     }
     Int256 lambda[4];
     int pos = 0, neg = 0;
