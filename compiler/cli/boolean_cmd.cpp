@@ -215,8 +215,25 @@ int RunBoolean(const std::vector<std::string>& args) {
   double tBuild = Seconds(t0);
 
   t0 = std::chrono::steady_clock::now();
-  Solid result = solids[0];
-  for (size_t i = 1; i < solids.size(); ++i) result = kernel.Boolean(op, result, solids[i]);
+  // Balanced: pairwise rounds keep both operands of each merge about the same size. Union,
+  // intersection and xor are associative and commutative; difference is A − (B ∪ C ∪ …).
+  auto balanced = [&](Op o, std::vector<Solid> v) {
+    while (v.size() > 1) {
+      std::vector<Solid> next;
+      for (size_t i = 0; i + 1 < v.size(); i += 2) next.push_back(kernel.Boolean(o, v[i], v[i + 1]));
+      if (v.size() % 2) next.push_back(v.back());
+      v.swap(next);
+    }
+    return v[0];
+  };
+  Solid result =
+      op == Op::kDifference
+          ? (solids.size() == 1
+                 ? solids[0]
+                 : kernel.Boolean(op, solids[0],
+                                  balanced(Op::kUnion, std::vector<Solid>(solids.begin() + 1,
+                                                                          solids.end()))))
+          : balanced(op, solids);
   double tMerge = Seconds(t0);
 
   t0 = std::chrono::steady_clock::now();
