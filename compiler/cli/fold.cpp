@@ -143,9 +143,6 @@ bool GridMapBetween(const Mat4& m1, const Mat4& m2, double step, GridMap* out) {
 }
 
 // ---- folding: tasks ----
-// n-ary unions and intersections: operands ordered spatially (k-d splits) rather than as written.
-// Measured on samples/ and arrays of spheres (see the fold2 report in git log): faster.
-constexpr bool kSpatialOrder = true;
 // Earlier instances of one DAG node a new instance is compared against (each comparison is a
 // few double compares; the cap keeps thousands of distinct rotations from costing n^2).
 constexpr size_t kMaxReuseCandidates = 64;
@@ -808,8 +805,7 @@ class Folder {
   std::vector<int> taskOf;       // plan node → the task computing it (-1: not needed yet)
   std::vector<int> reuseSource;  // plan node → an earlier instance it is the grid image of
   std::vector<GridMap> reuseMap;
-  std::vector<Box> planBox;  // world bounding boxes of the plan nodes (float, from the leaves)
-  std::vector<double> planCost;
+  std::vector<double> planCost;  // estimated sizes of the plan nodes (their leaves' faces)
 
   // Instances of one DAG node (same material) whose transforms differ by a signed axis
   // permutation and whole grid steps are built once; the others are its exact images.
@@ -830,29 +826,12 @@ class Folder {
   }
 
   // Plan nodes are made children first, so one pass in index order sees children before parents.
-  void PlanBounds() {
-    planBox.assign(plan.size(), Box());
+  void PlanCosts() {
     planCost.assign(plan.size(), 0);
     for (size_t p = 0; p < plan.size(); ++p) {
       const PlanNode& n = plan[p];
-      Box& b = planBox[p];
-      if (n.kind == PlanNode::kLeaf) {
-        for (const Vec3& v : leaves[n.leaf].mesh.vertices) b.Extend(v);
-        planCost[p] = double(leaves[n.leaf].mesh.faces.size());
-        continue;
-      }
+      if (n.kind == PlanNode::kLeaf) planCost[p] = double(leaves[n.leaf].mesh.faces.size());
       for (int c : n.children) planCost[p] += planCost[c];
-      if (n.kind == PlanNode::kUnion) {
-        for (int c : n.children) b.Extend(planBox[c]);
-      } else if (n.kind == PlanNode::kDifference) {
-        b = planBox[n.children[0]];
-      } else {
-        b = planBox[n.children[0]];
-        for (int c : n.children)
-          for (int k = 0; k < 3; ++k)
-            b.min[k] = std::max(b.min[k], planBox[c].min[k]),
-            b.max[k] = std::min(b.max[k], planBox[c].max[k]);
-      }
     }
   }
 
@@ -903,27 +882,17 @@ class Folder {
     return r;
   }
 
-  // An n-ary union or intersection as a balanced tree of binary tasks. With kSpatialOrder, each
-  // level splits the operands at the median of their box centres along the longest axis of those
-  // centres (a k-d tree), so neighbours are merged first.
-  int Combine(Op op, std::vector<int> parts) {
+  // An n-ary union or intersection as a balanced tree of binary tasks, operands in written
+  // order. Measured (user seconds, -j 1) against sorting them spatially (k-d splits at the median
+  // box centre along the longest axis: neighbours merged first) and striding (even/odd halves:
+  // far-apart operands merged first): 64 overlapping off-grid spheres in rows 40.8 / 38.8 /
+  // 54.4, the same listed in a scrambled order 28.3 / 47.6 / (sorted, then strided) 37.9, an
+  // 8x8 grid of spheres (images) 24.8 / 22.5 / 23.1, 101 drilled blocks 13.7 / 14.2 / 13.3,
+  // samples/ 0.73 / 0.70. Written order (usually loop order, so spatially coherent) is never far
+  // off and is the robust choice; ToMesh time follows the fragmentation of the boundary, which
+  // the order changes more than it changes the merge time.
+  int Combine(Op op, const std::vector<int>& parts) {
     if (parts.size() == 1) return TaskOf(parts[0]);
-    if (kSpatialOrder) {
-      Box centres;
-      auto centre = [&](int p, int k) { return 0.5 * (planBox[p].min[k] + planBox[p].max[k]); };
-      for (int p : parts)
-        if (!planBox[p].Empty()) centres.Extend(Vec3{centre(p, 0), centre(p, 1), centre(p, 2)});
-      if (!centres.Empty()) {
-        int axis = 0;
-        for (int k = 1; k < 3; ++k)
-          if (centres.max[k] - centres.min[k] > centres.max[axis] - centres.min[axis]) axis = k;
-        std::stable_sort(parts.begin(), parts.end(), [&](int x, int y) {
-          bool ex = planBox[x].Empty(), ey = planBox[y].Empty();
-          if (ex || ey) return !ex && ey;
-          return centre(x, axis) < centre(y, axis);
-        });
-      }
-    }
     size_t half = parts.size() / 2;
     Task t;
     t.kind = Task::kBoolean, t.op = op;
@@ -1036,7 +1005,7 @@ class Folder {
       }
     double step = Kernel(box).GridStep();  // every task's kernel has this grid
     PlanReuse(step);
-    PlanBounds();
+    PlanCosts();
     tasks.clear();
     taskOf.assign(plan.size(), -1);
     int top = TaskOf(root);

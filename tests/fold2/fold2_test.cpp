@@ -79,7 +79,8 @@ TEST(Fold2Reuse, EightTranslatedAndOneMirroredCopyOfABooleanBuiltOnce) {
 
 TEST(Fold2Reuse, NonGridTranslationsAreBuiltSeparately) {
   // 0.1 is no multiple of a power-of-two grid step: each copy is built from its own mesh.
-  std::string script = std::string(kPart) + "for (i = [0 : 3]) translate([i * 5.1, 0, 0]) part();\n";
+  std::string script =
+      std::string(kPart) + "for (i = [0 : 3]) translate([i * 5.1, 0, 0]) part();\n";
   Folded f = FoldScript(script);
   ASSERT_EQ(f.result.error, "");
   EXPECT_EQ(f.result.stats.transformReuses, 0u);
@@ -111,12 +112,13 @@ TEST(Fold2Reuse, ColoursStayPerInstance) {
   ASSERT_EQ(f.result.error, "");
   const TriMesh& m = f.result.mesh;
   EXPECT_EQ(f.result.stats.transformReuses, 6u);  // 3 red images, 3 blue images
-  ASSERT_EQ(m.materials.size(), 3u);  // default, red, blue
+  ASSERT_EQ(m.materials.size(), 3u);              // default, red, blue
   ASSERT_EQ(m.triangleMaterial.size(), m.triangles.size());
   std::set<uint32_t> left, right;
   for (size_t t = 0; t < m.triangles.size(); ++t) {
     double x = (m.vertices[m.triangles[t][0]][0] + m.vertices[m.triangles[t][1]][0] +
-                m.vertices[m.triangles[t][2]][0]) / 3;
+                m.vertices[m.triangles[t][2]][0]) /
+               3;
     (x < 40 ? left : right).insert(m.triangleMaterial[t]);
   }
   ASSERT_EQ(left.size(), 1u);
