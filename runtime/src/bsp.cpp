@@ -125,7 +125,7 @@ void FlipPoly(Poly* p) {
   p->support = Flip(p->support);
   const size_t n = p->v.size();
   std::reverse(p->v.begin(), p->v.end());
-  std::vector<HalfSpace> e(n);
+  SmallVec<HalfSpace, 8> e(n);
   for (size_t k = 0; k < n; ++k) e[k] = p->e[(2 * n - 2 - k) % n];
   p->e.swap(e);
 }

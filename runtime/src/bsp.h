@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "geometry.h"
+#include "small_vec.h"
 
 namespace bspcsg::kernel {
 
@@ -54,8 +55,8 @@ class NodeArena {
 struct Poly {
   HalfSpace support;
   uint32_t tag;  // material of the source face
-  std::vector<VertexId> v;
-  std::vector<HalfSpace> e;
+  SmallVec<VertexId, 8> v;
+  SmallVec<HalfSpace, 8> e;
 };
 
 enum class PolySide : uint8_t { kBack, kFront, kSpanning, kCoplanar };

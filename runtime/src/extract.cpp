@@ -39,10 +39,8 @@ struct Extractor {
     p->v = {corner(iLo, jLo), corner(iHi, jLo), corner(iHi, jHi), corner(iLo, jHi)};
     p->e = {jLo, iHi, jHi, iLo};
     if (P.n[k] < 0) {  // the normal points to −k: the same cycle is clockwise around it
-      std::vector<VertexId> v = {p->v[0], p->v[3], p->v[2], p->v[1]};
-      std::vector<HalfSpace> e = {iLo, jHi, iHi, jLo};
-      p->v.swap(v);
-      p->e.swap(e);
+      p->v = {p->v[0], p->v[3], p->v[2], p->v[1]};
+      p->e = {iLo, jHi, iHi, jLo};
     }
     return onBox || (Keep(p, core.box[2 * k]) && Keep(p, core.box[2 * k + 1]));
   }
