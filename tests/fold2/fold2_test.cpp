@@ -61,24 +61,32 @@ TEST(Fold2Reuse, EightTranslatedAndOneMirroredCopyOfABooleanBuiltOnce) {
   std::string script = std::string(kPart) +
                        "for (i = [0 : 7]) translate([i * 10, 0, 0]) part();\n"
                        "translate([-10, 0, 0]) mirror([1, 0, 0]) part();\n";
-  Folded f = FoldScript(script);
-  ASSERT_TRUE(f.evaluated);
-  ASSERT_EQ(f.result.error, "");
-  const FoldStats& s = f.result.stats;
-  EXPECT_EQ(s.transformReuses, 8u);  // 7 translations and the mirror of the first instance
-  EXPECT_EQ(s.transformFallbacks, 0u);
-  EXPECT_EQ(s.leaves, 2u);  // the block and the hole, once
-  EXPECT_TRUE(CheckEdges(f.result.mesh).ClosedManifold());
-  EXPECT_NEAR(Volume(f.result.mesh), 9 * 48.0, 1e-9);
-  // The mirrored copy lies in x ∈ [-14, -10], the others in [10 i, 10 i + 4].
-  double lo = 1e300, hi = -1e300;
-  for (const Vec3& v : f.result.mesh.vertices) lo = std::min(lo, v[0]), hi = std::max(hi, v[0]);
-  EXPECT_EQ(lo, -14.0);
-  EXPECT_EQ(hi, 74.0);
+  std::string first;
+  for (int jobs : {1, 3}) {  // the images' source is imported by several tasks at once
+    FoldOptions o;
+    o.jobs = jobs;
+    Folded f = FoldScript(script, o);
+    ASSERT_TRUE(f.evaluated);
+    ASSERT_EQ(f.result.error, "");
+    const FoldStats& s = f.result.stats;
+    EXPECT_EQ(s.transformReuses, 8u);  // 7 translations and the mirror of the first instance
+    EXPECT_EQ(s.transformFallbacks, 0u);
+    EXPECT_EQ(s.leaves, 2u);  // the block and the hole, once
+    EXPECT_TRUE(CheckEdges(f.result.mesh).ClosedManifold());
+    EXPECT_NEAR(Volume(f.result.mesh), 9 * 48.0, 1e-9);
+    // The mirrored copy lies in x ∈ [-14, -10], the others in [10 i, 10 i + 4].
+    double lo = 1e300, hi = -1e300;
+    for (const Vec3& v : f.result.mesh.vertices) lo = std::min(lo, v[0]), hi = std::max(hi, v[0]);
+    EXPECT_EQ(lo, -14.0);
+    EXPECT_EQ(hi, 74.0);
+    std::string off = Encode(f.result.mesh, "x.off");
+    if (jobs == 1) first = off;
+    EXPECT_TRUE(off == first);
+  }
 }
 
 TEST(Fold2Reuse, NonGridTranslationsAreBuiltSeparately) {
-  // 0.1 is no multiple of a power-of-two grid step: each copy is built from its own mesh.
+  // 5.1 is no multiple of a power-of-two grid step: each copy is built from its own mesh.
   std::string script =
       std::string(kPart) + "for (i = [0 : 3]) translate([i * 5.1, 0, 0]) part();\n";
   Folded f = FoldScript(script);
