@@ -252,6 +252,14 @@ class Executor {
     for (const Value& v : values_) c.Add(v.counts);
     return c;
   }
+  // Summed run time of the tasks, and of the longest chain of dependent ones (the bound on any
+  // number of threads).
+  double SecondsTasks() const {
+    double s = 0;
+    for (const Value& v : values_) s += v.seconds;
+    return s;
+  }
+  double SecondsChain(int t) const { return values_[t].chain; }
   // Kernel statistics summed over every kernel (live ones included).
   KernelStats Stats() {
     KernelStats s = freed_;
@@ -268,6 +276,8 @@ class Executor {
     std::mutex importing;  // imports from one kernel are serialised (kernels are not thread-safe)
     std::string error;
     TaskCounts counts;
+    double seconds = 0;  // this task's run time
+    double chain = 0;    // the longest chain of dependent tasks ending with this one
   };
 
   void Work() {
@@ -328,6 +338,17 @@ class Executor {
   }
 
   bool RunTask(int t) {
+    double t0 = Now();
+    bool ok = RunTaskTimed(t);
+    Value& v = values_[t];
+    v.seconds = Now() - t0;
+    v.chain = v.seconds;
+    for (int o : {tasks_[t].a, tasks_[t].b})
+      if (o >= 0) v.chain = std::max(v.chain, v.seconds + values_[o].chain);
+    return ok;
+  }
+
+  bool RunTaskTimed(int t) {
     const Task& T = tasks_[t];
     Value& out = values_[t];
     if (T.kind == Task::kBuild) {
@@ -1026,6 +1047,8 @@ class Folder {
     stats.transformReuses = counts.reuses;
     stats.transformFallbacks = counts.fallbacks;
     stats.tasks = tasks.size();
+    stats.secondsTasks = exec.SecondsTasks();
+    stats.secondsCriticalPath = exec.SecondsChain(top);
     stats.sizes = kernel.Sizes(s);
     stats.kernel = exec.Stats();
     stats.gridStep = step;

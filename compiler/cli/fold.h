@@ -30,6 +30,9 @@ struct FoldStats {
   KernelStats kernel;
   double gridStep = 0;
   double secondsLower = 0, secondsFold = 0;
+  // Run time of all tasks summed, and of the longest chain of dependent tasks: with enough idle
+  // cores the tasks take about secondsCriticalPath (secondsFold adds the final ToMesh).
+  double secondsTasks = 0, secondsCriticalPath = 0;
 };
 
 struct FoldResult {
