@@ -33,13 +33,16 @@ void PrintStats(const FoldResult& r) {
                "stats: BSP uncollapsed %llu, collapsed %llu (%.1f%% reduced), height %u\n"
                "stats: LP calls %llu (witness %llu, solves %llu), pruned %llu, uncertified %llu\n"
                "stats: output %zu triangles, %zu vertices\n"
-               "stats: time lower %.3fs, build %.3fs, merge %.3fs, boundary %.3fs, mesh %.3fs\n",
+               "stats: time lower %.3fs, build %.3fs, merge %.3fs, boundary %.3fs, mesh %.3fs\n"
+               "stats: %zu tasks (%zu instances as exact grid images), task time %.3fs, critical "
+               "path %.3fs, fold %.3fs\n",
                s.gridStep, s.leaves, s.booleans, (unsigned long long)s.sizes.treeSize,
                (unsigned long long)s.sizes.collapsedSize, reduced, s.sizes.height,
                (unsigned long long)k.lpCalls, (unsigned long long)k.lpWitnessHits,
                (unsigned long long)k.lpSolves, (unsigned long long)k.prunedRegions,
                (unsigned long long)k.uncertified, r.mesh.triangles.size(), r.mesh.vertices.size(),
-               s.secondsLower, k.secondsBuild, k.secondsMerge, k.secondsBoundary, k.secondsMesh);
+               s.secondsLower, k.secondsBuild, k.secondsMerge, k.secondsBoundary, k.secondsMesh,
+               s.tasks, s.transformReuses, s.secondsTasks, s.secondsCriticalPath, s.secondsFold);
 }
 
 // The back ends' options from the command line (--camera and --imgsize were checked when the
