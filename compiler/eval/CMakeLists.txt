@@ -12,4 +12,5 @@ add_library(bspcsg_eval
 target_include_directories(bspcsg_eval
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bspcsg_eval PUBLIC bspcsg_front bspcsg_runtime Threads::Threads)
+# bspcsg_geom: text() and surface() geometry is computed while evaluating (geom/text.h).
+target_link_libraries(bspcsg_eval PUBLIC bspcsg_front bspcsg_runtime bspcsg_geom Threads::Threads)

@@ -109,6 +109,7 @@ std::string MakeKey(NodeKind kind, const NodeParams& p, const std::vector<const 
   k += p.chamfer ? "C" : "-";
   k += p.cut ? "X" : "-";
   k += "|" + p.file + "|" + p.fileAsWritten + "|" + p.layer + "|";
+  k += p.csgText + "|";
   for (double d : p.origin) KeyNum(k, d);
   k += "#";
   for (const Node* c : children) k += std::to_string(c->id) + ",";
@@ -181,6 +182,7 @@ std::string Quote(const std::string& s) { return "\"" + s + "\""; }
 
 std::string NodeText(const Node& n) {
   const NodeParams& p = n.params;
+  if (!p.csgText.empty()) return p.csgText;  // text(), surface(): the builtin's own form
   std::string s = NodeKindName(n.kind);
   s += "(";
   switch (n.kind) {

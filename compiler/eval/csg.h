@@ -82,6 +82,9 @@ struct NodeParams {
   std::string layer;                          // import
   std::array<double, 2> origin{0, 0};         // import
   double importScale = 1;                     // import
+  // text, surface, 2D import: the node's .csg text when its geometry was computed by the
+  // evaluator (kind kPolygon/kPolyhedron, or kGroup when empty); printed instead of the kind's.
+  std::string csgText;
 };
 
 enum NodeFlags : uint8_t { kFlagNone = 0, kFlagHighlight = 1, kFlagBackground = 2 };

@@ -7,6 +7,7 @@
 #include <initializer_list>
 
 #include "colors.h"
+#include "geom/text.h"
 #include "interp.h"
 
 namespace bspcsg::eval {
@@ -107,6 +108,19 @@ Mat4 Mul(const Mat4& a, const Mat4& b) {
       r[i][j] = s;
     }
   return r;
+}
+
+// A computed 2D shape (text, 2D import) as polygon() parameters: every outline one path.
+void ShapeToPolygon(const geom::Polygon2d& shape, NodeParams* np) {
+  np->hasPaths = true;
+  for (const geom::Outline2d& o : shape.outlines) {
+    std::vector<int64_t> path;
+    for (const geom::Vec2& v : o.vertices) {
+      path.push_back(static_cast<int64_t>(np->points.size()));
+      np->points.push_back({v[0], v[1], 0});
+    }
+    np->faces.push_back(std::move(path));
+  }
 }
 
 }  // namespace
@@ -551,7 +565,38 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     if (Num(p.Get("scale"), &s) && s > 0) np.importScale = s;
     return leaf(NodeKind::kImport);
   }
-  if (name == "text" || name == "surface") Fail(loc, name + "() is not supported by bspcsg");
+  if (name == "text") {
+    // OpenSCAD 2021.01 TextModule: string parameters that are not strings take their default;
+    // the shape is computed here and becomes a polygon node printed as text(...).
+    Params p(*this, loc, args, {"text", "size", "font"},
+             {"direction", "language", "script", "halign", "valign", "spacing"});
+    auto str = [&](const char* key, const char* dflt) {
+      const Value* v = p.Get(key);
+      return v && v->IsString() ? v->AsString() : std::string(dflt);
+    };
+    geom::TextParams tp;
+    Fragments f = FragmentsAt(scope);
+    tp.fn = f.fn, tp.fa = f.fa, tp.fs = f.fs;
+    if (!Num(p.Get("size"), &tp.size)) tp.size = 10;
+    if (!Num(p.Get("spacing"), &tp.spacing)) tp.spacing = 1;
+    tp.text = str("text", "");
+    tp.font = str("font", "");
+    tp.direction = str("direction", "");
+    tp.language = str("language", "en");
+    tp.script = str("script", "");
+    tp.halign = str("halign", "left");
+    tp.valign = str("valign", "baseline");
+    geom::DetectTextProperties(&tp);
+    std::string warning;
+    geom::Result<geom::Polygon2d> shape = geom::RenderText(tp, &warning);
+    if (!shape.Ok()) Fail(loc, shape.error);
+    if (!warning.empty()) Warning(loc, warning);
+    np.csgText = geom::TextCsg(tp);
+    if (shape.value.Empty()) return dag.Make(NodeKind::kGroup, std::move(np), {}, kFlagNone, 0, loc);
+    ShapeToPolygon(shape.value, &np);
+    return dag.Make(NodeKind::kPolygon, std::move(np), {}, kFlagNone, 0, loc);
+  }
+  if (name == "surface") Fail(loc, name + "() is not supported by bspcsg");
   for (const char* removed :
        {"import_stl", "import_off", "import_dxf", "dxf_linear_extrude", "dxf_rotate_extrude"}) {
     if (name == removed)

@@ -2,6 +2,8 @@
 # 2D geometry goes through Clipper 1 (Debian libpolyclipping-dev), the library OpenSCAD 2021.01 uses.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+# text(): fontconfig + FreeType + HarfBuzz, the libraries OpenSCAD 2021.01 renders text with.
+pkg_check_modules(FONTS REQUIRED IMPORTED_TARGET freetype2 harfbuzz fontconfig)
 find_package(Boost REQUIRED)
 add_library(bspcsg_geom
   fragments.cpp
@@ -15,7 +17,9 @@ add_library(bspcsg_geom
   hull3d.cpp
   minkowski.cpp
   resize.cpp
+  text.cpp
 )
 target_include_directories(bspcsg_geom
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
-target_link_libraries(bspcsg_geom PUBLIC bspcsg_runtime PRIVATE PkgConfig::POLYCLIPPING Boost::headers)
+target_link_libraries(bspcsg_geom PUBLIC bspcsg_runtime PRIVATE PkgConfig::POLYCLIPPING PkgConfig::FONTS
+                      Boost::headers)

@@ -157,10 +157,10 @@ TEST(Files, ImportNeedsSupportedFormat) {
             "imports STL, OFF, OBJ and PLY)\n");
 }
 
-TEST(Files, TextIsNotSupported) {
-  auto r = RunScript("text(\"hi\");");
+TEST(Files, SurfaceIsNotSupported) {  // text() is supported since tests/text2
+  auto r = RunScript("surface(\"hi.dat\");");
   EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.diagnostics, "t.scad:1:1: error: text() is not supported by bspcsg\n");
+  EXPECT_EQ(r.diagnostics, "t.scad:1:1: error: surface() is not supported by bspcsg\n");
 }
 
 }  // namespace
