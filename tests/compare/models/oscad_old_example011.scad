@@ -1,0 +1,32 @@
+// From OpenSCAD 2021.01's examples (Old/example011.scad, Debian package openscad), CC0 public domain
+// as stated below; compared with OpenSCAD by tests/compare.
+echo(version=version());
+
+polyhedron(
+  points = [
+    [10, 0, 0],
+    [0, 10, 0],
+    [-10, 0, 0],
+    [0, -10, 0],
+    [0, 0, 10]
+  ],
+  triangles = [
+    [0, 1, 2, 3],
+    [4, 1, 0],
+    [4, 2, 1],
+    [4, 3, 2],
+    [4, 0, 3]
+  ]
+);
+
+// Written by Clifford Wolf <clifford@clifford.at> and Marius
+// Kintel <marius@kintel.net>
+//
+// To the extent possible under law, the author(s) have dedicated all
+// copyright and related and neighboring rights to this software to the
+// public domain worldwide. This software is distributed without any
+// warranty.
+//
+// You should have received a copy of the CC0 Public Domain
+// Dedication along with this software.
+// If not, see <http://creativecommons.org/publicdomain/zero/1.0/>.

@@ -1,0 +1,23 @@
+// From OpenSCAD 2021.01's examples (Old/example014.scad, Debian package openscad), CC0 public domain
+// as stated below; compared with OpenSCAD by tests/compare.
+echo(version=version());
+
+intersection_for(i = [
+      [0, 0, 0],
+      [10, 20, 300],
+      [200, 40, 57],
+      [20, 88, 57]
+    ])
+  rotate(i) cube([100, 20, 20], center = true);
+
+// Written by Clifford Wolf <clifford@clifford.at> and Marius
+// Kintel <marius@kintel.net>
+//
+// To the extent possible under law, the author(s) have dedicated all
+// copyright and related and neighboring rights to this software to the
+// public domain worldwide. This software is distributed without any
+// warranty.
+//
+// You should have received a copy of the CC0 Public Domain
+// Dedication along with this software.
+// If not, see <http://creativecommons.org/publicdomain/zero/1.0/>.
