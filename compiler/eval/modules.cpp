@@ -7,6 +7,7 @@
 #include <initializer_list>
 
 #include "colors.h"
+#include "geom/surface.h"
 #include "geom/text.h"
 #include "interp.h"
 
@@ -596,7 +597,39 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     ShapeToPolygon(shape.value, &np);
     return dag.Make(NodeKind::kPolygon, std::move(np), {}, kFlagNone, 0, loc);
   }
-  if (name == "surface") Fail(loc, name + "() is not supported by bspcsg");
+  if (name == "surface") {
+    // OpenSCAD 2021.01 SurfaceModule: center/invert only when boolean, convexity when a
+    // number; the solid is built here and becomes a polyhedron node printed as surface(...).
+    Params p(*this, loc, args, {"file", "center", "convexity"}, {"invert"});
+    Value f = p.Or("file");
+    if (!f.IsString() || f.AsString().empty()) Fail(loc, "surface() needs a file name");
+    std::string written = f.AsString();
+    std::filesystem::path path(written);
+    if (path.is_relative() && loc.file != kNoFile) {
+      const std::string& dir = sources_.Dir(loc.file);
+      if (!dir.empty()) path = std::filesystem::path(dir) / path;
+    }
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+      Fail(loc, "surface(\"" + written + "\"): cannot open file '" + path.string() + "'");
+    NoteFileRead(path.string());
+    const Value* c = p.Get("center");
+    const Value* inv = p.Get("invert");
+    bool center = c && c->IsBool() && c->AsBool();
+    bool invert = inv && inv->IsBool() && inv->AsBool();
+    std::string warning;
+    geom::Result<geom::HeightMap> map = geom::ReadHeightMap(path.string(), invert, &warning);
+    if (!map.Ok()) Fail(loc, map.error);
+    if (!warning.empty()) Warning(loc, warning);
+    geom::SurfaceMesh mesh = geom::SurfaceSolid(map.value, center);
+    np.csgText = "surface(file = \"" + written + "\", center = " + (center ? "true" : "false") +
+                 ", invert = " + (invert ? "true" : "false") + ", timestamp = 0)";
+    np.convexity = Convexity(p, 1);
+    if (mesh.faces.empty()) return dag.Make(NodeKind::kGroup, std::move(np), {}, kFlagNone, 0, loc);
+    np.points = std::move(mesh.points);
+    np.faces = std::move(mesh.faces);
+    return dag.Make(NodeKind::kPolyhedron, std::move(np), {}, kFlagNone, 0, loc);
+  }
   for (const char* removed :
        {"import_stl", "import_off", "import_dxf", "dxf_linear_extrude", "dxf_rotate_extrude"}) {
     if (name == removed)

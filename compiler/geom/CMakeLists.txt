@@ -18,6 +18,7 @@ add_library(bspcsg_geom
   minkowski.cpp
   resize.cpp
   text.cpp
+  surface.cpp
 )
 target_include_directories(bspcsg_geom
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)

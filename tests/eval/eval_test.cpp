@@ -157,10 +157,12 @@ TEST(Files, ImportNeedsSupportedFormat) {
             "imports STL, OFF, OBJ and PLY)\n");
 }
 
-TEST(Files, SurfaceIsNotSupported) {  // text() is supported since tests/text2
-  auto r = RunScript("surface(\"hi.dat\");");
+TEST(Files, SurfaceNeedsItsFile) {  // text() and surface() are tested in tests/text2
+  auto r = RunScript("surface(\"/nonexistent/hi.dat\");");
   EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.diagnostics, "t.scad:1:1: error: surface() is not supported by bspcsg\n");
+  EXPECT_EQ(r.diagnostics,
+            "t.scad:1:1: error: surface(\"/nonexistent/hi.dat\"): cannot open file "
+            "'/nonexistent/hi.dat'\n");
 }
 
 }  // namespace
