@@ -33,34 +33,9 @@ struct Clipper {
     out->push_back(std::move(f));
   }
 
-  void Descend(Poly f, NodeId nf, NodeId nb) {
-    Poly back, front;
-    for (;;) {
-      NodeId n = !IsLeaf(nf) ? nf : nb;
-      if (IsLeaf(n)) {
-        Emit(std::move(f), nf, nb);
-        return;
-      }
-      const Node N = core.nodes.Get(n);
-      const HalfSpace h = N.plane << 1;
-      if (PlaneOf(f.support) == N.plane) {  // coplanar: the two sides part here
-        if (nf == n) nf = core.nodes.InFront(n, f.support);
-        if (nb == n) nb = core.nodes.Behind(n, f.support);
-        continue;
-      }
-      PolySide side = SplitPoly(f, h, core.verts, &back, &front);
-      auto step = [&](NodeId cur, NodeId child) { return cur == n ? child : cur; };
-      if (side == PolySide::kBack) {
-        nf = step(nf, N.below), nb = step(nb, N.below);
-      } else if (side == PolySide::kFront) {
-        nf = step(nf, N.above), nb = step(nb, N.above);
-      } else {
-        Descend(std::move(back), step(nf, N.below), step(nb, N.below));
-        f = std::move(front);
-        back = Poly(), front = Poly();
-        nf = step(nf, N.above), nb = step(nb, N.above);
-      }
-    }
+  bool operator()(Poly&& f, NodeId vFront, NodeId vBack) {
+    Emit(std::move(f), vFront, vBack);
+    return true;
   }
 };
 }  // namespace
@@ -68,47 +43,15 @@ struct Clipper {
 void ClipBoundary(Core& core, const std::vector<Poly>& faces, NodeId other, OpTable op,
                   bool facesAreA, std::vector<Poly>* out) {
   Clipper c{core, op, facesAreA, out};
-  for (const Poly& f : faces) c.Descend(f, other, other);
+  for (const Poly& f : faces) DescendTwoSided(core, f, other, other, c);
 }
 
-namespace {
-// Same descent, no output: false as soon as a piece of a face does not separate OUT in front
-// from IN behind in `root` (the face's solid and the tree disagree there).
-struct Checker {
-  const Core& core;
-  bool Descend(Poly f, NodeId nf, NodeId nb) {
-    Poly back, front;
-    for (;;) {
-      NodeId n = !IsLeaf(nf) ? nf : nb;
-      if (IsLeaf(n)) return nf == kOut && nb == kIn;
-      const Node N = core.nodes.Get(n);
-      if (PlaneOf(f.support) == N.plane) {
-        if (nf == n) nf = core.nodes.InFront(n, f.support);
-        if (nb == n) nb = core.nodes.Behind(n, f.support);
-        continue;
-      }
-      // The split may add intersection vertices to the table: harmless (they are exact).
-      PolySide side = SplitPoly(f, N.plane << 1, const_cast<VertexTable&>(core.verts), &back, &front);
-      auto step = [&](NodeId cur, NodeId child) { return cur == n ? child : cur; };
-      if (side == PolySide::kBack) {
-        nf = step(nf, N.below), nb = step(nb, N.below);
-      } else if (side == PolySide::kFront) {
-        nf = step(nf, N.above), nb = step(nb, N.above);
-      } else {
-        if (!Descend(std::move(back), step(nf, N.below), step(nb, N.below))) return false;
-        f = std::move(front);
-        back = Poly(), front = Poly();
-        nf = step(nf, N.above), nb = step(nb, N.above);
-      }
-    }
-  }
-};
-}  // namespace
-
 bool BoundaryMatchesTree(Core& core, const std::vector<Poly>& faces, NodeId root) {
-  Checker c{core};
+  // Same descent, no output: false as soon as a piece of a face does not separate OUT in front
+  // from IN behind (the face's solid and the tree disagree there).
+  auto consistent = [](Poly&&, NodeId vFront, NodeId vBack) { return vFront == kOut && vBack == kIn; };
   for (const Poly& f : faces)
-    if (!c.Descend(f, root, root)) return false;
+    if (!DescendTwoSided(core, f, root, root, consistent)) return false;
   return true;
 }
 

@@ -57,41 +57,12 @@ struct Extractor {
     return false;
   }
 
-  void Emit(Poly&& f, NodeId vFront, NodeId vBack) {
-    if (vFront == vBack) return;
+  // At a leaf of the descent: keep the pieces whose two sides differ, facing the OUT side.
+  bool operator()(Poly&& f, NodeId vFront, NodeId vBack) {
+    if (vFront == vBack) return true;
     if (vBack == kOut) FlipPoly(&f);
     out->push_back(std::move(f));
-  }
-
-  // Two-sided descent (boundary.cpp): nf / nb follow the points just in front / behind f.
-  void Descend(Poly f, NodeId nf, NodeId nb) {
-    Poly back, front;
-    for (;;) {
-      NodeId n = !IsLeaf(nf) ? nf : nb;
-      if (IsLeaf(n)) {
-        Emit(std::move(f), nf, nb);
-        return;
-      }
-      const Node N = core.nodes.Get(n);
-      const HalfSpace h = N.plane << 1;
-      if (PlaneOf(f.support) == N.plane) {
-        if (nf == n) nf = core.nodes.InFront(n, f.support);
-        if (nb == n) nb = core.nodes.Behind(n, f.support);
-        continue;
-      }
-      PolySide side = SplitPoly(f, h, core.verts, &back, &front);
-      auto step = [&](NodeId cur, NodeId child) { return cur == n ? child : cur; };
-      if (side == PolySide::kBack) {
-        nf = step(nf, N.below), nb = step(nb, N.below);
-      } else if (side == PolySide::kFront) {
-        nf = step(nf, N.above), nb = step(nb, N.above);
-      } else {
-        Descend(std::move(back), step(nf, N.below), step(nb, N.below));
-        f = std::move(front);
-        back = Poly(), front = Poly();
-        nf = step(nf, N.above), nb = step(nb, N.above);
-      }
-    }
+    return true;
   }
 
   void Walk(NodeId n) {
@@ -104,7 +75,7 @@ struct Extractor {
       Poly p;
       bool alive = BoxSection(h, &p);
       for (size_t i = 0; alive && i < path.size(); ++i) alive = Keep(&p, path[i]);
-      if (alive) Descend(std::move(p), n, n);
+      if (alive) DescendTwoSided(core, std::move(p), n, n, *this);
     }
     path.push_back(h);  // below: behind h
     Walk(N.below);
@@ -126,7 +97,7 @@ std::vector<Poly> ExtractBoundary(Core& core, NodeId root, const std::vector<Pol
     Poly p;
     x.BoxSection(b & ~1u, &p, true);
     if (IsFlipped(b)) FlipPoly(&p);  // made on the unflipped plane: face out of the box
-    x.Descend(std::move(p), kOut, root);
+    DescendTwoSided(core, std::move(p), kOut, root, x);
   }
   return out;
 }

@@ -49,6 +49,38 @@ NodeId ComplementTree(Core& core, NodeId a);
 // Uncollapsed tree size, distinct reachable nodes and height of the tree under root.
 SolidSizes TreeSizes(const Core& core, NodeId root);
 
+// Two-sided descent (Naylor et al. 1990) of polygon f in a tree: nf / nb follow the points just
+// in front of / just behind f. Away from the tree's planes both move together, f split where a
+// plane spans it; on a node plane coplanar with f they part. At the leaves calls
+// leaf(piece, vFront, vBack); stops as soon as leaf returns false (and returns false).
+template <class Leaf>
+bool DescendTwoSided(Core& core, Poly f, NodeId nf, NodeId nb, Leaf& leaf) {
+  Poly back, front;
+  for (;;) {
+    NodeId n = !IsLeaf(nf) ? nf : nb;
+    if (IsLeaf(n)) return leaf(std::move(f), nf, nb);
+    const Node N = core.nodes.Get(n);
+    if (PlaneOf(f.support) == N.plane) {  // coplanar: the two sides part here
+      if (nf == n) nf = core.nodes.InFront(n, f.support);
+      if (nb == n) nb = core.nodes.Behind(n, f.support);
+      continue;
+    }
+    PolySide side = SplitPoly(f, N.plane << 1, core.verts, &back, &front);
+    auto step = [&](NodeId cur, NodeId child) { return cur == n ? child : cur; };
+    if (side == PolySide::kBack) {
+      nf = step(nf, N.below), nb = step(nb, N.below);
+    } else if (side == PolySide::kFront) {
+      nf = step(nf, N.above), nb = step(nb, N.above);
+    } else {
+      if (!DescendTwoSided(core, std::move(back), step(nf, N.below), step(nb, N.below), leaf))
+        return false;
+      f = std::move(front);
+      back = Poly(), front = Poly();
+      nf = step(nf, N.above), nb = step(nb, N.above);
+    }
+  }
+}
+
 // Fragments of ∂A kept in ∂(A op B) (asA) or of ∂B (B's faces, classified in A's tree).
 void ClipBoundary(Core& core, const std::vector<Poly>& faces, NodeId other, OpTable op,
                   bool facesAreA, std::vector<Poly>* out);
