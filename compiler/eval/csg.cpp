@@ -306,7 +306,8 @@ void DumpTree(std::string& out, const Node& n, int depth) {
   if (n.Highlight()) out += '#';
   out.append(depth, '\t');
   out += NodeText(n);
-  if (n.children.empty()) {
+  // A node with its own .csg text (text, surface, DXF import and extrude(file=)) is a leaf there.
+  if (n.children.empty() || !n.params.csgText.empty()) {
     out += ";\n";
     return;
   }

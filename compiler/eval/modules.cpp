@@ -7,6 +7,7 @@
 #include <initializer_list>
 
 #include "colors.h"
+#include "geom/dxf.h"
 #include "geom/surface.h"
 #include "geom/text.h"
 #include "interp.h"
@@ -158,6 +159,30 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     if (np.frag.fa < kMinFragmentSetting) np.frag.fa = kMinFragmentSetting;
     if (np.frag.fs < kMinFragmentSetting) np.frag.fs = kMinFragmentSetting;
     return dag.Make(k, std::move(np), {}, kFlagNone, 0, loc);
+  };
+  // DXF input (import, linear_extrude(file=), rotate_extrude(file=)): the file resolved next to
+  // the script, read into a polygon node (kGroup when empty) carrying `csgText`.
+  auto dxfNode = [&](const std::string& what, const std::string& written,
+                     const geom::DxfOptions& opt, std::string csgText) -> const Node* {
+    std::filesystem::path path(written);
+    if (path.is_relative() && loc.file != kNoFile) {
+      const std::string& dir = sources_.Dir(loc.file);
+      if (!dir.empty()) path = std::filesystem::path(dir) / path;
+    }
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+      Fail(loc, what + "(\"" + written + "\"): cannot open file '" + path.string() + "'");
+    NoteFileRead(path.string());
+    std::vector<std::string> warnings;
+    geom::Result<geom::Polygon2d> shape = geom::ReadDxf(path.string(), opt, &warnings);
+    if (!shape.Ok()) Fail(loc, shape.error);
+    for (const std::string& w : warnings) Warning(loc, w);
+    NodeParams poly;
+    poly.csgText = std::move(csgText);
+    if (shape.value.Empty())
+      return dag.Make(NodeKind::kGroup, std::move(poly), {}, kFlagNone, 0, loc);
+    ShapeToPolygon(shape.value, &poly);
+    return dag.Make(NodeKind::kPolygon, std::move(poly), {}, kFlagNone, 0, loc);
   };
 
   if (name == "group") return make(NodeKind::kGroup);
@@ -468,8 +493,6 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
       if (p.Has(n))
         Warning(loc, std::string("linear_extrude(): parameter '") + n +
                          "' is not supported by OpenSCAD 2021.01, ignored");
-    if (p.Or("file").IsString())
-      Fail(loc, "linear_extrude(file=...) is not supported (DXF import)");
     np.height = h > 0 ? h : 0;  // printed (and built) as 0: empty
     const Value* c = p.Get("center");
     np.center = c && c->IsBool() && c->AsBool();
@@ -492,13 +515,34 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
       s2[0] = s2[1] = 1;
     }
     np.scale2 = {std::max(0.0, s2[0]), std::max(0.0, s2[1])};
+    if (p.Or("file").IsString()) {
+      // DEPRECATED 2021.01 form: the DXF replaces the children; printed with its file prefix.
+      Warning(SourceLoc{},
+              "DEPRECATED: Support for reading files in linear_extrude will be removed in future "
+              "releases. Use a child import() instead.");
+      std::string written = p.Or("file").AsString();
+      geom::DxfOptions opt;
+      Value layer = p.Or("layer");
+      if (layer.IsString()) opt.layer = layer.AsString();
+      double o[2] = {0, 0};
+      if (VecN(p.Or("origin"), 2, o)) opt.originX = o[0], opt.originY = o[1];
+      opt.fp = {np.frag.fn, std::max(np.frag.fs, kMinFragmentSetting),
+                std::max(np.frag.fa, kMinFragmentSetting)};
+      Node shown;
+      shown.kind = NodeKind::kLinearExtrude;
+      shown.params = np;
+      std::string text = NodeText(shown);
+      text = "linear_extrude(file = \"" + written + "\", layer = \"" + opt.layer +
+             "\", origin = [" + FormatNumber(o[0]) + ", " + FormatNumber(o[1]) +
+             "], timestamp = 0, " + text.substr(std::string("linear_extrude(").size());
+      children = {dxfNode("linear_extrude", written, opt, "")};
+      np.csgText = text;
+    }
     return make(NodeKind::kLinearExtrude);
   }
   if (name == "rotate_extrude") {
     Params p(*this, loc, args, {"file", "layer", "origin", "scale"}, {"convexity", "angle"});
     np.frag = FragmentsAt(scope);
-    if (p.Or("file").IsString())
-      Fail(loc, "rotate_extrude(file=...) is not supported (DXF import)");
     double a = 360;
     if (Num(p.Get("angle"), &a) && std::isfinite(a)) {
       if (a <= -360 || a > 360) a = 360;
@@ -508,6 +552,31 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     np.angle = a;
     int64_t cv = Convexity(p, 0);
     np.convexity = cv <= 0 ? 2 : cv;
+    if (p.Or("file").IsString()) {
+      Warning(SourceLoc{},
+              "DEPRECATED: Support for reading files in rotate_extrude will be removed in future "
+              "releases. Use a child import() instead.");
+      std::string written = p.Or("file").AsString();
+      geom::DxfOptions opt;
+      Value layer = p.Or("layer");
+      if (layer.IsString()) opt.layer = layer.AsString();
+      double o[2] = {0, 0};
+      if (VecN(p.Or("origin"), 2, o)) opt.originX = o[0], opt.originY = o[1];
+      double sc;
+      if (Num(p.Get("scale"), &sc) && sc > 0) opt.scale = sc;
+      opt.fp = {np.frag.fn, std::max(np.frag.fs, kMinFragmentSetting),
+                std::max(np.frag.fa, kMinFragmentSetting)};
+      Node shown;
+      shown.kind = NodeKind::kRotateExtrude;
+      shown.params = np;
+      std::string text = NodeText(shown);
+      text = "rotate_extrude(file = \"" + written + "\", layer = \"" + opt.layer +
+             "\", origin = [" + FormatNumber(o[0]) + ", " + FormatNumber(o[1]) +
+             "], scale = " + FormatNumber(opt.scale) + ", timestamp = 0, " +
+             text.substr(std::string("rotate_extrude(").size());
+      children = {dxfNode("rotate_extrude", written, opt, "")};
+      np.csgText = text;
+    }
     return make(NodeKind::kRotateExtrude);
   }
   if (name == "offset") {
@@ -547,9 +616,31 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     }
     std::string ext = path.extension().string();
     for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    if (ext == ".dxf") {
+      // 2D: read now, a polygon node printed as OpenSCAD's import(...) line.
+      np.fileAsWritten = written;
+      Value layer = p.Has("layer") ? p.Or("layer") : p.Or("layername");
+      if (layer.IsString()) np.layer = layer.AsString();
+      np.convexity = std::max<int64_t>(1, Convexity(p, 1));
+      double o[2];
+      if (VecN(p.Or("origin"), 2, o)) np.origin = {o[0], o[1]};
+      double sc;
+      if (Num(p.Get("scale"), &sc) && sc > 0) np.importScale = sc;
+      if (np.frag.fa < kMinFragmentSetting) np.frag.fa = kMinFragmentSetting;
+      if (np.frag.fs < kMinFragmentSetting) np.frag.fs = kMinFragmentSetting;
+      Node shown;
+      shown.kind = NodeKind::kImport;
+      shown.params = np;
+      geom::DxfOptions opt;
+      opt.layer = np.layer;
+      opt.originX = np.origin[0], opt.originY = np.origin[1];
+      opt.scale = np.importScale;
+      opt.fp = {np.frag.fn, np.frag.fs, np.frag.fa};
+      return dxfNode("import", written, opt, NodeText(shown));
+    }
     if (ext != ".stl" && ext != ".off" && ext != ".obj" && ext != ".ply")
       Fail(loc, "import(\"" + written + "\"): unsupported file format '" + ext +
-                    "' (bspcsg imports STL, OFF, OBJ and PLY)");
+                    "' (bspcsg imports STL, OFF, OBJ, PLY and DXF)");
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
       Fail(loc, "import(\"" + written + "\"): cannot open file '" + path.string() + "'");

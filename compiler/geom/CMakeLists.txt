@@ -19,6 +19,7 @@ add_library(bspcsg_geom
   resize.cpp
   text.cpp
   surface.cpp
+  dxf.cpp
 )
 target_include_directories(bspcsg_geom
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)

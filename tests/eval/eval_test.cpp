@@ -150,11 +150,11 @@ TEST(Echo, BinaryOperandsRightFirst) {
 }
 
 TEST(Files, ImportNeedsSupportedFormat) {
-  auto r = RunScript("import(\"model.dxf\");");
+  auto r = RunScript("import(\"model.svg\");");
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.diagnostics,
-            "t.scad:1:1: error: import(\"model.dxf\"): unsupported file format '.dxf' (bspcsg "
-            "imports STL, OFF, OBJ and PLY)\n");
+            "t.scad:1:1: error: import(\"model.svg\"): unsupported file format '.svg' (bspcsg "
+            "imports STL, OFF, OBJ, PLY and DXF)\n");
 }
 
 TEST(Files, SurfaceNeedsItsFile) {  // text() and surface() are tested in tests/text2
