@@ -167,7 +167,11 @@ Result<Polygon2d> ReadDxf(const std::string& path, const DxfOptions& opt,
     data = Trim(data);
     int id;
     if (!ParseInt(idLine, &id)) {
-      warnings->push_back("Illegal ID '" + idLine + "' in \"" + path + "\".");
+      // Shown printable and short: a binary file would otherwise flood the terminal.
+      std::string shown;
+      for (char c : idLine.substr(0, 40)) shown += (c >= 32 && c < 127) ? c : '?';
+      if (idLine.size() > 40) shown += "...";
+      warnings->push_back("Illegal ID '" + shown + "' in \"" + path + "\".");
       break;
     }
     auto coord = [&](double v, double origin) {

@@ -187,6 +187,13 @@ TEST(Dxf2, OriginScaleAndWarnings) {
   EXPECT_EQ(minY, 0);
   ASSERT_EQ(w.size(), 1u);
   EXPECT_EQ(w[0], "Unsupported DXF Entity 'SPLINE' (1) in \"" + p + "\".");
+  // A group code that is not a number ends the reading (binary garbage shown printable).
+  std::string bad = (std::filesystem::temp_directory_path() / "bspcsg_text2" / "bad.dxf").string();
+  std::ofstream(bad) << "0\nSECTION\n2\nENTITIES\n\x7f" << std::string(50, 'E') << "\nx\n";
+  std::vector<std::string> wb;
+  EXPECT_TRUE(Read(bad, {}, &wb).outlines.empty());
+  ASSERT_EQ(wb.size(), 1u);
+  EXPECT_EQ(wb[0], "Illegal ID '?" + std::string(39, 'E') + "...' in \"" + bad + "\".");
 }
 
 TEST(Dxf2, CsgLinesMatchOpenScad) {
