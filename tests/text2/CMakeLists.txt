@@ -10,3 +10,9 @@ add_executable(text2_tests
 target_link_libraries(text2_tests PRIVATE bspcsg_eval bspcsg_geom GTest::gtest_main)
 target_include_directories(text2_tests PRIVATE ${CMAKE_SOURCE_DIR}/compiler ${CMAKE_SOURCE_DIR}/tests)
 gtest_discover_tests(text2_tests DISCOVERY_TIMEOUT 60)
+# The .csg lines of every text/surface/DXF form against OpenSCAD 2021.01 run live (as
+# tests/compare does for geometry).
+add_test(NAME text2.csg_vs_openscad
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/csg_vs_openscad.sh $<TARGET_FILE:bspcsg>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/csg_forms.scad ${CMAKE_CURRENT_BINARY_DIR}/csg)
+set_tests_properties(text2.csg_vs_openscad PROPERTIES TIMEOUT 120)
