@@ -684,7 +684,8 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     if (!shape.Ok()) Fail(loc, shape.error);
     if (!warning.empty()) Warning(loc, warning);
     np.csgText = geom::TextCsg(tp);
-    if (shape.value.Empty()) return dag.Make(NodeKind::kGroup, std::move(np), {}, kFlagNone, 0, loc);
+    if (shape.value.Empty())
+      return dag.Make(NodeKind::kGroup, std::move(np), {}, kFlagNone, 0, loc);
     ShapeToPolygon(shape.value, &np);
     return dag.Make(NodeKind::kPolygon, std::move(np), {}, kFlagNone, 0, loc);
   }

@@ -1,10 +1,10 @@
 // geom/dxf.cpp — DXF reader: group-code pairs → entities → grid-snapped segments → chained
 // paths → outlines. Facts from OpenSCAD 2021.01's DxfData (documentation and source text): the
-// 2^-10 grid (OpenSCAD's coarse grid) with snapping to an occupied neighbour cell, fragments of circles and
-// arcs from get_fragments_from_r (arcs: ceil(n·sweep/360)), ellipses from the major axis vector
-// and ratio, INSERT as scale (41/42), rotation (50) and insertion point, open paths first (from
-// an end no other segment touches), then closed ones, each outline in reverse path order.
-// POLYLINE/VERTEX/SEQEND is read too (OpenSCAD 2021.01 reports it as unsupported).
+// 2^-10 grid (OpenSCAD's coarse grid) with snapping to an occupied neighbour cell, fragments of
+// circles and arcs from get_fragments_from_r (arcs: ceil(n·sweep/360)), ellipses from the major
+// axis vector and ratio, INSERT as scale (41/42), rotation (50) and insertion point, open paths
+// first (from an end no other segment touches), then closed ones, each outline in reverse path
+// order. POLYLINE/VERTEX/SEQEND is read too (OpenSCAD 2021.01 reports it as unsupported).
 #include "geom/dxf.h"
 
 #include <algorithm>
@@ -64,7 +64,7 @@ struct Reader {
   explicit Reader(const DxfOptions& o) : opt(o) {}
   const DxfOptions& opt;
   Grid grid;
-  std::vector<Segment> lines;                                    // entities
+  std::vector<Segment> lines;                                        // entities
   std::map<std::string, std::vector<std::pair<Vec2, Vec2>>> blocks;  // block-local, snapped
   bool inEntities = false, inBlocks = false;
   std::string currentBlock, layer;
@@ -87,8 +87,8 @@ struct Reader {
       lines.push_back({{a, b}});
     }
     if (inBlocks && !currentBlock.empty())
-      blocks[currentBlock].push_back({{a.first * kGrid, a.second * kGrid},
-                                      {b.first * kGrid, b.second * kGrid}});
+      blocks[currentBlock].push_back(
+          {{a.first * kGrid, a.second * kGrid}, {b.first * kGrid, b.second * kGrid}});
   }
 
   int Frags(double r) {

@@ -12,7 +12,7 @@
 namespace bspcsg::geom {
 
 struct DxfOptions {
-  std::string layer;               // "" → every layer
+  std::string layer;                // "" → every layer
   double originX = 0, originY = 0;  // subtracted from entity coordinates (import's origin)
   double scale = 1;                 // applied after the origin
   FragmentParams fp;                // circles, arcs and ellipses

@@ -30,9 +30,8 @@ bool IsPng(const std::string& bytes) {
 
 Result<HeightMap> FromPng(const std::string& path, const std::string& bytes, bool invert) {
   int w = 0, h = 0, channels = 0;
-  unsigned char* px =
-      stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
-                            static_cast<int>(bytes.size()), &w, &h, &channels, 4);
+  unsigned char* px = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
+                                            static_cast<int>(bytes.size()), &w, &h, &channels, 4);
   if (!px) return Result<HeightMap>::Fail("surface(): can't read PNG image '" + path + "'");
   HeightMap m;
   if (static_cast<double>(w) * h > kMaxCells) {
@@ -60,8 +59,7 @@ bool ParseNumber(const std::string& token, double* out) {
   return s && (s >> std::ws).eof();
 }
 
-Result<HeightMap> FromDat(const std::string& text, const std::string& path,
-                          std::string* warning) {
+Result<HeightMap> FromDat(const std::string& text, const std::string& path, std::string* warning) {
   std::map<std::pair<int, int>, double> data;
   int rows = 0, columns = 0;
   std::istringstream in(text);
@@ -82,7 +80,8 @@ Result<HeightMap> FromDat(const std::string& text, const std::string& path,
       double v;
       if (!ParseNumber(token, &v)) {
         if (!in.eof())
-          *warning = "Illegal value in '" + path + "': bad lexical cast: source type value could "
+          *warning = "Illegal value in '" + path +
+                     "': bad lexical cast: source type value could "
                      "not be interpreted as target";
         stop = true;
         break;

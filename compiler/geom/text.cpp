@@ -180,10 +180,10 @@ bool DecodeUtf8(const std::string& s, std::vector<uint32_t>* out) {
 // DrawingCallback: collects the contours of one glyph at the current pen offset.
 struct Outliner {
   int segments = 2;
-  double ox = 0, oy = 0;    // glyph offset (alignment + HarfBuzz offset)
-  double ax = 0, ay = 0;    // accumulated advance
-  double scale = 1;         // size / kBaseSize
-  double px = 0, py = 0;    // pen, in outline units / kOutlineScale
+  double ox = 0, oy = 0;  // glyph offset (alignment + HarfBuzz offset)
+  double ax = 0, ay = 0;  // accumulated advance
+  double scale = 1;       // size / kBaseSize
+  double px = 0, py = 0;  // pen, in outline units / kOutlineScale
   Outline2d current;
   Polygon2d glyph;
 
@@ -277,8 +277,8 @@ void DetectTextProperties(TextParams* p) {
 
 std::string TextCsg(const TextParams& p) {
   std::string s = "text(text = \"" + p.text + "\", size = " + Num6(p.size) +
-                  ", spacing = " + Num6(p.spacing) + ", font = \"" + p.font +
-                  "\", direction = \"" + p.direction + "\", language = \"" + p.language + "\"";
+                  ", spacing = " + Num6(p.spacing) + ", font = \"" + p.font + "\", direction = \"" +
+                  p.direction + "\", language = \"" + p.language + "\"";
   // OpenSCAD 2021.01 leaves the script out when none was given or detected.
   if (!p.script.empty()) s += ", script = \"" + p.script + "\"";
   s += ", halign = \"" + p.halign + "\", valign = \"" + p.valign + "\", $fn = " + Num6(p.fn) +
@@ -372,9 +372,10 @@ Result<Polygon2d> RenderText(const TextParams& p, std::string* warning) {
   } else if (p.valign == "bottom") {
     yOff = descend;
   } else if (p.valign != "baseline") {
-    *warning = "Unknown value for the valign parameter (use \"baseline\", \"bottom\", \"top\" or "
-               "\"center\"): '" +
-               p.valign + "'";
+    *warning =
+        "Unknown value for the valign parameter (use \"baseline\", \"bottom\", \"top\" or "
+        "\"center\"): '" +
+        p.valign + "'";
   }
 
   FT_Outline_Funcs funcs{};

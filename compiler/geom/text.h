@@ -13,13 +13,13 @@ struct TextParams {
   std::string text;
   double size = 10;
   double spacing = 1;
-  std::string font;                // "" → "Liberation Sans:style=Regular" through fontconfig
-  std::string direction;           // "" → detected from the script (ltr, rtl, ttb, btt)
+  std::string font;       // "" → "Liberation Sans:style=Regular" through fontconfig
+  std::string direction;  // "" → detected from the script (ltr, rtl, ttb, btt)
   std::string language = "en";
-  std::string script;              // "" → detected from the text (ISO 15924, e.g. "Latn")
-  std::string halign = "left";     // left, center, right
-  std::string valign = "baseline"; // baseline, bottom, center, top
-  double fn = 0, fa = 12, fs = 2;  // as written; they only set the curve segment count
+  std::string script;               // "" → detected from the text (ISO 15924, e.g. "Latn")
+  std::string halign = "left";      // left, center, right
+  std::string valign = "baseline";  // baseline, bottom, center, top
+  double fn = 0, fa = 12, fs = 2;   // as written; they only set the curve segment count
 };
 
 // OpenSCAD's TextModule: fills an empty `script` from the text's characters (left empty when

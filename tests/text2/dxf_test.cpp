@@ -1,6 +1,8 @@
 // tests/text2/dxf_test.cpp — DXF import: entities (LINE, CIRCLE, ARC, LWPOLYLINE, POLYLINE,
 // ELLIPSE, INSERT), fragments, the 2^-10 grid, layers, origin/scale, warnings and the .csg
 // lines OpenSCAD 2021.01 writes (timestamps aside). Drawings are generated here.
+#include "geom/dxf.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include <sstream>
 
 #include "eval/eval_harness.h"
-#include "geom/dxf.h"
 #include "geom/primitives.h"
 
 namespace bspcsg::geom {
@@ -80,7 +81,10 @@ TEST(Dxf2, LinesChainIntoOneOutline) {
 }
 
 TEST(Dxf2, OpenPathsAreClosedAndLayersFilter) {
-  std::string p = Dxf().Line("open", 0, 0, 4, 0).Line("open", 4, 0, 4, 3).Line("x", 9, 9, 9, 10)
+  std::string p = Dxf()
+                      .Line("open", 0, 0, 4, 0)
+                      .Line("open", 4, 0, 4, 3)
+                      .Line("x", 9, 9, 9, 10)
                       .Write("open.dxf");
   DxfOptions opt;
   opt.layer = "open";
@@ -94,8 +98,16 @@ TEST(Dxf2, OpenPathsAreClosedAndLayersFilter) {
 
 TEST(Dxf2, CircleFragmentsGridAndEvenOdd) {
   std::string p = Dxf()
-                      .Pair(0, "CIRCLE").Pair(8, "c").Pair(10, 20).Pair(20, 3).Pair(40, 4)
-                      .Pair(0, "CIRCLE").Pair(8, "c").Pair(10, 21).Pair(20, 3.5).Pair(40, 1.5)
+                      .Pair(0, "CIRCLE")
+                      .Pair(8, "c")
+                      .Pair(10, 20)
+                      .Pair(20, 3)
+                      .Pair(40, 4)
+                      .Pair(0, "CIRCLE")
+                      .Pair(8, "c")
+                      .Pair(10, 21)
+                      .Pair(20, 3.5)
+                      .Pair(40, 1.5)
                       .Write("circles.dxf");
   Polygon2d raw = Read(p);
   ASSERT_EQ(raw.outlines.size(), 2u);
@@ -110,7 +122,8 @@ TEST(Dxf2, CircleFragmentsGridAndEvenOdd) {
     }
   // Even-odd: the small circle is a hole. Regular polygons' areas (n/2)·r²·sin(2π/n), up to
   // the grid (a point moves by at most 2^-11 per axis).
-  double expected = 13 / 2.0 * 16 * std::sin(2 * M_PI / 13) - 5 / 2.0 * 2.25 * std::sin(2 * M_PI / 5);
+  double expected =
+      13 / 2.0 * 16 * std::sin(2 * M_PI / 13) - 5 / 2.0 * 2.25 * std::sin(2 * M_PI / 5);
   EXPECT_NEAR(SignedArea(Sanitized(raw)), expected, 0.02);
   DxfOptions fine;
   fine.fp.fn = 40;
@@ -121,8 +134,13 @@ TEST(Dxf2, CircleFragmentsGridAndEvenOdd) {
 TEST(Dxf2, ArcWithClosingLine) {
   // Half disc: ARC 270° → 90° (sweep 180°), r = 3 → ceil(10·180/360) = 5 segments, + a LINE.
   std::string p = Dxf()
-                      .Pair(0, "ARC").Pair(8, "d").Pair(10, 0).Pair(20, 0).Pair(40, 3)
-                      .Pair(50, 270).Pair(51, 90)
+                      .Pair(0, "ARC")
+                      .Pair(8, "d")
+                      .Pair(10, 0)
+                      .Pair(20, 0)
+                      .Pair(40, 3)
+                      .Pair(50, 270)
+                      .Pair(51, 90)
                       .Line("d", 0, 3, 0, -3)
                       .Write("arc.dxf");
   Polygon2d raw = Read(p);
@@ -140,8 +158,15 @@ TEST(Dxf2, PolylinesEllipseAndInsert) {
   for (auto [x, y] : {std::pair{0, 0}, {5, 0}, {5, 5}, {2, 7}, {0, 5}})
     d.Pair(0, "VERTEX").Pair(8, "pl").Pair(10, x).Pair(20, y);
   d.Pair(0, "SEQEND");
-  d.Pair(0, "ELLIPSE").Pair(8, "el").Pair(10, 0).Pair(20, 0).Pair(11, 5).Pair(21, 0)
-      .Pair(40, 0.4).Pair(41, 0).Pair(42, 2 * M_PI);
+  d.Pair(0, "ELLIPSE")
+      .Pair(8, "el")
+      .Pair(10, 0)
+      .Pair(20, 0)
+      .Pair(11, 5)
+      .Pair(21, 0)
+      .Pair(40, 0.4)
+      .Pair(41, 0)
+      .Pair(42, 2 * M_PI);
   std::string p = d.Write("poly.dxf");
   auto area = [&](const char* layer) {
     DxfOptions o;
@@ -173,8 +198,13 @@ TEST(Dxf2, PolylinesEllipseAndInsert) {
 
 TEST(Dxf2, OriginScaleAndWarnings) {
   std::string p = Dxf()
-                      .Line("a", 1, 2, 3, 2).Line("a", 3, 2, 3, 5).Line("a", 3, 5, 1, 2)
-                      .Pair(0, "SPLINE").Pair(8, "a").Pair(10, 0).Pair(20, 0)
+                      .Line("a", 1, 2, 3, 2)
+                      .Line("a", 3, 2, 3, 5)
+                      .Line("a", 3, 5, 1, 2)
+                      .Pair(0, "SPLINE")
+                      .Pair(8, "a")
+                      .Pair(10, 0)
+                      .Pair(20, 0)
                       .Write("warn.dxf");
   DxfOptions opt;
   opt.originX = 1, opt.originY = 2, opt.scale = 2;
@@ -182,7 +212,8 @@ TEST(Dxf2, OriginScaleAndWarnings) {
   Polygon2d raw = Read(p, opt, &w);
   EXPECT_DOUBLE_EQ(std::fabs(SignedArea(raw)), 12);  // 3·4/2 scaled by 4
   double minX = 1e9, minY = 1e9;
-  for (const auto& v : raw.outlines[0].vertices) minX = std::min(minX, v[0]), minY = std::min(minY, v[1]);
+  for (const auto& v : raw.outlines[0].vertices)
+    minX = std::min(minX, v[0]), minY = std::min(minY, v[1]);
   EXPECT_EQ(minX, 0);
   EXPECT_EQ(minY, 0);
   ASSERT_EQ(w.size(), 1u);
@@ -197,26 +228,39 @@ TEST(Dxf2, OriginScaleAndWarnings) {
 }
 
 TEST(Dxf2, CsgLinesMatchOpenScad) {
-  std::string p = Dxf().Line("a", 0, 0, 1, 0).Line("a", 1, 0, 1, 1).Line("a", 1, 1, 0, 0)
-                      .Write("csg.dxf");
-  auto r = eval::testing::RunScript(
-      "import(\"" + p + "\", layer=\"a\");\n"
-      "linear_extrude(height=3, file=\"" + p + "\", layer=\"a\");\n"
-      "rotate_extrude(file=\"" + p + "\");\n"
-      "import(file=\"" + p + "\", scale=2, origin=[3,4], $fn=10);\n");
+  std::string p =
+      Dxf().Line("a", 0, 0, 1, 0).Line("a", 1, 0, 1, 1).Line("a", 1, 1, 0, 0).Write("csg.dxf");
+  auto r = eval::testing::RunScript("import(\"" + p +
+                                    "\", layer=\"a\");\n"
+                                    "linear_extrude(height=3, file=\"" +
+                                    p +
+                                    "\", layer=\"a\");\n"
+                                    "rotate_extrude(file=\"" +
+                                    p +
+                                    "\");\n"
+                                    "import(file=\"" +
+                                    p + "\", scale=2, origin=[3,4], $fn=10);\n");
   ASSERT_TRUE(r.ok) << r.diagnostics;
   // OpenSCAD 2021.01's .csg export of the same script, its timestamps written as 0.
   const std::string f = "\"" + p + "\"";
-  EXPECT_EQ(eval::DumpCsg(*r.result.dag.Root()),
-            "import(file = " + f + ", layer = \"a\", origin = [0, 0], scale = 1, convexity = 1, "
-            "$fn = 0, $fa = 12, $fs = 2, timestamp = 0);\n"
-            "linear_extrude(file = " + f + ", layer = \"a\", origin = [0, 0], timestamp = 0, "
-            "height = 3, center = false, convexity = 1, scale = [1, 1], $fn = 0, $fa = 12, $fs = "
-            "2);\n"
-            "rotate_extrude(file = " + f + ", layer = \"\", origin = [0, 0], scale = 1, timestamp "
-            "= 0, angle = 360, convexity = 2, $fn = 0, $fa = 12, $fs = 2);\n"
-            "import(file = " + f + ", layer = \"\", origin = [3, 4], scale = 2, convexity = 1, $fn "
-            "= 10, $fa = 12, $fs = 2, timestamp = 0);\n\n");
+  EXPECT_EQ(
+      eval::DumpCsg(*r.result.dag.Root()),
+      "import(file = " + f +
+          ", layer = \"a\", origin = [0, 0], scale = 1, convexity = 1, "
+          "$fn = 0, $fa = 12, $fs = 2, timestamp = 0);\n"
+          "linear_extrude(file = " +
+          f +
+          ", layer = \"a\", origin = [0, 0], timestamp = 0, "
+          "height = 3, center = false, convexity = 1, scale = [1, 1], $fn = 0, $fa = 12, $fs = "
+          "2);\n"
+          "rotate_extrude(file = " +
+          f +
+          ", layer = \"\", origin = [0, 0], scale = 1, timestamp "
+          "= 0, angle = 360, convexity = 2, $fn = 0, $fa = 12, $fs = 2);\n"
+          "import(file = " +
+          f +
+          ", layer = \"\", origin = [3, 4], scale = 2, convexity = 1, $fn "
+          "= 10, $fa = 12, $fs = 2, timestamp = 0);\n\n");
   const auto& kids = r.result.dag.Root()->children;
   EXPECT_EQ(kids[0]->dim, 2);
   EXPECT_EQ(kids[1]->dim, 3);

@@ -64,7 +64,7 @@ TEST(Surface2, DatVolumeIsAnalytic) {
   SurfaceMesh s = SurfaceSolid(m, false);
   ExpectClosed(s);
   // floor = min(0, -1 - 1) = -2; cells: means 3, 4, 2, 3.125 → (3+2)+(4+2)+(2+2)+(3.125+2).
-  EXPECT_DOUBLE_EQ(Volume(s), 20.125);  // OpenSCAD 2021.01: 20.125 as well
+  EXPECT_DOUBLE_EQ(Volume(s), 20.125);       // OpenSCAD 2021.01: 20.125 as well
   EXPECT_EQ(s.points.size(), 9u + 4u + 8u);  // grid, cell centres, floor ring
   EXPECT_EQ(s.faces.size(), 16u + 8u + 1u);  // 4 per cell, one per border segment, bottom
   SurfaceMesh c = SurfaceSolid(m, true);
@@ -118,12 +118,15 @@ TEST(Surface2, PngLumaMapping) {
 
 TEST(Surface2, CsgTextAndMissingFile) {
   std::string path = TempFile("c.dat", "1 2\n3 4\n");
-  auto r = eval::testing::RunScript("surface(\"" + path + "\", center=true, convexity=4);\n"
-                                    "surface(file=\"" + path + "\", invert=true);");
+  auto r = eval::testing::RunScript("surface(\"" + path +
+                                    "\", center=true, convexity=4);\n"
+                                    "surface(file=\"" +
+                                    path + "\", invert=true);");
   ASSERT_TRUE(r.ok) << r.diagnostics;
   EXPECT_EQ(eval::DumpCsg(*r.result.dag.Root()),
             "surface(file = \"" + path + "\", center = true, invert = false, timestamp = 0);\n" +
-                "surface(file = \"" + path + "\", center = false, invert = true, timestamp = 0);\n\n");
+                "surface(file = \"" + path +
+                "\", center = false, invert = true, timestamp = 0);\n\n");
   EXPECT_EQ(r.result.dag.Root()->children[0]->dim, 3);
   auto bad = eval::testing::RunScript("surface(\"/nonexistent/x.dat\");");
   EXPECT_FALSE(bad.ok);

@@ -2,13 +2,14 @@
 // same calls on a machine whose fontconfig resolves the default font "Liberation Sans" to DejaVu
 // Sans (Debian 12 with fonts-dejavu-core only, as scripts/setup.sh leaves it). OpenSCAD prints 6
 // significant digits, hence the tolerances. The .csg texts are OpenSCAD's `-o x.csg` output.
+#include "geom/text.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "eval/eval_harness.h"
-#include "geom/text.h"
 
 namespace bspcsg::geom {
 namespace {
@@ -82,8 +83,10 @@ TEST(Text2, AreasAndBoxesMatchOpenScad) {
       {"text(\"A\")", Text("A"), 31.191726, 2, {0.10849, 0, 9.3853, 10.1248}},
       {"text(\"Hello\")", Text("Hello"), 110.430590, 7, {1.36299, -0.198395, 33.8178, 10.5536}},
       {"text(\"A\", size=5, halign=\"right\", valign=\"top\")",
-       with(Text("A", 5), [](TextParams& p) { p.halign = "right", p.valign = "top"; }), 7.797853,
-       2, {-4.58495, -4.94374, 0.0534363, 0.118637}},
+       with(Text("A", 5), [](TextParams& p) { p.halign = "right", p.valign = "top"; }),
+       7.797853,
+       2,
+       {-4.58495, -4.94374, 0.0534363, 0.118637}},
       {"text(\"ab\", 3, \"DejaVu Sans Mono\", direction=\"ttb\", halign=\"center\", "
        "valign=\"center\")",
        with(Text("ab", 3),
@@ -91,16 +94,29 @@ TEST(Text2, AreasAndBoxesMatchOpenScad) {
               p.font = "DejaVu Sans Mono", p.direction = "ttb", p.halign = "center",
               p.valign = "center";
             }),
-       4.969911, 4, {-1.87585, -3.60997, 0.115799, 3.25667}},
-      {"text(\"abc\", spacing=0.5)", with(Text("abc"), [](TextParams& p) { p.spacing = 0.5; }),
-       62.614261, 4, {0.834091, -0.198395, 15.235, 10.5536}},
-      {"text(\"o\", $fn=80)", with(Text("o"), [](TextParams& p) { p.fn = 80; }), 24.714243, 2,
+       4.969911,
+       4,
+       {-1.87585, -3.60997, 0.115799, 3.25667}},
+      {"text(\"abc\", spacing=0.5)",
+       with(Text("abc"), [](TextParams& p) { p.spacing = 0.5; }),
+       62.614261,
+       4,
+       {0.834091, -0.198395, 15.235, 10.5536}},
+      {"text(\"o\", $fn=80)",
+       with(Text("o"), [](TextParams& p) { p.fn = 80; }),
+       24.714243,
+       2,
        {0.766296, -0.198395, 7.7374, 7.77599}},
-      {"text(\"مرحبا\") (Arabic: rtl, joined forms)", Text("مرحبا"), 72.739381, 4,
+      {"text(\"مرحبا\") (Arabic: rtl, joined forms)",
+       Text("مرحبا"),
+       72.739381,
+       4,
        {1.30879, -3.39059, 30.4272, 10.5516}},
       {"text(\"g8\", valign=\"center\", halign=\"center\")",
        with(Text("g8"), [](TextParams& p) { p.halign = "center", p.valign = "center"; }),
-       68.909521, 5, {-7.85318, -6.5114, 7.87668, 6.68539}},
+       68.909521,
+       5,
+       {-7.85318, -6.5114, 7.87668, 6.68539}},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.call);
@@ -133,9 +149,9 @@ TEST(Text2, CurveSegmentsFollowFragments) {
     p.fn = fn, p.fa = fa, p.fs = fs;
     return TextSegments(p).value;
   };
-  EXPECT_EQ(segs(10, 0, 12, 2), 4);     // 30 fragments → 30/8 + 1
-  EXPECT_EQ(segs(10, 80, 12, 2), 11);   // 80/8 + 1
-  EXPECT_EQ(segs(10, 7, 12, 2), 2);     // at least 2
+  EXPECT_EQ(segs(10, 0, 12, 2), 4);       // 30 fragments → 30/8 + 1
+  EXPECT_EQ(segs(10, 80, 12, 2), 11);     // 80/8 + 1
+  EXPECT_EQ(segs(10, 7, 12, 2), 2);       // at least 2
   EXPECT_EQ(segs(1.0 / 3, 0, 12, 2), 2);  // 5 fragments
   // More segments, more vertices, area closer to the true curve (which is larger: the chords
   // of the convex outer contour cut inside it).
