@@ -59,11 +59,9 @@ class FontLibrary {
   std::mutex& Mutex() { return mu_; }
   bool Ok() const { return config_ && ft_; }
 
-  // FontCache::find_face: trim, default font for "", FcNameParse + outline/scalable, substitute,
-  // match, open the file at its index, pick a Unicode charmap (or the fallbacks OpenSCAD tries).
-  FT_Face Face(const std::string& name) {
-    auto it = faces_.find(name);
-    if (it != faces_.end()) return it->second;
+  // FontCache::find_face_fontconfig: trim, default font for "", FcNameParse + outline/scalable,
+  // substitute, match: the file and face index.
+  bool Match(const std::string& name, std::string* file, int* index) {
     std::string trimmed = name;
     const char* ws = " \t\r\n";
     trimmed.erase(0, trimmed.find_first_not_of(ws));
@@ -71,7 +69,7 @@ class FontLibrary {
     trimmed.erase(last == std::string::npos ? 0 : last + 1);
     const std::string lookup = trimmed.empty() ? kDefaultFont : trimmed;
     FcPattern* pattern = FcNameParse(reinterpret_cast<const FcChar8*>(lookup.c_str()));
-    if (!pattern) return nullptr;
+    if (!pattern) return false;
     FcPatternAddBool(pattern, FC_OUTLINE, FcTrue);
     FcPatternAddBool(pattern, FC_SCALABLE, FcTrue);
     FcConfigSubstitute(config_, pattern, FcMatchPattern);
@@ -79,16 +77,24 @@ class FontLibrary {
     FcResult result;
     FcPattern* match = FcFontMatch(config_, pattern, &result);
     FcPatternDestroy(pattern);
-    if (!match) return nullptr;
-    FcChar8* file = nullptr;
-    int index = 0;
-    FT_Face face = nullptr;
-    if (FcPatternGetString(match, FC_FILE, 0, &file) == FcResultMatch &&
-        FcPatternGetInteger(match, FC_INDEX, 0, &index) == FcResultMatch) {
-      if (FT_New_Face(ft_, reinterpret_cast<const char*>(file), index, &face) != 0) face = nullptr;
-    }
+    if (!match) return false;
+    FcChar8* f = nullptr;
+    bool ok = FcPatternGetString(match, FC_FILE, 0, &f) == FcResultMatch &&
+              FcPatternGetInteger(match, FC_INDEX, 0, index) == FcResultMatch;
+    if (ok) *file = reinterpret_cast<const char*>(f);
     FcPatternDestroy(match);
-    if (!face) return nullptr;
+    return ok;
+  }
+
+  // The matched face opened, with a Unicode charmap (or the fallbacks OpenSCAD tries).
+  FT_Face Face(const std::string& name) {
+    auto it = faces_.find(name);
+    if (it != faces_.end()) return it->second;
+    std::string file;
+    int index = 0;
+    if (!Match(name, &file, &index)) return nullptr;
+    FT_Face face = nullptr;
+    if (FT_New_Face(ft_, file.c_str(), index, &face) != 0) return nullptr;
     if (FT_Select_Charmap(face, FT_ENCODING_UNICODE) != 0) {
       const int tries[][2] = {{TT_PLATFORM_MICROSOFT, TT_MS_ID_UNICODE_CS},
                               {TT_PLATFORM_ISO, TT_ISO_ID_10646},
@@ -248,6 +254,15 @@ std::string Num6(double d) {
 }
 
 }  // namespace
+
+std::string ResolvedFontFile(const std::string& font) {
+  FontLibrary& lib = FontLibrary::Instance();
+  std::lock_guard<std::mutex> lock(lib.Mutex());
+  std::string file;
+  int index = 0;
+  if (!lib.Ok() || !lib.Match(font, &file, &index)) return "";
+  return file;
+}
 
 void DetectTextProperties(TextParams* p) {
   hb_script_t script = hb_script_from_string(p->script.c_str(), -1);

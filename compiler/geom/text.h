@@ -22,6 +22,10 @@ struct TextParams {
   double fn = 0, fa = 12, fs = 2;   // as written; they only set the curve segment count
 };
 
+// The font file fontconfig picks for `font` ("" → the default font), as text() opens it; empty
+// if none. (Tests use it to know which machine-dependent font they measure.)
+std::string ResolvedFontFile(const std::string& font);
+
 // OpenSCAD's TextModule: fills an empty `script` from the text's characters (left empty when
 // they are only common/inherited, e.g. digits) and an empty `direction` from the script.
 void DetectTextProperties(TextParams* p);

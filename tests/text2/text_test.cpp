@@ -37,6 +37,20 @@ Box BoxOf(const Polygon2d& s) {
   return b;
 }
 
+// The reference numbers were measured where fontconfig resolves these names to Debian 12's
+// fonts-dejavu-core files; elsewhere (Liberation fonts installed, another distribution) the
+// shapes differ legitimately and the tests that compare numbers are skipped (tests/compare still
+// compares with OpenSCAD on the same machine).
+bool ReferenceFonts() {
+  return ResolvedFontFile("") == "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" &&
+         ResolvedFontFile("DejaVu Sans Mono") ==
+             "/usr/share/fonts/truetype/dejavu/DejaVuSansMono.ttf" &&
+         ResolvedFontFile("DejaVu Serif:style=Bold") ==
+             "/usr/share/fonts/truetype/dejavu/DejaVuSerif-Bold.ttf";
+}
+#define REQUIRE_REFERENCE_FONTS() \
+  if (!ReferenceFonts()) GTEST_SKIP() << "fontconfig does not resolve the reference fonts here"
+
 TextParams Text(const std::string& text, double size = 10) {
   TextParams p;
   p.text = text;
@@ -45,6 +59,7 @@ TextParams Text(const std::string& text, double size = 10) {
 }
 
 TEST(Text2, GlyphAHasOpenScadsVertices) {
+  REQUIRE_REFERENCE_FONTS();
   Polygon2d a = Render(Text("A"));
   ASSERT_EQ(a.outlines.size(), 2u);
   // OpenSCAD 2021.01: openscad -o a.svg of text("A") (y negated back).
@@ -75,6 +90,7 @@ struct Case {
 };
 
 TEST(Text2, AreasAndBoxesMatchOpenScad) {
+  REQUIRE_REFERENCE_FONTS();
   auto with = [](TextParams p, auto f) {
     f(p);
     return p;
@@ -131,6 +147,13 @@ TEST(Text2, AreasAndBoxesMatchOpenScad) {
   }
 }
 
+TEST(Text2, ResolvesFontsThroughFontconfig) {
+  // Whatever the machine: the default and an unknown family resolve to some scalable font file.
+  EXPECT_FALSE(ResolvedFontFile("").empty());
+  EXPECT_FALSE(ResolvedFontFile("No Such Font Family").empty());
+  EXPECT_EQ(ResolvedFontFile("  "), ResolvedFontFile(""));  // trimmed, as FontCache does
+}
+
 TEST(Text2, SizeScalesTheSameOutlines) {
   // The face is always hinted at size 100, so size 5 is size 10 halved (up to the 2^-16 grid)
   // when the curve segment count is the same ($fn); by default it follows the size.
@@ -144,6 +167,7 @@ TEST(Text2, SizeScalesTheSameOutlines) {
 }
 
 TEST(Text2, CurveSegmentsFollowFragments) {
+  REQUIRE_REFERENCE_FONTS();
   auto segs = [](double size, double fn, double fa, double fs) {
     TextParams p = Text("o", size);
     p.fn = fn, p.fa = fa, p.fs = fs;
@@ -217,6 +241,7 @@ TEST(Text2, CsgMatchesOpenScad) {
 }
 
 TEST(Text2, NodesAreTwoDimensionalAndEmptyTextIsEmpty) {
+  REQUIRE_REFERENCE_FONTS();
   auto r = eval::testing::RunScript("text(\"Hi\"); text(\"\"); text(\"  \");");
   ASSERT_TRUE(r.ok);
   const auto& kids = r.result.dag.Root()->children;
@@ -236,6 +261,7 @@ TEST(Text2, UnknownAlignmentWarns) {
 }
 
 TEST(Text2, MissingFontFallsBackAsFontconfigDoes) {
+  REQUIRE_REFERENCE_FONTS();
   // fontconfig always returns its best match; OpenSCAD renders with it.
   TextParams p = Text("A");
   p.font = "No Such Font Family";
