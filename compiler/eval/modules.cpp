@@ -273,6 +273,14 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     Params p = is3 ? Params(*this, loc, args, {"points", "faces", "convexity"}, {"triangles"})
                    : Params(*this, loc, args, {"points", "paths", "convexity"});
     const Value pts = p.Or("points");
+    if (pts.IsUndef() && !is3 && p.Or("paths").IsUndef()) {
+      // OpenSCAD 2021.01 makes an empty polygon of it, silently (its .csg keeps the undef).
+      NodeParams np;
+      np.convexity = Convexity(p, 1);
+      np.csgText = "polygon(points = undef, paths = undef, convexity = " +
+                   std::to_string(np.convexity) + ")";
+      return dag.Make(NodeKind::kGroup, std::move(np), {}, kFlagNone, 0, loc);
+    }
     if (!pts.IsVector()) {
       Fail(loc, std::string(is3 ? "Unable to convert points = " : "Unable to convert points = ") +
                     pts.ToEcho() + " to a vector of coordinates");
