@@ -333,13 +333,31 @@ int RunDiff(const std::vector<std::string>& args) {
   if (!valid)
     std::fprintf(stderr, "bspcsg: warning: A-B or B-A has negative volume; the inputs may "
                          "self-intersect once snapped to the grid\n");
+  // Each solid against its own file: sub-grid slivers (vertices closer than a grid step, as in
+  // any exact kernel's float output of curved booleans) cannot all be represented on the grid,
+  // so the solid read can differ from the file. Say by how much: the comparison is no better.
+  double fileA = SignedVolume(Triangulate(inputs[0].mesh));
+  double fileB = SignedVolume(Triangulate(inputs[1].mesh));
+  double readErrA = fileA != 0 ? std::fabs(va - fileA) / std::fabs(fileA) : std::fabs(va);
+  double readErrB = fileB != 0 ? std::fabs(vb - fileB) / std::fabs(fileB) : std::fabs(vb);
+  for (int i = 0; i < 2; ++i) {
+    double e = i == 0 ? readErrA : readErrB;
+    if (e > 0.1 * tolerance)  // grid snapping alone moves volumes by ~1e-9: only what matters
+      std::fprintf(stderr,
+                   "bspcsg: warning: '%s' read onto the grid encloses %.3g relative %s than the "
+                   "file (sub-grid slivers); the comparison is no more accurate than that\n",
+                   inputs[i].path.c_str(), e,
+                   (i == 0 ? va - fileA : vb - fileB) > 0 ? "more" : "less");
+  }
   bool same = valid && std::fabs(relative) <= tolerance;
   std::printf(
       "{\"volume_a\":%s,\"volume_b\":%s,\"a_minus_b\":%s,\"b_minus_a\":%s,"
-      "\"symmetric_difference\":%s,\"relative\":%s,\"tolerance\":%s,\"within_tolerance\":%s}\n",
+      "\"symmetric_difference\":%s,\"relative\":%s,\"tolerance\":%s,\"within_tolerance\":%s,"
+      "\"read_error_a\":%s,\"read_error_b\":%s}\n",
       JsonNumber(va).c_str(), JsonNumber(vb).c_str(), JsonNumber(amb).c_str(),
       JsonNumber(bma).c_str(), JsonNumber(sym).c_str(), JsonNumber(relative).c_str(),
-      JsonNumber(tolerance).c_str(), same ? "true" : "false");
+      JsonNumber(tolerance).c_str(), same ? "true" : "false", JsonNumber(readErrA).c_str(),
+      JsonNumber(readErrB).c_str());
   return same ? 0 : 3;
 }
 

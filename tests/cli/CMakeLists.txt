@@ -6,7 +6,8 @@ add_executable(cli_tests
 )
 target_link_libraries(cli_tests PRIVATE bspcsg_io GTest::gtest_main)
 target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_compile_definitions(cli_tests PRIVATE BSPCSG_EXE="$<TARGET_FILE:bspcsg>")
+target_compile_definitions(cli_tests PRIVATE BSPCSG_EXE="$<TARGET_FILE:bspcsg>"
+                                             BSPCSG_TEST_DATA="${BSPCSG_TEST_DATA}")
 add_dependencies(cli_tests bspcsg)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60)
 

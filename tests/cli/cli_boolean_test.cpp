@@ -3,6 +3,8 @@
 // analytic volume; diff exit codes and JSON.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "cli/cli_test_util.h"
 #include "mesh_check.h"
 #include "mesh_io.h"
@@ -189,7 +191,7 @@ TEST(CliBoolean, UnionSharingAFace) {
   EXPECT_EQ(r.out,
             "{\"volume_a\":2,\"volume_b\":1,\"a_minus_b\":1,\"b_minus_a\":0,"
             "\"symmetric_difference\":1,\"relative\":0.5,\"tolerance\":1e-06,"
-            "\"within_tolerance\":false}\n");
+            "\"within_tolerance\":false,\"read_error_a\":0,\"read_error_b\":0}\n");
 }
 
 TEST(CliBoolean, SelfDifferenceIsEmpty) {
@@ -218,7 +220,7 @@ TEST(CliDiff, SameFileIsZero) {
   EXPECT_EQ(r.out,
             "{\"volume_a\":8,\"volume_b\":8,\"a_minus_b\":0,\"b_minus_a\":0,"
             "\"symmetric_difference\":0,\"relative\":0,\"tolerance\":1e-06,"
-            "\"within_tolerance\":true}\n");
+            "\"within_tolerance\":true,\"read_error_a\":0,\"read_error_b\":0}\n");
 }
 
 // The same cube written as OFF quads and as a binary STL of triangles is the same solid.
@@ -237,9 +239,32 @@ TEST(CliDiff, DifferentCubesExit3) {
   EXPECT_EQ(r.out,
             "{\"volume_a\":8,\"volume_b\":8,\"a_minus_b\":7,\"b_minus_a\":7,"
             "\"symmetric_difference\":14,\"relative\":1.75,\"tolerance\":1e-06,"
-            "\"within_tolerance\":false}\n");
+            "\"within_tolerance\":false,\"read_error_a\":0,\"read_error_b\":0}\n");
   r = RunBspcsg(p.dir, {"diff", p.a, p.b, "--tolerance", "2"});
   EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
+// A file full of sub-grid slivers (bspcsg's own float output of a tetrahedron minus a sphere)
+// cannot be read exactly onto the grid: diff says by how much, instead of a silent verdict.
+TEST(CliDiff, SubGridSliversAreReported) {
+  TempDir dir;
+  std::string f = std::string(BSPCSG_TEST_DATA) + "/runtime/reimport_tetra_minus_sphere.off";
+  RunResult r = RunBspcsg(dir, {"diff", f, f});
+  EXPECT_EQ(r.exitCode, 0) << r.err;  // the same solid twice: no difference
+  EXPECT_NE(r.out.find("\"relative\":0,"), std::string::npos) << r.out;
+  const std::string warn = "bspcsg: warning: '" + f + "' read onto the grid encloses ";
+  size_t first = r.err.find(warn), second = r.err.find(warn, first + 1);
+  EXPECT_NE(first, std::string::npos) << r.err;
+  EXPECT_NE(second, std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("relative more than the file (sub-grid slivers); the comparison is no more "
+                       "accurate than that\n"),
+            std::string::npos)
+      << r.err;
+  size_t at = r.out.find("\"read_error_a\":");
+  ASSERT_NE(at, std::string::npos);
+  double e = std::atof(r.out.c_str() + at + 15);
+  EXPECT_GT(e, 1e-4);  // 2.4e-3 today; the day reading back is exact this test must change
+  EXPECT_LT(e, 1e-2);
 }
 
 }  // namespace
