@@ -185,6 +185,34 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     return dag.Make(NodeKind::kPolygon, std::move(poly), {}, kFlagNone, 0, loc);
   };
 
+  // linear_extrude(file = ...) / rotate_extrude(file = ...): the DXF replaces the children;
+  // returns the node's .csg text with OpenSCAD's file prefix (after the warning it gives).
+  auto dxfExtrude = [&](const Params& p, NodeKind kind, const std::string& what,
+                        bool withScale) {
+    Warning(SourceLoc{}, "DEPRECATED: Support for reading files in " + what +
+                             " will be removed in future releases. Use a child import() instead.");
+    std::string written = p.Or("file").AsString();
+    geom::DxfOptions opt;
+    Value layer = p.Or("layer");
+    if (layer.IsString()) opt.layer = layer.AsString();
+    double o[2] = {0, 0};
+    if (VecN(p.Or("origin"), 2, o)) opt.originX = o[0], opt.originY = o[1];
+    double sc;
+    if (withScale && Num(p.Get("scale"), &sc) && sc > 0) opt.scale = sc;
+    opt.fp = {np.frag.fn, std::max(np.frag.fs, kMinFragmentSetting),
+              std::max(np.frag.fa, kMinFragmentSetting)};
+    Node shown;
+    shown.kind = kind;
+    shown.params = np;
+    std::string text = NodeText(shown);
+    std::string prefix = what + "(file = \"" + written + "\", layer = \"" + opt.layer +
+                         "\", origin = [" + FormatNumber(o[0]) + ", " + FormatNumber(o[1]) + "], ";
+    if (withScale) prefix += "scale = " + FormatNumber(opt.scale) + ", ";
+    text = prefix + "timestamp = 0, " + text.substr(what.size() + 1);
+    children = {dxfNode(what, written, opt, "")};
+    return text;
+  };
+
   if (name == "group") return make(NodeKind::kGroup);
   if (name == "union") return make(NodeKind::kUnion);
   if (name == "difference") return make(NodeKind::kDifference);
@@ -525,26 +553,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     np.scale2 = {std::max(0.0, s2[0]), std::max(0.0, s2[1])};
     if (p.Or("file").IsString()) {
       // DEPRECATED 2021.01 form: the DXF replaces the children; printed with its file prefix.
-      Warning(SourceLoc{},
-              "DEPRECATED: Support for reading files in linear_extrude will be removed in future "
-              "releases. Use a child import() instead.");
-      std::string written = p.Or("file").AsString();
-      geom::DxfOptions opt;
-      Value layer = p.Or("layer");
-      if (layer.IsString()) opt.layer = layer.AsString();
-      double o[2] = {0, 0};
-      if (VecN(p.Or("origin"), 2, o)) opt.originX = o[0], opt.originY = o[1];
-      opt.fp = {np.frag.fn, std::max(np.frag.fs, kMinFragmentSetting),
-                std::max(np.frag.fa, kMinFragmentSetting)};
-      Node shown;
-      shown.kind = NodeKind::kLinearExtrude;
-      shown.params = np;
-      std::string text = NodeText(shown);
-      text = "linear_extrude(file = \"" + written + "\", layer = \"" + opt.layer +
-             "\", origin = [" + FormatNumber(o[0]) + ", " + FormatNumber(o[1]) +
-             "], timestamp = 0, " + text.substr(std::string("linear_extrude(").size());
-      children = {dxfNode("linear_extrude", written, opt, "")};
-      np.csgText = text;
+      np.csgText = dxfExtrude(p, NodeKind::kLinearExtrude, "linear_extrude", false);
     }
     return make(NodeKind::kLinearExtrude);
   }
@@ -560,31 +569,8 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     np.angle = a;
     int64_t cv = Convexity(p, 0);
     np.convexity = cv <= 0 ? 2 : cv;
-    if (p.Or("file").IsString()) {
-      Warning(SourceLoc{},
-              "DEPRECATED: Support for reading files in rotate_extrude will be removed in future "
-              "releases. Use a child import() instead.");
-      std::string written = p.Or("file").AsString();
-      geom::DxfOptions opt;
-      Value layer = p.Or("layer");
-      if (layer.IsString()) opt.layer = layer.AsString();
-      double o[2] = {0, 0};
-      if (VecN(p.Or("origin"), 2, o)) opt.originX = o[0], opt.originY = o[1];
-      double sc;
-      if (Num(p.Get("scale"), &sc) && sc > 0) opt.scale = sc;
-      opt.fp = {np.frag.fn, std::max(np.frag.fs, kMinFragmentSetting),
-                std::max(np.frag.fa, kMinFragmentSetting)};
-      Node shown;
-      shown.kind = NodeKind::kRotateExtrude;
-      shown.params = np;
-      std::string text = NodeText(shown);
-      text = "rotate_extrude(file = \"" + written + "\", layer = \"" + opt.layer +
-             "\", origin = [" + FormatNumber(o[0]) + ", " + FormatNumber(o[1]) +
-             "], scale = " + FormatNumber(opt.scale) + ", timestamp = 0, " +
-             text.substr(std::string("rotate_extrude(").size());
-      children = {dxfNode("rotate_extrude", written, opt, "")};
-      np.csgText = text;
-    }
+    if (p.Or("file").IsString())
+      np.csgText = dxfExtrude(p, NodeKind::kRotateExtrude, "rotate_extrude", true);
     return make(NodeKind::kRotateExtrude);
   }
   if (name == "offset") {

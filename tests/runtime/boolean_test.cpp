@@ -349,6 +349,26 @@ TEST(Boolean, DISABLED_ReimportOfCurvedResultCellVolumeMatchesBoundary) {
   EXPECT_NEAR(re.k->CellVolume(re.r), re.meshVolume, 1e-7 * re.meshVolume);
 }
 
+namespace {
+// Builds m (whose faces do not bound the tree built from them) in a fresh kernel: the kernel
+// must take the tree's own boundary, closed.
+struct TreeSolid {
+  std::unique_ptr<Kernel> k;
+  Solid s;
+  double volume = 0;
+};
+TreeSolid BuildTakingTreeBoundary(const PolyMesh& m) {
+  TreeSolid r{std::make_unique<Kernel>(BoundsOf({&m})), {}, 0};
+  std::string msg;
+  EXPECT_EQ(r.k->FromMesh(m, 0, &r.s, &msg), Status::kOk) << msg;
+  EXPECT_EQ(r.k->Stats().boundaryFallbacks, 1u);
+  TriMesh t = r.k->ToMesh(r.s);
+  ExpectClosedManifold(t);
+  r.volume = SignedVolume(t);
+  return r;
+}
+}  // namespace
+
 TEST(Boolean, SelfIntersectingInputBecomesTheTreesSolid) {
   // One mesh made of two overlapping boxes: its faces are not the boundary of any solid. The
   // kernel keeps the BSP built from them as the solid and takes that tree's own boundary, so
@@ -360,14 +380,12 @@ TEST(Boolean, SelfIntersectingInputBecomesTheTreesSolid) {
     for (uint32_t& i : f) i += uint32_t(a.vertices.size());
     m.faces.push_back(f);
   }
-  Kernel k(BoundsOf({&m}));
-  Solid s;
+  TreeSolid ts = BuildTakingTreeBoundary(m);
+  Kernel& k = *ts.k;
+  const Solid& s = ts.s;
   std::string msg;
-  ASSERT_EQ(k.FromMesh(m, 0, &s, &msg), Status::kOk) << msg;
-  EXPECT_EQ(k.Stats().boundaryFallbacks, 1u);
-  TriMesh t = k.ToMesh(s);
-  ExpectClosedManifold(t);
-  const double v = SignedVolume(t);
+  const double v = ts.volume;
+  const TriMesh t = k.ToMesh(s);
   EXPECT_DOUBLE_EQ(v, k.CellVolume(s));
   EXPECT_GE(v, 1.0);  // at least the overlap, at most the union
   EXPECT_LE(v, 15.0);
@@ -414,14 +432,10 @@ TEST(Boolean, ReimportWithFoldedSliversGivesAClosedConsistentSolid) {
     fileVolume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
                    a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
   }
-  Kernel k(BoundsOf({&m}));
-  Solid s;
-  std::string msg;
-  ASSERT_EQ(k.FromMesh(m, 0, &s, &msg), Status::kOk) << msg;
-  EXPECT_EQ(k.Stats().boundaryFallbacks, 1u);
-  TriMesh t = k.ToMesh(s);
-  ExpectClosedManifold(t);
-  const double v = SignedVolume(t);
+  TreeSolid ts = BuildTakingTreeBoundary(m);
+  Kernel& k = *ts.k;
+  const Solid& s = ts.s;
+  const double v = ts.volume;
   EXPECT_NEAR(v, k.CellVolume(s), 1e-6 * v);
   EXPECT_NEAR(v, fileVolume, 0.01 * fileVolume);
   EXPECT_TRUE(k.ToMesh(k.Boolean(Op::kDifference, s, s)).triangles.empty());
