@@ -160,10 +160,9 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     if (np.frag.fs < kMinFragmentSetting) np.frag.fs = kMinFragmentSetting;
     return dag.Make(k, std::move(np), {}, kFlagNone, 0, loc);
   };
-  // DXF input (import, linear_extrude(file=), rotate_extrude(file=)): the file resolved next to
-  // the script, read into a polygon node (kGroup when empty) carrying `csgText`.
-  auto dxfNode = [&](const std::string& what, const std::string& written,
-                     const geom::DxfOptions& opt, std::string csgText) -> const Node* {
+  // A data file named by a builtin (DXF, surface): resolved next to the script, must exist;
+  // recorded for the depfile.
+  auto dataFile = [&](const std::string& what, const std::string& written) {
     std::filesystem::path path(written);
     if (path.is_relative() && loc.file != kNoFile) {
       const std::string& dir = sources_.Dir(loc.file);
@@ -173,6 +172,13 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     if (!std::filesystem::is_regular_file(path, ec))
       Fail(loc, what + "(\"" + written + "\"): cannot open file '" + path.string() + "'");
     NoteFileRead(path.string());
+    return path;
+  };
+  // DXF input (import, linear_extrude(file=), rotate_extrude(file=)): the file resolved next to
+  // the script, read into a polygon node (kGroup when empty) carrying `csgText`.
+  auto dxfNode = [&](const std::string& what, const std::string& written,
+                     const geom::DxfOptions& opt, std::string csgText) -> const Node* {
+    std::filesystem::path path = dataFile(what, written);
     std::vector<std::string> warnings;
     geom::Result<geom::Polygon2d> shape = geom::ReadDxf(path.string(), opt, &warnings);
     if (!shape.Ok()) Fail(loc, shape.error);
@@ -690,15 +696,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     Value f = p.Or("file");
     if (!f.IsString() || f.AsString().empty()) Fail(loc, "surface() needs a file name");
     std::string written = f.AsString();
-    std::filesystem::path path(written);
-    if (path.is_relative() && loc.file != kNoFile) {
-      const std::string& dir = sources_.Dir(loc.file);
-      if (!dir.empty()) path = std::filesystem::path(dir) / path;
-    }
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-      Fail(loc, "surface(\"" + written + "\"): cannot open file '" + path.string() + "'");
-    NoteFileRead(path.string());
+    std::filesystem::path path = dataFile("surface", written);
     const Value* c = p.Get("center");
     const Value* inv = p.Get("invert");
     bool center = c && c->IsBool() && c->AsBool();
