@@ -143,6 +143,15 @@ class FontLibrary {
     }
     if (FT_Init_FreeType(&ft_) != 0) ft_ = nullptr;
   }
+  // At exit: the faces, FreeType, the configuration and fontconfig's own caches (FcFini), so
+  // leak checkers see a clean exit.
+  ~FontLibrary() {
+    for (auto& [name, face] : faces_)
+      if (face) FT_Done_Face(face);
+    if (ft_) FT_Done_FreeType(ft_);
+    if (config_) FcConfigDestroy(config_);
+    FcFini();
+  }
   std::mutex mu_;
   FcConfig* config_ = nullptr;
   FT_Library ft_ = nullptr;
