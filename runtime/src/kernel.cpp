@@ -183,20 +183,6 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
     for (const auto& f : meshFaces)
       for (uint32_t i : f)
         if (i >= grid.size()) return fail(Status::kNonManifold, "face index out of range");
-    auto folded = [&](uint32_t a, uint32_t b, uint32_t c, bool* flat) {
-      const GridPoint &A = grid[a], &B = grid[b], &C = grid[c];
-      exact::Int128 u[3], w[3];
-      for (int k = 0; k < 3; ++k) u[k] = B[k] - A[k], w[k] = C[k] - A[k];
-      exact::Int128 n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
-                            u[0] * w[1] - u[1] * w[0]};
-      const Vec3 &x = mesh.vertices[a], &y = mesh.vertices[b], &z = mesh.vertices[c];
-      double p[3] = {y[0] - x[0], y[1] - x[1], y[2] - x[2]};
-      double q[3] = {z[0] - x[0], z[1] - x[1], z[2] - x[2]};
-      double m[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]};
-      double dot = double(n[0]) * m[0] + double(n[1]) * m[1] + double(n[2]) * m[2];
-      *flat = n[0] == 0 && n[1] == 0 && n[2] == 0;
-      return !*flat && !(dot > 0);
-    };
     auto gridNormal = [&](uint32_t a, uint32_t b, uint32_t c, exact::Int128 n[3]) {
       const GridPoint &A = grid[a], &B = grid[b], &C = grid[c];
       exact::Int128 u[3], w[3];
@@ -204,6 +190,18 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
       n[0] = u[1] * w[2] - u[2] * w[1];
       n[1] = u[2] * w[0] - u[0] * w[2];
       n[2] = u[0] * w[1] - u[1] * w[0];
+    };
+    // Snapped orientation against the float one (flat: no snapped orientation at all).
+    auto folded = [&](uint32_t a, uint32_t b, uint32_t c, bool* flat) {
+      exact::Int128 n[3];
+      gridNormal(a, b, c, n);
+      const Vec3 &x = mesh.vertices[a], &y = mesh.vertices[b], &z = mesh.vertices[c];
+      double p[3] = {y[0] - x[0], y[1] - x[1], y[2] - x[2]};
+      double q[3] = {z[0] - x[0], z[1] - x[1], z[2] - x[2]};
+      double m[3] = {p[1] * q[2] - p[2] * q[1], p[2] * q[0] - p[0] * q[2], p[0] * q[1] - p[1] * q[0]};
+      double dot = double(n[0]) * m[0] + double(n[1]) * m[1] + double(n[2]) * m[2];
+      *flat = n[0] == 0 && n[1] == 0 && n[2] == 0;
+      return !*flat && !(dot > 0);
     };
     std::unordered_map<uint64_t, uint32_t> byEdge;  // directed edge of a triangle → triangle
     std::vector<uint32_t> touched(meshFaces.size(), UINT32_MAX);  // pass that last changed it
