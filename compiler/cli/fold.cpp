@@ -38,16 +38,6 @@ double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-Mat4 Mul(const Mat4& a, const Mat4& b) {
-  Mat4 r{};
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) {
-      double s = 0;
-      for (int k = 0; k < 4; ++k) s += a[i][k] * b[k][j];
-      r[i][j] = s;
-    }
-  return r;
-}
 
 double Det3(const Mat4& m) {
   return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
@@ -690,7 +680,7 @@ class Folder {
       }
       case NodeKind::kMultmatrix: {
         std::vector<int> kids;
-        if (!Kids3(n, Mul(M, P.matrix), material, &kids)) return false;
+        if (!Kids3(n, eval::Mul4(M, P.matrix), material, &kids)) return false;
         *out = AddOp(PlanNode::kUnion, kids);
         return true;
       }
@@ -770,7 +760,7 @@ class Folder {
         Mat4 S = eval::Identity4();
         for (int k = 0; k < 3; ++k) S[k][k] = s.value[k];
         std::vector<int> kids2;
-        if (!Kids3(n, Mul(M, S), material, &kids2)) return false;
+        if (!Kids3(n, eval::Mul4(M, S), material, &kids2)) return false;
         *out = AddOp(PlanNode::kUnion, kids2);
         return true;
       }

@@ -66,6 +66,17 @@ Mat4 Identity4() {
   return m;
 }
 
+Mat4 Mul4(const Mat4& a, const Mat4& b) {
+  Mat4 r{};
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      double s = 0;
+      for (int k = 0; k < 4; ++k) s += a[i][k] * b[k][j];
+      r[i][j] = s;
+    }
+  return r;
+}
+
 namespace {
 
 // Exact (hex float) text of a double for the unique-table key; -0 and 0 are one key.

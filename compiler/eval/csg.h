@@ -49,6 +49,7 @@ const char* NodeKindName(NodeKind k);  // OpenSCAD's module name: "group", "cube
 
 using Mat4 = std::array<std::array<double, 4>, 4>;  // row-major; column 3 is translation
 Mat4 Identity4();
+Mat4 Mul4(const Mat4& a, const Mat4& b);  // a · b
 
 // $fn, $fa, $fs in effect where a tessellating node was instantiated.
 struct Fragments {

@@ -1,6 +1,7 @@
 // eval/expr_text.cpp — OpenSCAD's Expression::print, reproduced node by node.
 #include "expr_text.h"
 
+#include "front/ast_dump.h"
 #include "value.h"
 
 namespace bspcsg::eval {
@@ -9,31 +10,6 @@ using namespace front;
 
 namespace {
 
-std::string Quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out + "\"";
-}
 
 std::string ArgsText(const std::vector<Argument>& args, const char* sep = ", ") {
   std::string s;
@@ -64,7 +40,7 @@ std::string ExprText(const Expr& e) {
     case ExprKind::kNumber:
       return FormatNumber(e.As<NumberExpr>().value);
     case ExprKind::kString:
-      return Quoted(e.As<StringExpr>().value);
+      return front::QuoteString(e.As<StringExpr>().value);
     case ExprKind::kBool:
       return e.As<BoolExpr>().value ? "true" : "false";
     case ExprKind::kUndef:

@@ -101,16 +101,6 @@ int64_t Convexity(const Params& p, int64_t dflt) {
   return dflt;
 }
 
-Mat4 Mul(const Mat4& a, const Mat4& b) {
-  Mat4 r{};
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) {
-      double s = 0;
-      for (int k = 0; k < 4; ++k) s += a[i][k] * b[k][j];
-      r[i][j] = s;
-    }
-  return r;
-}
 
 // A computed 2D shape (text, 2D import) as polygon() parameters: every outline one path.
 void ShapeToPolygon(const geom::Polygon2d& shape, NodeParams* np) {
@@ -720,7 +710,6 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
       Fail(loc, name + "() (deprecated in OpenSCAD 2021.01) is not supported by bspcsg");
   }
   *known = false;
-  (void)Mul;
   return nullptr;
 }
 

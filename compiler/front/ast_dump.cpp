@@ -5,6 +5,32 @@
 #include <cmath>
 
 namespace bspcsg::front {
+
+std::string QuoteString(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out + "\"";
+}
 namespace {
 
 class Dumper {
@@ -22,31 +48,7 @@ class Dumper {
       out.append(buf, r.ptr);
     }
   }
-  void String(const std::string& s) {
-    out += '"';
-    for (char c : s) {
-      switch (c) {
-        case '"':
-          out += "\\\"";
-          break;
-        case '\\':
-          out += "\\\\";
-          break;
-        case '\n':
-          out += "\\n";
-          break;
-        case '\t':
-          out += "\\t";
-          break;
-        case '\r':
-          out += "\\r";
-          break;
-        default:
-          out += c;
-      }
-    }
-    out += '"';
-  }
+  void String(const std::string& s) { out += QuoteString(s); }
   void Args(const std::vector<Argument>& args) {
     out += '(';
     for (size_t i = 0; i < args.size(); ++i) {

@@ -21,6 +21,9 @@
 
 namespace bspcsg::front {
 
+// s in double quotes with \" \\ \n \t \r escaped (OpenSCAD's string literal form).
+std::string QuoteString(const std::string& s);
+
 std::string DumpExpr(const Expr& e);
 std::string DumpStmt(const Stmt& s);
 // One statement per line (each ending in '\n'), `(use "path")` lines first.
