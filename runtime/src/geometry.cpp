@@ -188,7 +188,9 @@ const ExactPoint& VertexTable::Exact(VertexId vid) const {
 int VertexTable::Side(HalfSpace h, VertexId vid) const {
   const Vertex& V = verts_[vid];
   if (V.isGrid) return planes_->SideOfGrid(h, V.grid);
-  const Plane& P = planes_->Get(PlaneOf(h));
+  const uint32_t p = PlaneOf(h);
+  if (p == V.planes[0] || p == V.planes[1] || p == V.planes[2]) return 0;  // a defining plane
+  const Plane& P = planes_->Get(p);
   double t0 = P.fn[0] * V.fX[0], t1 = P.fn[1] * V.fX[1], t2 = P.fn[2] * V.fX[2],
          t3 = P.fd * V.fX[3];
   double v = (t0 + t1) + (t2 + t3);
