@@ -252,7 +252,6 @@ void SplitSheets(const PlaneTable& planes, const std::vector<HalfSpace>& support
   const size_t nt = mesh->triangles.size();
   auto from = [&](uint32_t h) { return mesh->triangles[h / 3][h % 3]; };
   auto to = [&](uint32_t h) { return mesh->triangles[h / 3][(h % 3 + 1) % 3]; };
-  auto apex = [&](uint32_t h) { return mesh->triangles[h / 3][(h % 3 + 2) % 3]; };
   std::unordered_map<uint64_t, std::vector<uint32_t>> byEdge;
   byEdge.reserve(nt * 2);
   for (uint32_t h = 0; h < nt * 3; ++h) {

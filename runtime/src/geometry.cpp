@@ -86,14 +86,6 @@ bool PlaneTable::FromPoints(const GridPoint& a, const GridPoint& b, const GridPo
   return true;
 }
 
-double PlaneTable::EvalFloat(HalfSpace h, const double x[3], double* err) const {
-  const Plane& P = planes_[PlaneOf(h)];
-  double t0 = P.fn[0] * x[0], t1 = P.fn[1] * x[1], t2 = P.fn[2] * x[2];
-  double v = t0 + t1 + t2 + P.fd;
-  *err = 4 * kEps * (std::fabs(t0) + std::fabs(t1) + std::fabs(t2) + 2 * std::fabs(P.fd));
-  return IsFlipped(h) ? -v : v;
-}
-
 VertexId VertexTable::AddGrid(const GridPoint& g) {
   auto it = byGrid_.find(g);
   if (it != byGrid_.end()) return it->second;

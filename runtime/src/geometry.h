@@ -8,6 +8,7 @@
 // against a plane is exact (float filter first, then 256-bit integers).
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -40,16 +41,33 @@ class PlaneTable {
   const Plane& Get(uint32_t p) const { return planes_[p]; }
   size_t Size() const { return planes_.size(); }
 
-  // Sign of Eval(h, g) for a grid point: exact in 128 bits.
+  // Sign of Eval(h, g) for a grid point: float filter (EvalFloat's bound; grid coordinates
+  // are exact doubles), else exact in 128 bits.
   int SideOfGrid(HalfSpace h, const GridPoint& g) const {
     const Plane& P = planes_[PlaneOf(h)];
+    {
+      const double x[3] = {double(g[0]), double(g[1]), double(g[2])};
+      double err, f = EvalFloat(h, x, &err);
+      if (f > err) return 1;
+      if (f < -err) return -1;
+    }
     exact::Int128 v = exact::Int128(P.n[0]) * g[0] + exact::Int128(P.n[1]) * g[1] +
                       exact::Int128(P.n[2]) * g[2] + P.d;
     int s = exact::Sign(v);
     return IsFlipped(h) ? -s : s;
   }
   // Float Eval(h, x) with an absolute error bound: the sign is certain when |v| > err.
-  double EvalFloat(HalfSpace h, const double x[3], double* err) const;
+  // Bound: n and d are rounded to doubles (eps each), the products (eps) and three sums (3 eps
+  // of the sum of magnitudes): at most 5 eps Σ|t| + 4 eps |d|; 8 eps covers it and the rounding
+  // of the bound itself.
+  double EvalFloat(HalfSpace h, const double x[3], double* err) const {
+    constexpr double kEps = 1.1102230246251565e-16;  // 2^-53
+    const Plane& P = planes_[PlaneOf(h)];
+    double t0 = P.fn[0] * x[0], t1 = P.fn[1] * x[1], t2 = P.fn[2] * x[2];
+    double v = t0 + t1 + t2 + P.fd;
+    *err = 8 * kEps * (std::fabs(t0) + std::fabs(t1) + std::fabs(t2) + std::fabs(P.fd));
+    return IsFlipped(h) ? -v : v;
+  }
 
  private:
   struct Key {
