@@ -2,8 +2,9 @@
 // the stack (same side: nothing to do; other side: empty); an axis-aligned half-space tightens
 // the region's box; the eight corners of the box decide h alone (all in front: empty; all
 // behind: h is redundant); the parent's witness is strictly behind h; otherwise a float Seidel
-// LP finds a new witness (certified by the filter) or an emptiness candidate whose Farkas
-// certificate is checked exactly. An empty answer is never given without a certificate.
+// LP (by constraint generation over a small working set when R is deep) finds a new witness
+// (certified by the filter) or an emptiness candidate whose Farkas certificate is checked
+// exactly. An empty answer is never given without a certificate.
 #include "region.h"
 
 #include <algorithm>
@@ -15,6 +16,9 @@ using exact::Int256;
 
 namespace {
 constexpr double kBigFactor = 8.0;  // artificial LP bounds: this many times the model scale
+constexpr int kWorkSeed = 6;  // newest constraints in the first working set (a cell has ~6-10 facets)
+constexpr int kWorkGrow = 4;  // most violated constraints added per round
+constexpr int kWorkAll = 16;  // up to this many constraints one Seidel pass over all is cheaper
 
 inline double Dot(const double a[3], const double b[3]) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -55,7 +59,7 @@ void Region::UndoRecord() {
   const Undo& u = undo_.back();
   --planeCount_[PlaneOf(u.h)][u.h & 1];
   if (u.kind == Undo::kGeneral) {
-    cons_.pop_back();
+    PopCons();
   } else if (u.kind == Undo::kBox) {
     box_[u.slot] = u.oldBox;
     (u.slot & 1 ? lo_ : hi_)[u.slot >> 1] = u.oldValue;
@@ -272,26 +276,98 @@ bool Region::Lp2(int pi, const std::vector<int>& order, size_t upto, const doubl
   return true;
 }
 
+void Region::PushCons(const Constraint& c) {
+  cons_.push_back(c);
+  for (int k = 0; k < 3; ++k) soa_[k].push_back(c.n[k]);
+  soa_[3].push_back(c.d);
+}
+
+void Region::PopCons() {
+  cons_.pop_back();
+  for (auto& v : soa_) v.pop_back();
+}
+
 bool Region::SolveMin(const double obj[3], double x[3], int cert[4]) {
-  lp_.clear();
-  for (HalfSpace h : box_) lp_.push_back(MakeConstraint(h));
-  lp_.insert(lp_.end(), cons_.begin(), cons_.end());
-  const int m = int(lp_.size());
-  for (int k = 0; k < 3; ++k) x[k] = obj[k] > 0 ? double(lo_[k]) : double(hi_[k]);
-  int def[3] = {obj[0] > 0 ? 1 : 0, obj[1] > 0 ? 3 : 2, obj[2] > 0 ? 5 : 4};
-  order_.clear();
-  for (int c = 6; c < m; ++c) order_.push_back(c);
-  for (size_t i = order_.size(); i > 1; --i) {  // deterministic shuffle (xorshift)
-    rng_ ^= rng_ << 13, rng_ ^= rng_ >> 7, rng_ ^= rng_ << 17;
-    std::swap(order_[i - 1], order_[rng_ % i]);
+  // Constraint generation: a Seidel LP over a small working set (the newest constraints, which
+  // bound a deep cell most tightly, and those recent solves found violated), then every
+  // constraint of R checked at its optimum; the most violated join the set and it is solved
+  // again. An infeasible working set is a subset of R, so its certificate is one of R; a working
+  // optimum that no constraint violates is R's optimum. (Members of the set are never violated
+  // at its optimum, so the check needs no membership test.)
+  const int nc = int(cons_.size());
+  work_.clear();
+  lpDone_ = 0;
+  if (nc <= kWorkAll) {
+    for (int c = 0; c < nc; ++c) work_.push_back(c);
+  } else {
+    for (int c = nc - kWorkSeed; c < nc; ++c) work_.push_back(c);
+    for (int c : hot_)
+      if (c < nc - kWorkSeed && std::find(work_.begin(), work_.end(), c) == work_.end())
+        work_.push_back(c);
   }
   const double tol = 1e-11 * scale_;
-  for (size_t t = 0; t < order_.size(); ++t) {
+  const double* nx = soa_[0].data();
+  const double* ny = soa_[1].data();
+  const double* nz = soa_[2].data();
+  const double* nd = soa_[3].data();
+  while (true) {
+    if (!SolveSubset(obj, x, cert)) return false;
+    if (nc <= kWorkAll) return true;
+    int added = 0;
+    int worst[kWorkGrow];
+    double worstV[kWorkGrow];
+    const double x0 = x[0], x1 = x[1], x2 = x[2];
+    for (int c = 0; c < nc; ++c) {
+      double v = nx[c] * x0 + ny[c] * x1 + nz[c] * x2 + nd[c];
+      if (v <= tol) continue;
+      if (std::find(work_.begin(), work_.end(), c) != work_.end()) continue;  // float noise
+      if (added < kWorkGrow) {
+        worst[added] = c, worstV[added] = v, ++added;
+      } else {
+        int m = 0;
+        for (int k = 1; k < kWorkGrow; ++k)
+          if (worstV[k] < worstV[m]) m = k;
+        if (v > worstV[m]) worst[m] = c, worstV[m] = v;
+      }
+    }
+    if (added == 0) return true;
+    for (int k = 0; k < added; ++k) {
+      work_.push_back(worst[k]);
+      hot_[hotNext_] = worst[k];
+      hotNext_ = (hotNext_ + 1) % kHot;
+    }
+  }
+}
+
+bool Region::SolveSubset(const double obj[3], double x[3], int cert[4]) {
+  // Seidel's incremental step: the optimum so far satisfies lp_[order_[0..t)]; each further
+  // constraint that it violates moves it onto that constraint's plane (Lp2). New working-set
+  // members are appended and the loop continues from where it stopped (the order is random
+  // only within each batch: that affects the expected time, not the answer).
+  if (work_.empty() || lpDone_ == 0) {
+    lp_.clear();
+    for (HalfSpace h : box_) lp_.push_back(MakeConstraint(h));
+    order_.clear();
+    for (int k = 0; k < 3; ++k) x[k] = obj[k] > 0 ? double(lo_[k]) : double(hi_[k]);
+    def_[0] = obj[0] > 0 ? 1 : 0, def_[1] = obj[1] > 0 ? 3 : 2, def_[2] = obj[2] > 0 ? 5 : 4;
+  }
+  const size_t start = order_.size();
+  for (size_t w = lpDone_; w < work_.size(); ++w) {
+    order_.push_back(int(lp_.size()));
+    lp_.push_back(cons_[size_t(work_[w])]);
+  }
+  lpDone_ = work_.size();
+  for (size_t i = order_.size(); i > start + 1; --i) {  // deterministic shuffle (xorshift)
+    rng_ ^= rng_ << 13, rng_ ^= rng_ >> 7, rng_ ^= rng_ << 17;
+    std::swap(order_[i - 1], order_[start + rng_ % (i - start)]);
+  }
+  const double tol = 1e-11 * scale_;
+  for (size_t t = start; t < order_.size(); ++t) {
     const Constraint& C = lp_[order_[t]];
     if (Dot(C.n, x) + C.d <= tol) continue;
-    if (!Lp2(order_[t], order_, t, obj, x, def, cert)) return false;
+    if (!Lp2(order_[t], order_, t, obj, x, def_, cert)) return false;
   }
-  cert[0] = def[0], cert[1] = def[1], cert[2] = def[2], cert[3] = -1;
+  cert[0] = def_[0], cert[1] = def_[1], cert[2] = def_[2], cert[3] = -1;
   return true;
 }
 
@@ -371,7 +447,7 @@ bool Region::Push(HalfSpace h) {
       ++stats.witnessHits;
       if (!boxed) {
         Record(h, Undo::kGeneral, 0, 0, 0);
-        cons_.push_back(C);
+        PushCons(C);
       }
       witness_.push_back(w);
       witnessOk_.push_back(1);
@@ -406,7 +482,7 @@ bool Region::Push(HalfSpace h) {
     if (hq > -tolSmall) {
       if (cert[1] >= 0 && cert[2] >= 0 && certified(true)) return reject();
     } else if (wOk) {
-      if (!boxed) cons_.push_back(C);
+      if (!boxed) PushCons(C);
       double hp = Dot(C.n, w.data()) + C.d;
       double t0 = hp / (hp - hq);
       for (double t : {0.5, t0 + (1 - t0) * 0.5, t0 + (1 - t0) * 0.9}) {
@@ -417,13 +493,13 @@ bool Region::Push(HalfSpace h) {
           break;
         }
       }
-      if (!boxed) cons_.pop_back();
+      if (!boxed) PopCons();
     }
   }
   if (!ok) ++stats.uncertified;
   if (!boxed) {
     Record(h, Undo::kGeneral, 0, 0, 0);
-    cons_.push_back(C);
+    PushCons(C);
   }
   witness_.push_back({cand[0], cand[1], cand[2]});
   witnessOk_.push_back(ok ? 1 : 0);

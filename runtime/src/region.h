@@ -46,6 +46,8 @@ class Region {
     int64_t oldValue;
   };
   Constraint MakeConstraint(HalfSpace h) const;
+  void PushCons(const Constraint& c);
+  void PopCons();
   void Record(HalfSpace h, Undo::Kind kind, int slot, HalfSpace oldBox, int64_t oldValue);
   void UndoRecord();  // reverts the last Record (not the witness stacks)
   bool StrictlyInside(const double x[3]) const;  // box and constraints, filter-certified
@@ -53,6 +55,7 @@ class Region {
   // Float LP over lp_ (box first, then the general constraints): minimise obj·x. Returns false
   // if the float solve finds them infeasible (cert: up to 4 lp_ indices, -1 for none).
   bool SolveMin(const double obj[3], double x[3], int cert[4]);
+  bool SolveSubset(const double obj[3], double x[3], int cert[4]);  // over box + work_
   bool Lp2(int planeIdx, const std::vector<int>& order, size_t upto, const double obj[3],
            double x[3], int def[3], int cert[4]);
   bool Lp1(int pi, int pj, int boxUpto, const std::vector<int>& order, size_t upto,
@@ -71,6 +74,13 @@ class Region {
   double scale_;
   uint64_t rng_ = 0x9E3779B97F4A7C15ull;
   std::vector<int> order_;
+  std::vector<int> work_;         // SolveMin's working set (indices into cons_) ...
+  size_t lpDone_ = 0;             // ... of which this many are in lp_ already
+  int def_[3] = {0, 0, 0};        // constraints defining SolveSubset's current optimum
+  static constexpr int kHot = 16;  // constraints recent solves found violated: the next seed
+  std::array<int, kHot> hot_{};
+  int hotNext_ = 0;
+  std::array<std::vector<double>, 4> soa_;  // cons_'s n and d, one array each (the scan)
 };
 
 }  // namespace bspcsg::kernel
