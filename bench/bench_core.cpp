@@ -46,37 +46,11 @@ GridPoint BenchCore::ToGrid(const Vec3& p) const {
 bool BenchCore::Polygons(const PolyMesh& mesh, uint32_t tag, std::vector<Poly>* out) {
   std::vector<VertexId> ids(mesh.vertices.size());
   for (size_t i = 0; i < ids.size(); ++i) ids[i] = core_.verts.AddGrid(ToGrid(mesh.vertices[i]));
-  for (const auto& f : mesh.faces) {
-    for (size_t k = 2; k < f.size(); ++k) {
-      VertexId t[3] = {ids[f[0]], ids[f[k - 1]], ids[f[k]]};
-      Poly p;
-      p.tag = tag;
-      const GridPoint* g[3] = {&core_.verts.Get(t[0]).grid, &core_.verts.Get(t[1]).grid,
-                               &core_.verts.Get(t[2]).grid};
-      if (!core_.planes.FromPoints(*g[0], *g[1], *g[2], &p.support)) continue;  // no area
-      const Plane& S = core_.planes.Get(PlaneOf(p.support));
-      int axis = 0;
-      for (int a = 1; a < 3; ++a)
-        if (std::llabs(S.n[a]) > std::llabs(S.n[axis])) axis = a;
-      for (int i = 0; i < 3; ++i) {
-        const GridPoint& a = *g[i];
-        const GridPoint& b = *g[(i + 1) % 3];
-        int64_t d[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-        int64_t ax[3] = {0, 0, 0};
-        ax[axis] = 1;
-        // Edge plane through the edge and the support's dominant axis (not parallel to it).
-        int64_t n[3] = {d[1] * ax[2] - d[2] * ax[1], d[2] * ax[0] - d[0] * ax[2],
-                        d[0] * ax[1] - d[1] * ax[0]};
-        exact::Int128 off =
-            -(exact::Int128(n[0]) * a[0] + exact::Int128(n[1]) * a[1] + exact::Int128(n[2]) * a[2]);
-        HalfSpace h = core_.planes.Intern(n, off);
-        if (core_.planes.SideOfGrid(h, *g[(i + 2) % 3]) > 0) h = Flip(h);
-        p.v.push_back(t[i]);
-        p.e.push_back(h);
-      }
-      out->push_back(std::move(p));
-    }
-  }
+  std::vector<std::vector<VertexId>> tris;  // fan triangles, as the meshes' faces may be polygons
+  for (const auto& f : mesh.faces)
+    for (size_t k = 2; k < f.size(); ++k) tris.push_back({ids[f[0]], ids[f[k - 1]], ids[f[k]]});
+  std::vector<Poly> polys = FacePolygons(core_, tris, tag);
+  out->insert(out->end(), std::make_move_iterator(polys.begin()), std::make_move_iterator(polys.end()));
   return !out->empty();
 }
 

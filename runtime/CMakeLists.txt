@@ -5,6 +5,7 @@ add_library(bspcsg_runtime
   src/geometry.cpp
   src/bsp.cpp
   src/region.cpp
+  src/faces.cpp
   src/build.cpp
   src/merge.cpp
   src/boundary.cpp

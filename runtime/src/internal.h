@@ -1,4 +1,5 @@
 // internal.h — the private core shared by the kernel's phases (one .cpp each):
+//   faces.cpp     mesh faces → plane-based polygons (support and edge planes)
 //   build.cpp     mesh polygons → BSP (autopartition heuristics)
 //   merge.cpp     Alg. 2 merge with the region LP (region.cpp), complement
 //   boundary.cpp  incremental boundary clipping of ∂A against B and ∂B against A
@@ -43,6 +44,9 @@ struct Core {
   std::unordered_map<NodeId, NodeId> complementMemo;
 };
 
+// Polygons of convex planar faces on grid vertices; faces without area are left out.
+std::vector<Poly> FacePolygons(Core& core, const std::vector<std::vector<VertexId>>& faces,
+                               uint32_t tag);
 NodeId BuildBsp(Core& core, std::vector<Poly> polys, Heuristic heuristic, uint64_t seed);
 NodeId MergeTrees(Core& core, NodeId a, NodeId b, OpTable op, KernelStats* stats);
 NodeId ComplementTree(Core& core, NodeId a);

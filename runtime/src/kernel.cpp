@@ -358,72 +358,11 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
   for (auto& [k, c] : balance) open += c != 0;
   if (open) return fail(Status::kOpenMesh, "mesh is not closed (" + std::to_string(open) + " unmatched edges)");
   // Polygons with support and edge planes.
-  constexpr HalfSpace kNoSupport = ~HalfSpace(0);
-  std::vector<HalfSpace> support(faces.size(), kNoSupport);
-  std::unordered_map<uint64_t, uint32_t> faceOfEdge;  // directed edge → a face using it
-  for (size_t fi = 0; fi < faces.size(); ++fi) {
-    const Face& f = faces[fi];
-    // Support plane from the first non-collinear triple.
-    bool ok = false;
-    for (size_t k = 2; k < f.v.size() && !ok; ++k)
-      ok = core.planes.FromPoints(core.verts.Get(f.v[0]).grid, core.verts.Get(f.v[1]).grid,
-                                  core.verts.Get(f.v[k]).grid, &support[fi]);
-    if (!ok) {  // degenerate (collinear) face: no area
-      support[fi] = kNoSupport;
-      snapChanged = true;
-      continue;
-    }
-    for (size_t i = 0; i < f.v.size(); ++i)
-      faceOfEdge.emplace(uint64_t(f.v[i]) << 32 | f.v[(i + 1) % f.v.size()], uint32_t(fi));
-  }
-  std::vector<Poly> polys;
-  polys.reserve(faces.size());
-  for (size_t fi = 0; fi < faces.size(); ++fi) {
-    const Face& f = faces[fi];
-    if (support[fi] == kNoSupport) continue;
-    Poly p;
-    p.tag = material;
-    p.support = support[fi];
-    const GridPoint* g[3];
-    const Plane& S = core.planes.Get(PlaneOf(p.support));
-    int axis = 0;
-    for (int a = 1; a < 3; ++a)
-      if (std::llabs(S.n[a]) > std::llabs(S.n[axis])) axis = a;
-    p.v = f.v;
-    const size_t n = f.v.size();
-    for (size_t i = 0; i < n; ++i) {
-      // Edge plane: the neighbour's support plane where it is not the face's own, so that a
-      // split of the edge is one vertex (both faces' triples are equal) and lies on both faces'
-      // planes by definition; else the plane through the edge and the axis `axis`.
-      auto nb = faceOfEdge.find(uint64_t(f.v[(i + 1) % n]) << 32 | f.v[i]);
-      if (nb != faceOfEdge.end() && support[nb->second] != kNoSupport &&
-          PlaneOf(support[nb->second]) != PlaneOf(p.support)) {
-        HalfSpace h = support[nb->second];
-        int side = 0;
-        for (size_t k = 0; k < n && side == 0; ++k)
-          side = core.planes.SideOfGrid(h, core.verts.Get(f.v[k]).grid);
-        if (side != 0) {
-          p.e.push_back(side > 0 ? Flip(h) : h);
-          continue;
-        }
-      }
-      g[0] = &core.verts.Get(f.v[i]).grid;
-      g[1] = &core.verts.Get(f.v[(i + 1) % n]).grid;
-      int64_t d[3] = {(*g[1])[0] - (*g[0])[0], (*g[1])[1] - (*g[0])[1], (*g[1])[2] - (*g[0])[2]};
-      // Edge plane through the edge and the axis `axis` (not parallel to the face).
-      int64_t e[3] = {0, 0, 0};
-      e[axis] = 1;
-      int64_t m[3] = {d[1] * e[2] - d[2] * e[1], d[2] * e[0] - d[0] * e[2], d[0] * e[1] - d[1] * e[0]};
-      Int128 off = -(Int128(m[0]) * (*g[0])[0] + Int128(m[1]) * (*g[0])[1] + Int128(m[2]) * (*g[0])[2]);
-      HalfSpace h = core.planes.Intern(m, off);
-      // Orient: the polygon lies behind its edge planes.
-      int side = 0;
-      for (size_t k = 0; k < n && side == 0; ++k) side = core.planes.SideOfGrid(h, core.verts.Get(f.v[k]).grid);
-      if (side > 0) h = Flip(h);
-      p.e.push_back(h);
-    }
-    polys.push_back(std::move(p));
-  }
+  std::vector<std::vector<VertexId>> faceVerts;
+  faceVerts.reserve(faces.size());
+  for (Face& f : faces) faceVerts.push_back(std::move(f.v));
+  std::vector<Poly> polys = FacePolygons(core, faceVerts, material);
+  if (polys.size() != faceVerts.size()) snapChanged = true;  // collinear faces were dropped
   if (polys.empty()) return fail(Status::kEmptyMesh, "mesh has no faces with area");
   Solid s;
   auto boundary = std::make_shared<Solid::Boundary>();
