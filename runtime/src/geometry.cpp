@@ -86,19 +86,40 @@ bool PlaneTable::FromPoints(const GridPoint& a, const GridPoint& b, const GridPo
   return true;
 }
 
+VertexId VertexTable::Insert(const Vertex& v, size_t slot) {
+  VertexId id = VertexId(verts_.size());
+  verts_.push_back(v);
+  slots_[slot] = id + 1;
+  if (verts_.size() * 2 > slots_.size()) Grow();
+  return id;
+}
+
+void VertexTable::Grow() {
+  slots_.assign(slots_.size() * 2, 0);
+  mask_ = slots_.size() - 1;
+  for (VertexId id = 0; id < verts_.size(); ++id) {
+    const Vertex& V = verts_[id];
+    size_t i = (V.isGrid ? HashGrid(V.grid)
+                         : HashTriple({V.planes[0], V.planes[1], V.planes[2]})) & mask_;
+    while (slots_[i]) i = (i + 1) & mask_;
+    slots_[i] = id + 1;
+  }
+}
+
 VertexId VertexTable::AddGrid(const GridPoint& g) {
-  auto it = byGrid_.find(g);
-  if (it != byGrid_.end()) return it->second;
+  size_t i = HashGrid(g) & mask_;
+  while (uint32_t s = slots_[i]) {
+    const Vertex& V = verts_[s - 1];
+    if (V.isGrid && V.grid == g) return s - 1;
+    i = (i + 1) & mask_;
+  }
   Vertex V;
   V.isGrid = true;
   V.grid = g;
-  for (int i = 0; i < 3; ++i) V.x[i] = V.fX[i] = double(g[i]), V.eX[i] = 0;
+  for (int k = 0; k < 3; ++k) V.x[k] = V.fX[k] = double(g[k]), V.eX[k] = 0;
   V.fX[3] = 1, V.eX[3] = 0;
   V.planes[0] = V.planes[1] = V.planes[2] = 0;
-  VertexId id = VertexId(verts_.size());
-  verts_.push_back(V);
-  byGrid_.emplace(g, id);
-  return id;
+  return Insert(V, i);
 }
 
 namespace {
@@ -122,8 +143,13 @@ VertexId VertexTable::AddIntersection(uint32_t p0, uint32_t p1, uint32_t p2) {
   if (key[0] > key[1]) std::swap(key[0], key[1]);
   if (key[1] > key[2]) std::swap(key[1], key[2]);
   if (key[0] > key[1]) std::swap(key[0], key[1]);
-  auto it = byTriple_.find(key);
-  if (it != byTriple_.end()) return it->second;
+  size_t slot = HashTriple(key) & mask_;
+  while (uint32_t s = slots_[slot]) {
+    const Vertex& V = verts_[s - 1];
+    if (!V.isGrid && V.planes[0] == key[0] && V.planes[1] == key[1] && V.planes[2] == key[2])
+      return s - 1;
+    slot = (slot + 1) & mask_;
+  }
   const Plane* rows[3] = {&planes_->Get(key[0]), &planes_->Get(key[1]), &planes_->Get(key[2])};
   // Cramer's rule for n_i·x = -d_i: x = (X, Y, Z) / W, here in doubles with error bounds.
   Vertex V;
@@ -138,10 +164,7 @@ VertexId VertexTable::AddIntersection(uint32_t p0, uint32_t p1, uint32_t p2) {
     for (double& v : V.fX) v = -v;
   for (int i = 0; i < 3; ++i) V.x[i] = V.fX[i] / V.fX[3];
   V.planes[0] = key[0], V.planes[1] = key[1], V.planes[2] = key[2];
-  VertexId id = VertexId(verts_.size());
-  verts_.push_back(V);
-  byTriple_.emplace(key, id);
-  return id;
+  return Insert(V, slot);
 }
 
 const ExactPoint& VertexTable::Exact(VertexId vid) const {

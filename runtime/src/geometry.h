@@ -116,26 +116,28 @@ class VertexTable {
   mutable uint64_t exactFallbacks = 0;
 
  private:
-  struct TripleHash {
-    size_t operator()(const std::array<uint32_t, 3>& t) const {
-      uint64_t x = t[0] * 0x9E3779B97F4A7C15ull ^ (uint64_t(t[1]) << 21) ^ (uint64_t(t[2]) << 42);
-      x ^= x >> 29;
-      return size_t(x * 0xBF58476D1CE4E5B9ull);
-    }
-  };
-  struct GridHash {
-    size_t operator()(const GridPoint& g) const {
-      uint64_t x = uint64_t(g[0]) * 0x9E3779B97F4A7C15ull ^ uint64_t(g[1]) * 0xC2B2AE3D27D4EB4Full ^
-                   uint64_t(g[2]) * 0x165667B19E3779F9ull;
-      x ^= x >> 31;
-      return size_t(x);
-    }
-  };
+  static size_t HashTriple(const std::array<uint32_t, 3>& t) {
+    uint64_t x = t[0] * 0x9E3779B97F4A7C15ull ^ (uint64_t(t[1]) << 21) ^ (uint64_t(t[2]) << 42);
+    x ^= x >> 29;
+    x *= 0xBF58476D1CE4E5B9ull;
+    return size_t(x ^ (x >> 32));
+  }
+  static size_t HashGrid(const GridPoint& g) {
+    uint64_t x = uint64_t(g[0]) * 0x9E3779B97F4A7C15ull ^ uint64_t(g[1]) * 0xC2B2AE3D27D4EB4Full ^
+                 uint64_t(g[2]) * 0x165667B19E3779F9ull;
+    x ^= x >> 31;
+    x *= 0xBF58476D1CE4E5B9ull;
+    return size_t(x ^ (x >> 29));
+  }
+  VertexId Insert(const Vertex& v, size_t slot);  // appends v, indexes it at slot
+  void Grow();
   const PlaneTable* planes_;
   std::vector<Vertex> verts_;
   mutable std::vector<ExactPoint> exact_;
-  std::unordered_map<std::array<uint32_t, 3>, VertexId, TripleHash> byTriple_;
-  std::unordered_map<GridPoint, VertexId, GridHash> byGrid_;
+  // One open-addressing index of every vertex by its key (grid point or sorted plane triple):
+  // vertex id + 1, 0 = empty; at most half full.
+  std::vector<uint32_t> slots_ = std::vector<uint32_t>(1 << 12, 0);
+  size_t mask_ = (1 << 12) - 1;
 };
 
 }  // namespace bspcsg::kernel
