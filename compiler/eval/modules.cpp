@@ -1,6 +1,7 @@
 // eval/modules.cpp — the builtin geometry modules of OpenSCAD 2021.01: argument rules and
 // defaults, transforms as 4x4 matrices computed as OpenSCAD does, colours, import resolution.
 // Each call becomes one hash-consed CSG node (csg.h).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -138,6 +139,29 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
   *known = true;
   auto make = [&](NodeKind k) {
     return dag.Make(k, std::move(np), std::move(children), kFlagNone, 0, loc);
+  };
+  // A transform node, with OpenSCAD 2021.01's two removals (GeometryEvaluator and
+  // CGAL_Nef_polyhedron::transform): a matrix with NaN/inf removes its children, and a singular
+  // linear part removes 3D children (they would be flat, zero-volume meshes: no solid to build).
+  auto transform = [&]() {
+    bool finite = true;
+    for (const auto& row : np.matrix)
+      for (double e : row) finite = finite && std::isfinite(e);
+    const Mat4& m = np.matrix;
+    double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                 m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                 m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    if (!finite) {
+      Warning(loc,
+              "Transformation matrix contains Not-a-Number and/or Infinity - removing object.");
+      children.clear();
+    } else if (det == 0 && std::any_of(children.begin(), children.end(), [](const Node* c) {
+                 return c->dim == 3 && !c->Background();
+               })) {
+      Warning(loc, "Scaling a 3D object with 0 - removing object");
+      std::erase_if(children, [](const Node* c) { return c->dim == 3; });
+    }
+    return make(NodeKind::kMultmatrix);
   };
   // Primitives: OpenSCAD 2021.01 clamps $fa/$fs below 0.01 here, with a warning.
   auto leaf = [&](NodeKind k) {
@@ -361,7 +385,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
                          ") parameter to a vec3 or vec2 of numbers");
     }
     for (int i = 0; i < 3; ++i) np.matrix[i][3] = v[i];
-    return make(NodeKind::kMultmatrix);
+    return transform();
   }
   if (name == "scale") {
     Params p(*this, loc, args, {"v"});
@@ -376,7 +400,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
                          ") parameter to a number, a vec3 or vec2 of numbers or a number");
     }
     for (int i = 0; i < 3; ++i) np.matrix[i][i] = v[i];
-    return make(NodeKind::kMultmatrix);
+    return transform();
   }
   if (name == "mirror") {
     Params p(*this, loc, args, {"v"});
@@ -396,7 +420,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j) np.matrix[i][j] = (i == j ? 1 : 0) - 2 * v[i] * v[j] / a;
     }
-    return make(NodeKind::kMultmatrix);
+    return transform();
   }
   if (name == "rotate") {
     Params p(*this, loc, args, {"a", "v"});
@@ -405,7 +429,9 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     if (a.IsVector()) {
       double ang[3] = {0, 0, 0};
       const ValueList& av = a.AsVector();
-      if (av.size() > 3) Warning(loc, "Problem converting rotate(a=" + a.ToEcho() + ") parameter");
+      bool bad = av.size() > 3;
+      for (const Value& x : av) bad = bad || (x.IsNumber() && !std::isfinite(x.AsNumber()));
+      if (bad) Warning(loc, "Problem converting rotate(a=" + a.ToEcho() + ") parameter");
       for (size_t i = 0; i < av.size() && i < 3; ++i)
         if (av[i].IsNumber()) ang[i] = av[i].AsNumber();
       if (p.Has("v"))
@@ -445,7 +471,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
           for (int j = 0; j < 3; ++j) m[i][j] = C[j] * v[i] + (i == j ? c : 0) + W[i][j];
       }
     }
-    return make(NodeKind::kMultmatrix);
+    return transform();
   }
   if (name == "multmatrix") {
     Params p(*this, loc, args, {"m"});
@@ -461,7 +487,7 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
       for (auto& r : np.matrix)
         for (double& e : r) e /= w;
     }
-    return make(NodeKind::kMultmatrix);
+    return transform();
   }
   if (name == "color") {
     Params p(*this, loc, args, {"c", "alpha"});

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <clipper.hpp>
 #include <cmath>
+#include <map>
 #include <string>
+#include <utility>
 
 #include "geom/clipper_bridge.h"
 #include "geom/soup.h"
@@ -108,6 +110,36 @@ Result<PolyMesh> Cylinder(double h, double r1, double r2, bool center, const Fra
   return Success(IndexSoup(soup));
 }
 
+namespace {
+
+// A closed polyhedron wound inside out (faces counter-clockwise seen from outside, against
+// OpenSCAD's convention) still encloses one solid, and OpenSCAD 2021.01's CGAL conversion reads
+// it as that solid; without this the kernel would take it as the complement. Only a closed,
+// consistently wound mesh is turned (anything else is left to the kernel's closedness check).
+void OrientOutward(PolyMesh* m) {
+  std::map<std::pair<uint32_t, uint32_t>, int> directed;
+  for (const auto& f : m->faces)
+    for (size_t i = 0; i < f.size(); ++i) ++directed[{f[i], f[(i + 1) % f.size()]}];
+  for (const auto& [e, n] : directed) {
+    auto back = directed.find({e.second, e.first});
+    if (n != 1 || back == directed.end() || back->second != 1) return;
+  }
+  double six = 0;  // six times the signed volume (divergence theorem over fan triangles)
+  for (const auto& f : m->faces) {
+    const Vec3& a = m->vertices[f[0]];
+    for (size_t i = 1; i + 1 < f.size(); ++i) {
+      const Vec3& b = m->vertices[f[i]];
+      const Vec3& c = m->vertices[f[i + 1]];
+      six += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+             a[2] * (b[0] * c[1] - b[1] * c[0]);
+    }
+  }
+  if (six < 0)
+    for (auto& f : m->faces) std::reverse(f.begin(), f.end());
+}
+
+}  // namespace
+
 Result<PolyMesh> Polyhedron(const std::vector<Vec3>& points,
                             const std::vector<std::vector<int64_t>>& faces) {
   for (size_t i = 0; i < points.size(); ++i)
@@ -130,7 +162,9 @@ Result<PolyMesh> Polyhedron(const std::vector<Vec3>& points,
     }
     soup.push_back(std::move(poly));
   }
-  return Success(IndexSoup(soup));
+  PolyMesh mesh = IndexSoup(soup);
+  OrientOutward(&mesh);
+  return Success(std::move(mesh));
 }
 
 Result<Polygon2d> Square(const Vec2& size, bool center) {

@@ -21,7 +21,9 @@ Result<PolyMesh> Cube(const Vec3& size, bool center);
 Result<PolyMesh> Sphere(double r, const FragmentParams& fp);
 // Cone/frustum when r1 != r2; a zero radius end becomes one apex vertex.
 Result<PolyMesh> Cylinder(double h, double r1, double r2, bool center, const FragmentParams& fp);
-// `faces` as OpenSCAD takes them: clockwise seen from outside (they are reversed here).
+// `faces` as OpenSCAD takes them: clockwise seen from outside (they are reversed here). A
+// closed, consistently wound polyhedron whose faces all turn the other way encloses the same
+// solid and is turned right side out (its signed volume was negative).
 // Every index must be in range and every face must have ≥ 3 vertices.
 Result<PolyMesh> Polyhedron(const std::vector<Vec3>& points,
                             const std::vector<std::vector<int64_t>>& faces);

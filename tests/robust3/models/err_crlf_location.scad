@@ -1,0 +1,4 @@
+﻿// error after CRLF lines: location must count lines right
+a = 1;
+b = 2;
+cube(a + );

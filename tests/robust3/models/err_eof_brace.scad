@@ -1,0 +1,3 @@
+// module body never closed
+module m() {
+  cube(1);

@@ -1,0 +1,3 @@
+// include<> of a library that is not there (bspcsg: an error by design).
+include <lib/not_here.scad>
+cube(1);

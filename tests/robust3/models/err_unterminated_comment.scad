@@ -1,0 +1,3 @@
+cube(1);
+/* a comment that
+ never ends
