@@ -15,7 +15,7 @@ Kinds of entries in expected.json (keyed by model name, the file models/NAME.sca
            left next to it.
 "disabled" (a reason) marks a known bug: CTest registers the test DISABLED.
 Every run must be free of sanitizer reports and end within the CTest timeout.
-{model} in expected texts is the model's path as given to bspcsg.
+{model} in expected texts is the model's path as given to bspcsg, {dir} its folder.
 """
 import argparse
 import json
@@ -97,7 +97,7 @@ def Main():
     cmd += exp.get("args", [])
     rc, err = Run(cmd, tmp)
     lines = err.splitlines()
-    subst = lambda s: s.replace("{model}", model)
+    subst = lambda s: s.replace("{model}", model).replace("{dir}", os.path.dirname(model))
     if SANITIZER.search(err):
         Fail("sanitizer report:\n" + err[:4000])
     diags = [l for l in lines if DIAG.match(l)]
@@ -106,7 +106,8 @@ def Main():
             Fail("exit code %d, expected 1; stderr:\n%s" % (rc, err[:2000]))
         first = lines[0] if lines else ""
         if "first_line_re" in exp:
-            want = exp["first_line_re"].replace("{model}", re.escape(model))
+            want = (exp["first_line_re"].replace("{model}", re.escape(model))
+                    .replace("{dir}", re.escape(os.path.dirname(model))))
             if not re.search(want, first):
                 Fail("first stderr line\n  got:  %r\n  want: /%s/" % (first, want))
         elif first != subst(exp["first_line"]):
