@@ -8,7 +8,8 @@ Kinds of entries in expected.json (keyed by model name, the file models/NAME.sca
            its volume within "rel_tol" of "volume"; the diagnostic lines on stderr (first line
            of each message, ECHO lines) exactly "diag"; with "formats", the model is also
            written to those formats in the same run (one fold) and each file is checked
-           (GLB header and length, STL triangle count = OFF triangle count).
+           (GLB header and length, STL triangle count = OFF triangle count); with
+           "same_for_jobs", runs with -j 1 and -j 2 must write byte-identical OFF files.
   "error": exit 1; the first stderr line exactly "first_line" (or matching the regular
            expression "first_line_re"); "diag_count" messages in all
            (when given); a pre-existing output file is left untouched and no temporary file is
@@ -143,6 +144,16 @@ def Main():
         elif ext == "stl":
             if StlTriangles(p) != tris:
                 Fail("%s has %d triangles, the OFF %d" % (p, StlTriangles(p), tris))
+    if exp.get("same_for_jobs"):
+        # -j: the output must be byte-identical for every thread count (README).
+        with open(out, "rb") as f:
+            first = f.read()
+        for jobs in ("1", "2"):
+            again = os.path.join(tmp, "%s.j%s.off" % (a.name, jobs))
+            rc2, err2 = Run([a.bspcsg, model, "-o", again, "-j", jobs] + exp.get("args", []), tmp)
+            with open(again, "rb") as f:
+                if rc2 != 0 or f.read() != first:
+                    Fail("-j %s output differs from the default run's (exit %d)" % (jobs, rc2))
     print("ok: %d vertices, %d faces, volume %.10g (expected %.10g, relative %.2g)" %
           (len(verts), len(faces), vol, exp["volume"], rel))
     return 0
