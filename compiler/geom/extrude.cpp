@@ -150,27 +150,27 @@ Result<int> LinearExtrudeSlices(const Polygon2d& shape, const LinearExtrudeParam
       }
     n = DiagonalSlices(dSqr, p.height, p.fp);
   }
-  if (std::isnan(n)) return Result<int>::Fail("linear_extrude(): cannot compute the slice count");
+  if (std::isnan(n)) return Result<int>::Fail("cannot compute the slice count");
   if (n > kMaxSlices)
-    return Result<int>::Fail("linear_extrude(): too many slices: " + std::to_string(n) +
+    return Result<int>::Fail("too many slices: " + std::to_string(n) +
                              " (limit kMaxSlices = " + std::to_string(kMaxSlices) + ")");
   return Success(static_cast<int>(n));
 }
 
 Result<PolyMesh> LinearExtrude(const Polygon2d& shape, const LinearExtrudeParams& p) {
   for (double v : {p.height, p.twist, p.scaleX, p.scaleY})
-    if (!std::isfinite(v)) return Result<PolyMesh>::Fail("linear_extrude(): non-finite parameter");
+    if (!std::isfinite(v)) return Result<PolyMesh>::Fail("non-finite parameter");
   if (p.height <= 0 || shape.Empty()) return Success(PolyMesh{});
   for (const Outline2d& o : shape.outlines)
     for (const Vec2& v : o.vertices)
       if (!std::isfinite(v[0]) || !std::isfinite(v[1]))
-        return Result<PolyMesh>::Fail("linear_extrude(): non-finite 2D point");
+        return Result<PolyMesh>::Fail("non-finite 2D point");
   Result<int> ns = LinearExtrudeSlices(shape, p);
   if (!ns.Ok()) return Result<PolyMesh>::Fail(ns.error);
   int slices = ns.value;
   if ((slices + 1.0) * VertexCount(shape) > kMaxPrimitiveVertices)
     return Result<PolyMesh>::Fail(
-        "linear_extrude(): too many vertices (limit kMaxPrimitiveVertices)");
+        "too many vertices (limit kMaxPrimitiveVertices)");
   double sx = std::max(p.scaleX, 0.0), sy = std::max(p.scaleY, 0.0);
   double h1 = p.center ? -p.height / 2.0 : 0, h2 = p.center ? p.height / 2.0 : p.height;
 
@@ -236,14 +236,14 @@ Result<PolyMesh> LinearExtrude(const Polygon2d& shape, const LinearExtrudeParams
 Result<PolyMesh> RotateExtrude(const Polygon2d& shape, const RotateExtrudeParams& p) {
   double angle = p.angle;
   if (!std::isfinite(angle))
-    return Result<PolyMesh>::Fail("rotate_extrude(): angle must be finite");
+    return Result<PolyMesh>::Fail("angle must be finite");
   if (angle <= -360 || angle > 360) angle = 360;
   if (angle == 0 || shape.Empty()) return Success(PolyMesh{});
   double minX = 0, maxX = 0;
   for (const Outline2d& o : shape.outlines)
     for (const Vec2& v : o.vertices) {
       if (!std::isfinite(v[0]) || !std::isfinite(v[1]))
-        return Result<PolyMesh>::Fail("rotate_extrude(): non-finite 2D point");
+        return Result<PolyMesh>::Fail("non-finite 2D point");
       minX = std::fmin(minX, v[0]);
       maxX = std::fmax(maxX, v[0]);
       if ((maxX - minX) > maxX && (maxX - minX) > std::fabs(minX)) {
@@ -256,11 +256,11 @@ Result<PolyMesh> RotateExtrude(const Polygon2d& shape, const RotateExtrudeParams
       }
     }
   Result<int> f = Fragments(maxX - minX, p.fp);
-  if (!f.Ok()) return Result<PolyMesh>::Fail("rotate_extrude(): " + f.error);
+  if (!f.Ok()) return Result<PolyMesh>::Fail(f.error);
   int fragments = static_cast<int>(std::fmax(f.value * std::fabs(angle) / 360, 1));
   if ((fragments + 1.0) * VertexCount(shape) > kMaxPrimitiveVertices)
     return Result<PolyMesh>::Fail(
-        "rotate_extrude(): too many vertices (limit kMaxPrimitiveVertices)");
+        "too many vertices (limit kMaxPrimitiveVertices)");
   bool full = angle == 360;
   bool flipFaces = (minX >= 0 && angle > 0 && !full) || (minX < 0 && (angle < 0 || full));
 

@@ -44,12 +44,12 @@ Result<PolyMesh> Hull3D(const std::vector<Vec3>& input) {
   std::vector<Vec3> P;
   for (const Vec3& v : input) {
     if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
-      return Result<PolyMesh>::Fail("hull(): non-finite point");
+      return Result<PolyMesh>::Fail("non-finite point");
     P.push_back({v[0] + 0.0, v[1] + 0.0, v[2] + 0.0});
   }
   std::sort(P.begin(), P.end());
   P.erase(std::unique(P.begin(), P.end()), P.end());
-  auto noVolume = Result<PolyMesh>::Fail("hull(): the points span no volume (all coplanar)");
+  auto noVolume = Result<PolyMesh>::Fail("the points span no volume (all coplanar)");
   if (P.size() < 4) return noVolume;
   // Initial tetrahedron: extreme point, a distinct one, a non-collinear one, a non-coplanar one.
   uint32_t i0 = 0, i1 = static_cast<uint32_t>(P.size() - 1), i2 = UINT32_MAX, i3 = UINT32_MAX;

@@ -49,7 +49,7 @@ Result<std::vector<PolyMesh>> Minkowski(const PolyMesh& a, const PolyMesh& b) {
   bool ca = IsConvex(a), cb = IsConvex(b);
   if (!ca && !cb)
     return R::Fail(
-        "minkowski(): both operands are non-convex (not supported: at least one "
+        "both operands are non-convex (not supported: at least one "
         "operand must be convex)");
   const PolyMesh& shape = ca ? b : a;  // the possibly non-convex one
   const PolyMesh& convex = ca ? a : b;
@@ -63,7 +63,7 @@ Result<std::vector<PolyMesh>> Minkowski(const PolyMesh& a, const PolyMesh& b) {
   std::vector<PolyMesh> pieces;
   if (ca && cb) {
     Result<PolyMesh> h = Hull3D(sums(shape.vertices));  // shape = b, convex = a
-    if (!h.Ok()) return R::Fail("minkowski(): " + h.error);
+    if (!h.Ok()) return R::Fail(h.error);
     pieces.push_back(std::move(h.value));
     return Success(std::move(pieces));
   }

@@ -47,7 +47,7 @@ static Result<Polygon2d> Boolean2dImpl(Op2d op, const std::vector<Polygon2d>& sh
 }
 
 static Result<Polygon2d> OffsetImpl(const Polygon2d& shape, const OffsetParams& p) {
-  if (!std::isfinite(p.amount)) return Result<Polygon2d>::Fail("offset(): amount must be finite");
+  if (!std::isfinite(p.amount)) return Result<Polygon2d>::Fail("amount must be finite");
   if (shape.Empty()) return Success(Polygon2d{});
   ClipperLib::JoinType join = p.round     ? ClipperLib::jtRound
                               : p.chamfer ? ClipperLib::jtSquare
@@ -55,7 +55,7 @@ static Result<Polygon2d> OffsetImpl(const Polygon2d& shape, const OffsetParams& 
   double arcTolerance = 0;
   if (p.round) {
     Result<int> n = Fragments(std::fabs(p.amount), p.fp);
-    if (!n.Ok()) return Result<Polygon2d>::Fail("offset(): " + n.error);
+    if (!n.Ok()) return Result<Polygon2d>::Fail(n.error);
     arcTolerance = std::fabs(p.amount) * (1 - CosDeg(180.0 / n.value));
   }
   ClipperLib::Paths paths;
@@ -74,7 +74,7 @@ Result<Polygon2d> Hull2d(const std::vector<Polygon2d>& shapes) {
     for (const Outline2d& o : s.outlines)
       for (const Vec2& v : o.vertices) {
         if (!std::isfinite(v[0]) || !std::isfinite(v[1]))
-          return Result<Polygon2d>::Fail("hull(): non-finite 2D point");
+          return Result<Polygon2d>::Fail("non-finite 2D point");
         pts.push_back(v);
       }
   std::sort(pts.begin(), pts.end());
@@ -244,7 +244,7 @@ static Result<Polygon2d> ProjectionImpl(const PolyMesh& mesh, bool cut) {
   for (const Vec3& v : mesh.vertices)
     for (double c : v)
       if (!std::isfinite(c) || std::fabs(c) * kClipperScale > kMaxClipperCoord)
-        return Result<Polygon2d>::Fail(std::string("projection(): ") + kRangeError);
+        return Result<Polygon2d>::Fail(std::string(kRangeError));
   ClipperLib::PolyTree tree;
   if (!cut) {
     // OpenSCAD: every face as an outline turned up, unioned (non-zero), then a second,
@@ -312,7 +312,7 @@ Result<Polygon2d> Boolean2d(Op2d op, const std::vector<Polygon2d>& shapes) {
 }
 Result<Polygon2d> Offset(const Polygon2d& shape, const OffsetParams& p) {
   if (std::fabs(p.amount) * kClipperScale > kMaxClipperCoord / 4)
-    return Result<Polygon2d>::Fail("offset(): amount out of range (limit kMaxClipperCoord)");
+    return Result<Polygon2d>::Fail("amount out of range (limit kMaxClipperCoord)");
   return Guarded("offset()", [&] { return OffsetImpl(shape, p); });
 }
 Result<Polygon2d> Minkowski2d(const std::vector<Polygon2d>& shapes) {

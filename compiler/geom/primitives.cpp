@@ -36,7 +36,7 @@ std::vector<Vec2> CirclePoints(double r, int n) {
 
 Result<PolyMesh> Cube(const Vec3& size, bool center) {
   for (double s : size)
-    if (!Finite(s) || s < 0) return Bad<PolyMesh>("cube(): size must be finite and >= 0");
+    if (!Finite(s) || s < 0) return Bad<PolyMesh>("size must be finite and >= 0");
   if (size[0] == 0 || size[1] == 0 || size[2] == 0) return Success(PolyMesh{});
   Vec3 lo{0, 0, 0}, hi = size;
   if (center)
@@ -54,14 +54,14 @@ Result<PolyMesh> Cube(const Vec3& size, bool center) {
 }
 
 Result<PolyMesh> Sphere(double r, const FragmentParams& fp) {
-  if (!Finite(r) || r < 0) return Bad<PolyMesh>("sphere(): radius must be finite and >= 0");
+  if (!Finite(r) || r < 0) return Bad<PolyMesh>("radius must be finite and >= 0");
   if (r == 0) return Success(PolyMesh{});
   Result<int> f = Fragments(r, fp);
-  if (!f.Ok()) return Bad<PolyMesh>("sphere(): " + f.error);
+  if (!f.Ok()) return Bad<PolyMesh>(f.error);
   int n = f.value;
   int rings = (n + 1) / 2;
   if (double(n) * rings > kMaxPrimitiveVertices)
-    return Bad<PolyMesh>("sphere(): too many vertices (limit kMaxPrimitiveVertices)");
+    return Bad<PolyMesh>("too many vertices (limit kMaxPrimitiveVertices)");
   std::vector<std::vector<Vec3>> ring(rings);
   for (int i = 0; i < rings; ++i) {
     double phi = (180.0 * (i + 0.5)) / rings;
@@ -85,11 +85,11 @@ Result<PolyMesh> Sphere(double r, const FragmentParams& fp) {
 
 Result<PolyMesh> Cylinder(double h, double r1, double r2, bool center, const FragmentParams& fp) {
   if (!Finite(h) || !Finite(r1) || !Finite(r2))
-    return Bad<PolyMesh>("cylinder(): height and radii must be finite");
-  if (h < 0 || r1 < 0 || r2 < 0) return Bad<PolyMesh>("cylinder(): height and radii must be >= 0");
+    return Bad<PolyMesh>("height and radii must be finite");
+  if (h < 0 || r1 < 0 || r2 < 0) return Bad<PolyMesh>("height and radii must be >= 0");
   if (h == 0 || (r1 == 0 && r2 == 0)) return Success(PolyMesh{});
   Result<int> f = Fragments(std::fmax(r1, r2), fp);
-  if (!f.Ok()) return Bad<PolyMesh>("cylinder(): " + f.error);
+  if (!f.Ok()) return Bad<PolyMesh>(f.error);
   int n = f.value;
   double z1 = center ? -h / 2 : 0, z2 = center ? h / 2 : h;
   std::vector<Vec3> bot, top;
@@ -145,17 +145,17 @@ Result<PolyMesh> Polyhedron(const std::vector<Vec3>& points,
   for (size_t i = 0; i < points.size(); ++i)
     for (double c : points[i])
       if (!Finite(c))
-        return Bad<PolyMesh>("polyhedron(): point " + std::to_string(i) + " is not finite");
+        return Bad<PolyMesh>("point " + std::to_string(i) + " is not finite");
   Soup soup;
   for (size_t fi = 0; fi < faces.size(); ++fi) {
     const auto& face = faces[fi];
     if (face.size() < 3)
-      return Bad<PolyMesh>("polyhedron(): face " + std::to_string(fi) + " has " +
+      return Bad<PolyMesh>("face " + std::to_string(fi) + " has " +
                            std::to_string(face.size()) + " vertices (at least 3 needed)");
     std::vector<Vec3> poly;
     for (auto it = face.rbegin(); it != face.rend(); ++it) {
       if (*it < 0 || static_cast<uint64_t>(*it) >= points.size())
-        return Bad<PolyMesh>("polyhedron(): face " + std::to_string(fi) + " has index " +
+        return Bad<PolyMesh>("face " + std::to_string(fi) + " has index " +
                              std::to_string(*it) + ", out of range [0, " +
                              std::to_string(points.size()) + ")");
       poly.push_back(points[*it]);
@@ -169,7 +169,7 @@ Result<PolyMesh> Polyhedron(const std::vector<Vec3>& points,
 
 Result<Polygon2d> Square(const Vec2& size, bool center) {
   for (double s : size)
-    if (!Finite(s) || s < 0) return Bad<Polygon2d>("square(): size must be finite and >= 0");
+    if (!Finite(s) || s < 0) return Bad<Polygon2d>("size must be finite and >= 0");
   if (size[0] == 0 || size[1] == 0) return Success(Polygon2d{});
   double x1 = 0, y1 = 0, x2 = size[0], y2 = size[1];
   if (center) x1 = -size[0] / 2, y1 = -size[1] / 2, x2 = size[0] / 2, y2 = size[1] / 2;
@@ -179,10 +179,10 @@ Result<Polygon2d> Square(const Vec2& size, bool center) {
 }
 
 Result<Polygon2d> Circle(double r, const FragmentParams& fp) {
-  if (!Finite(r) || r < 0) return Bad<Polygon2d>("circle(): radius must be finite and >= 0");
+  if (!Finite(r) || r < 0) return Bad<Polygon2d>("radius must be finite and >= 0");
   if (r == 0) return Success(Polygon2d{});
   Result<int> f = Fragments(r, fp);
-  if (!f.Ok()) return Bad<Polygon2d>("circle(): " + f.error);
+  if (!f.Ok()) return Bad<Polygon2d>(f.error);
   Polygon2d p;
   p.outlines.push_back({CirclePoints(r, f.value), true});
   return Success(p);
@@ -192,28 +192,28 @@ Result<Polygon2d> Polygon(const std::vector<Vec2>& points,
                           const std::optional<std::vector<std::vector<int64_t>>>& paths) {
   for (size_t i = 0; i < points.size(); ++i)
     if (!Finite(points[i][0]) || !Finite(points[i][1]))
-      return Bad<Polygon2d>("polygon(): point " + std::to_string(i) + " is not finite");
+      return Bad<Polygon2d>("point " + std::to_string(i) + " is not finite");
   Polygon2d raw;
   if (!paths) {
-    if (points.size() < 3) return Bad<Polygon2d>("polygon(): needs at least 3 points");
+    if (points.size() < 3) return Bad<Polygon2d>("needs at least 3 points");
     raw.outlines.push_back({points, true});
   } else {
     for (size_t pi = 0; pi < paths->size(); ++pi) {
       Outline2d o;
       for (int64_t idx : (*paths)[pi]) {
         if (idx < 0 || static_cast<uint64_t>(idx) >= points.size())
-          return Bad<Polygon2d>("polygon(): path " + std::to_string(pi) + " has index " +
+          return Bad<Polygon2d>("path " + std::to_string(pi) + " has index " +
                                 std::to_string(idx) + ", out of range [0, " +
                                 std::to_string(points.size()) + ")");
         o.vertices.push_back(points[idx]);
       }
       raw.outlines.push_back(std::move(o));
     }
-    if (raw.outlines.empty()) return Bad<Polygon2d>("polygon(): no paths");
+    if (raw.outlines.empty()) return Bad<Polygon2d>("no paths");
   }
   ClipperLib::Paths cp;
   if (!clip::ToPaths(raw, &cp))
-    return Bad<Polygon2d>("polygon(): coordinates out of range (limit kMaxClipperCoord)");
+    return Bad<Polygon2d>("coordinates out of range (limit kMaxClipperCoord)");
   ClipperLib::PolyTree tree;
   clip::SanitizeTree(cp, &tree);
   return Success(clip::FromTree(tree));

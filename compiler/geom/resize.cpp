@@ -10,10 +10,10 @@ Result<Vec3> ResizeScale(const Vec3& size, const Vec3& newsize, const std::array
                          int dims) {
   Vec3 scale{1, 1, 1};
   for (int i = 0; i < dims; ++i) {
-    if (!std::isfinite(newsize[i])) return Result<Vec3>::Fail("resize(): non-finite new size");
+    if (!std::isfinite(newsize[i])) return Result<Vec3>::Fail("non-finite new size");
     if (newsize[i] > 0) {
       if (!(size[i] > 0))
-        return Result<Vec3>::Fail("resize(): the object has zero thickness along axis " +
+        return Result<Vec3>::Fail("the object has zero thickness along axis " +
                                   std::to_string(i) + "; set newsize to 0 there");
       scale[i] = newsize[i] / size[i];
     }
