@@ -1,6 +1,6 @@
 // build.cpp — mesh → BSP construction by autopartition with the paper's heuristics
-// (fewest split faces; a few balanced random levels first) and axis-aligned median splits
-// near the top (they bound subtrees so merges stay local).
+// (fewest split faces; a few balanced random levels first) and the default: axis-aligned
+// median splits near the top (they bound subtrees so merges stay local), then a random face.
 //
 // Leaf rule: a cell child gets a leaf only under a face plane f: with no polygons left in front
 // of f the front half-cell is OUT (it touches f's outside), with none behind it is IN. Axis
@@ -14,15 +14,39 @@ namespace bspcsg::kernel {
 
 namespace {
 constexpr int kAxisMaxDepth = 24;      // axis-aligned median splits at most this deep
-constexpr size_t kAxisMinPolys = 48;   // ... and only for cells with at least this many faces
+constexpr size_t kAxisMinPolys = 24;   // ... and only for cells with at least this many faces
 constexpr int kBalancedLevels = 4;     // then this many levels of balanced random splits
-constexpr int kCandidates = 6;         // splitting-plane candidates scored per node
+constexpr int kCandidates = 6;         // splitting-plane candidates scored per node (paper's
+                                       // heuristics; under axis splits one random face does
+                                       // better: scoring cost more than it saved, measured)
 constexpr size_t kScoreSample = 160;   // faces sampled to score a candidate
 
 struct Builder {
   Core& core;
   Heuristic heuristic;
   uint64_t rng;
+
+  double splinter;  // grid steps (0: off)
+
+  bool Splinter(const Poly& p, const Plane& H) const {
+    for (VertexId v : p.v) {
+      const double* x = core.verts.Get(v).x;
+      if (std::fabs(H.un[0] * x[0] + H.un[1] * x[1] + H.un[2] * x[2] + H.ud) > splinter)
+        return false;
+    }
+    return true;
+  }
+
+  // Under `splinter` grid steps high (twice the area over the longest edge): a sliver.
+  bool Sliver(const Poly& p) const {
+    double longest = 0;
+    for (size_t i = 0; i < p.v.size(); ++i) {
+      const double* a = core.verts.Get(p.v[i]).x;
+      const double* b = core.verts.Get(p.v[(i + 1) % p.v.size()]).x;
+      longest = std::max(longest, std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]));
+    }
+    return Area(p) < splinter * longest;
+  }
 
   double Area(const Poly& p) const {
     double n[3] = {0, 0, 0};
@@ -98,6 +122,7 @@ struct Builder {
   }
 
   HalfSpace FaceSplit(const std::vector<Poly>& polys, bool balanced) {
+    if (heuristic == Heuristic::kAxisBalanced) return polys[Next() % polys.size()].support;
     HalfSpace best = polys[0].support;
     double bestScore = 1e300;
     int cands = std::min<int>(kCandidates, int(polys.size()));
@@ -128,21 +153,44 @@ struct Builder {
     std::vector<Poly> backs, fronts;
     Poly b, f;
     double vote = 0;
+    const Plane& H = core.planes.Get(PlaneOf(h));
+    const double hs = IsFlipped(h) ? -1 : 1;
+    // A piece within `splinter` grid steps of h all along is a snapped face crumpled across
+    // h: h's face as far as the grid can tell, consumed by the node and voting like one.
+    auto keep = [&](Poly&& p, std::vector<Poly>& side) {
+      if (axis || splinter <= 0 || !Splinter(p, H)) {
+        side.push_back(std::move(p));
+        return;
+      }
+      const Plane& S = core.planes.Get(PlaneOf(p.support));
+      double dot = (IsFlipped(p.support) ? -1 : 1) * hs *
+                   (S.un[0] * H.un[0] + S.un[1] * H.un[1] + S.un[2] * H.un[2]);
+      vote += (dot >= 0 ? 1 : -1) * Area(p);
+    };
     for (Poly& p : polys) {
       switch (SplitPoly(p, h, core.verts, &b, &f)) {
-        case PolySide::kBack: backs.push_back(std::move(p)); break;
-        case PolySide::kFront: fronts.push_back(std::move(p)); break;
+        case PolySide::kBack: keep(std::move(p), backs); break;
+        case PolySide::kFront: keep(std::move(p), fronts); break;
         case PolySide::kSpanning:
-          backs.push_back(std::move(b));
-          fronts.push_back(std::move(f));
+          keep(std::move(b), backs);
+          keep(std::move(f), fronts);
           b = Poly(), f = Poly();
           break;
-        case PolySide::kCoplanar:
-          // On an axis plane a face goes to the side where its solid is; on a face plane it
-          // is consumed by the node, and votes (by area) on which side its solid lies.
-          if (axis) (p.support == h ? backs : fronts).push_back(std::move(p));
-          else vote += (p.support == h ? 1 : -1) * Area(p);
+        case PolySide::kCoplanar: {
+          const bool same = p.support == h;
+          if (splinter > 0 && Sliver(p)) {  // snapped fold artefact: consumed, outvoted
+            vote += (same ? 1 : -1) * Area(p);
+          } else if (axis) {  // to the side where its solid is
+            (same ? backs : fronts).push_back(std::move(p));
+          } else if (same) {  // consumed by the node; votes (by area) for its solid's side
+            vote += Area(p);
+          } else {
+            // A sheet of a solid touching h from the other side: to that side, where it labels
+            // the cells next to it (consumed here, it would cancel the other faces' vote).
+            fronts.push_back(std::move(p));
+          }
           break;
+        }
       }
     }
     if (axis && (backs.empty() || fronts.empty())) {
@@ -152,8 +200,8 @@ struct Builder {
     }
     polys.clear();
     polys.shrink_to_fit();
-    // An empty half-cell touches the faces on h from their outside (front) or inside (back).
-    // For a valid mesh all of them agree; snapped slivers that flipped are outvoted by area.
+    // An empty half-cell touches the faces consumed on h from their inside (back); snapped
+    // slivers that flipped are outvoted by area.
     const bool frontIsOut = vote >= 0;
     NodeId in = backs.empty() ? (frontIsOut ? kIn : kOut) : Build(backs, depth + 1);
     NodeId out = fronts.empty() ? (frontIsOut ? kOut : kIn) : Build(fronts, depth + 1);
@@ -162,9 +210,10 @@ struct Builder {
 };
 }  // namespace
 
-NodeId BuildBsp(Core& core, std::vector<Poly> polys, Heuristic heuristic, uint64_t seed) {
+NodeId BuildBsp(Core& core, std::vector<Poly> polys, Heuristic heuristic, uint64_t seed,
+                double splinter) {
   if (polys.empty()) return kOut;
-  Builder b{core, heuristic, seed | 1};
+  Builder b{core, heuristic, seed | 1, splinter};
   return b.Build(polys, 0);
 }
 

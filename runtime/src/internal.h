@@ -47,7 +47,11 @@ struct Core {
 // Polygons of convex planar faces on grid vertices; faces without area are left out.
 std::vector<Poly> FacePolygons(Core& core, const std::vector<std::vector<VertexId>>& faces,
                                uint32_t tag);
-NodeId BuildBsp(Core& core, std::vector<Poly> polys, Heuristic heuristic, uint64_t seed);
+// splinter > 0 (snapped input): a face piece within that many grid steps of a face plane h all
+// along is consumed by h's node like a face on h (snapping crumpled it across h); otherwise
+// such splinters would be split on later and label large empty cells.
+NodeId BuildBsp(Core& core, std::vector<Poly> polys, Heuristic heuristic, uint64_t seed,
+                double splinter = 0);
 NodeId MergeTrees(Core& core, NodeId a, NodeId b, OpTable op, KernelStats* stats);
 NodeId ComplementTree(Core& core, NodeId a);
 // Uncollapsed tree size, distinct reachable nodes and height of the tree under root.

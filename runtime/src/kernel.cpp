@@ -32,6 +32,7 @@ double Now() {
       .count();
 }
 constexpr int kMaxSnapRepairPasses = 8;  // folded slivers rarely cascade further
+constexpr double kSplinterSteps = 1.5;  // snapping moves a vertex by < 0.87 steps off its plane
 constexpr int64_t kGridLimit = (int64_t(1) << (Kernel::kGridBits - 1)) - 8;  // box margin
 }  // namespace
 
@@ -368,8 +369,20 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
   auto boundary = std::make_shared<Solid::Boundary>();
   boundary->faces = polys;
   s.root_ = BuildBsp(core, std::move(polys), impl_->options.heuristic, impl_->options.seed);
-  if (!CentroidsMatchTree(core, boundary->faces, s.root_) ||
-      (snapChanged && !BoundaryMatchesTree(core, boundary->faces, s.root_))) {
+  auto matches = [&] {
+    return CentroidsMatchTree(core, boundary->faces, s.root_) &&
+           (!snapChanged || BoundaryMatchesTree(core, boundary->faces, s.root_));
+  };
+  bool ok = matches();
+  if (!ok && snapChanged) {
+    // Snapping crumpled faces across each other's planes. Build again, consuming the pieces
+    // within kSplinterSteps of a face plane at its node: split on later, they label large
+    // cells wrongly (a slab through the whole model, measured).
+    s.root_ = BuildBsp(core, boundary->faces, impl_->options.heuristic, impl_->options.seed,
+                       kSplinterSteps);
+    ok = matches();
+  }
+  if (!ok) {
     // The mesh self-intersects (as given, or once snapped): the tree is still a solid, but the
     // faces are not its boundary. Booleans need them to be: take the tree's own. The full check
     // (every piece of every face) costs about a third of a build, so it runs only when snapping

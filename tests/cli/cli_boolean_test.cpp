@@ -263,8 +263,8 @@ TEST(CliDiff, SubGridSliversAreReported) {
   size_t at = r.out.find("\"read_error_a\":");
   ASSERT_NE(at, std::string::npos);
   double e = std::atof(r.out.c_str() + at + 15);
-  EXPECT_GT(e, 1e-4);  // 2.4e-3 today; the day reading back is exact this test must change
-  EXPECT_LT(e, 1e-2);
+  EXPECT_GT(e, 1e-7);  // 3.4e-6 today (2.4e-3 before splinters were consumed); the day
+  EXPECT_LT(e, 1e-5);  // reading back is exact this test must change
 }
 
 }  // namespace

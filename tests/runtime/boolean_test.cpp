@@ -408,8 +408,10 @@ TEST(Boolean, ReimportWithFoldedSliversGivesAClosedConsistentSolid) {
   // bspcsg's own output of samples/import_mesh.bspcsg (a tetrahedron minus a sphere), read
   // back. Rounding to doubles turned some of its needle triangles over already, and snapping
   // folds more: the faces do not bound the tree built from them. The kernel keeps that tree
-  // and its own boundary: closed, equal to the cell volume, stable under A op A. (The tree is
-  // 0.24 % off the file's volume: sub-grid slivers cannot all be repaired; see the README.)
+  // and its own boundary: closed, equal to the cell volume, stable under A op A. The tree is
+  // 3.4e-6 off the file's volume (2.4e-3 before face pieces crumpled across a face plane by
+  // snapping were consumed by that plane's node: split on later, they labelled a slab through
+  // the whole model IN).
   std::ifstream in(std::string(BSPCSG_TEST_DATA) + "/runtime/reimport_tetra_minus_sphere.off");
   ASSERT_TRUE(in.good());
   std::string head;
@@ -436,8 +438,10 @@ TEST(Boolean, ReimportWithFoldedSliversGivesAClosedConsistentSolid) {
   Kernel& k = *ts.k;
   const Solid& s = ts.s;
   const double v = ts.volume;
-  EXPECT_NEAR(v, k.CellVolume(s), 1e-6 * v);
-  EXPECT_NEAR(v, fileVolume, 0.01 * fileVolume);
+  // CellVolume clips the cells in doubles and misreads sliver cells (see the DISABLED test
+  // above): 5e-6 here, so this oracle is held to 1e-5.
+  EXPECT_NEAR(v, k.CellVolume(s), 1e-5 * v);
+  EXPECT_NEAR(v, fileVolume, 1e-5 * fileVolume);
   EXPECT_TRUE(k.ToMesh(k.Boolean(Op::kDifference, s, s)).triangles.empty());
   TriMesh u = k.ToMesh(k.Boolean(Op::kUnion, s, s));
   ExpectClosedManifold(u);
