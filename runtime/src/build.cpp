@@ -184,6 +184,8 @@ struct Builder {
             (same ? backs : fronts).push_back(std::move(p));
           } else if (same) {  // consumed by the node; votes (by area) for its solid's side
             vote += Area(p);
+          } else if (splinter > 0) {
+            vote -= Area(p);  // snapped: an opposite face may be an artefact too; outvoted
           } else {
             // A sheet of a solid touching h from the other side: to that side, where it labels
             // the cells next to it (consumed here, it would cancel the other faces' vote).

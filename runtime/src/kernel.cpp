@@ -151,6 +151,62 @@ void EarClip(const std::vector<GridPoint>& pts, const std::vector<VertexId>& ids
 }
 }  // namespace
 
+namespace {
+// Removes the edge-connected pieces of a closed mesh that enclose (next to) nothing on the
+// grid: exactly zero volume (faces back to back, a flat fan, a solid thinner than the grid
+// step snapped flat), or a mean thickness 2V/A under kFlatSteps grid steps. OpenSCAD drops
+// them too (an empty Nef polyhedron); kept, their faces' planes would label large cells.
+constexpr double kFlatSteps = 0.5;
+template <class FaceT>
+void DropFlatComponents(const Core& core, std::vector<FaceT>* faces) {
+  const size_t n = faces->size();
+  std::vector<uint32_t> parent(n);
+  for (size_t i = 0; i < n; ++i) parent[i] = uint32_t(i);
+  auto find = [&](uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  std::unordered_map<uint64_t, uint32_t> byEdge;
+  byEdge.reserve(n * 2);
+  for (size_t i = 0; i < n; ++i) {
+    const auto& v = (*faces)[i].v;
+    for (size_t k = 0; k < v.size(); ++k) {
+      VertexId a = v[k], b = v[(k + 1) % v.size()];
+      auto [it, fresh] = byEdge.emplace(a < b ? uint64_t(a) << 32 | b : uint64_t(b) << 32 | a,
+                                        uint32_t(i));
+      if (!fresh) parent[find(uint32_t(i))] = find(it->second);
+    }
+  }
+  std::unordered_map<uint32_t, std::pair<exact::Int128, double>> piece;  // 6V exact, area
+  for (size_t i = 0; i < n; ++i) {
+    const auto& v = (*faces)[i].v;
+    auto& [vol6, area] = piece[find(uint32_t(i))];
+    const GridPoint& a = core.verts.Get(v[0]).grid;
+    for (size_t k = 1; k + 1 < v.size(); ++k) {
+      const GridPoint& b = core.verts.Get(v[k]).grid;
+      const GridPoint& c = core.verts.Get(v[k + 1]).grid;
+      // |coordinates| < 2^26: each product < 2^78, the sum fits 128 bits.
+      vol6 += exact::Int128(a[0]) * (exact::Int128(b[1]) * c[2] - exact::Int128(b[2]) * c[1]) -
+              exact::Int128(a[1]) * (exact::Int128(b[0]) * c[2] - exact::Int128(b[2]) * c[0]) +
+              exact::Int128(a[2]) * (exact::Int128(b[0]) * c[1] - exact::Int128(b[1]) * c[0]);
+      double u[3], w[3];
+      for (int j = 0; j < 3; ++j) u[j] = double(b[j] - a[j]), w[j] = double(c[j] - a[j]);
+      area += 0.5 * std::sqrt(std::pow(u[1] * w[2] - u[2] * w[1], 2) +
+                              std::pow(u[2] * w[0] - u[0] * w[2], 2) +
+                              std::pow(u[0] * w[1] - u[1] * w[0], 2));
+    }
+  }
+  std::vector<FaceT> kept;
+  kept.reserve(n);
+  for (size_t i = 0; i < n; ++i) {
+    const auto& [vol6, area] = piece[find(uint32_t(i))];
+    const double volume = std::fabs(double(vol6)) / 6;
+    if (vol6 != 0 && 2 * volume >= kFlatSteps * area) kept.push_back(std::move((*faces)[i]));
+  }
+  faces->swap(kept);
+}
+}  // namespace
+
 Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std::string* message) {
   double t0 = Now();
   Core& core = impl_->core;
@@ -358,6 +414,12 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
   size_t open = 0;
   for (auto& [k, c] : balance) open += c != 0;
   if (open) return fail(Status::kOpenMesh, "mesh is not closed (" + std::to_string(open) + " unmatched edges)");
+  DropFlatComponents(core, &faces);
+  if (faces.empty()) {  // every piece enclosed nothing on the grid: the empty solid
+    *out = Solid();
+    impl_->stats.secondsBuild += Now() - t0;
+    return Status::kOk;
+  }
   // Polygons with support and edge planes.
   std::vector<std::vector<VertexId>> faceVerts;
   faceVerts.reserve(faces.size());
