@@ -66,6 +66,7 @@ PolyMesh ToPolyMesh(const TriMesh& t) {
 struct Leaf {
   PolyMesh mesh;
   uint32_t material;
+  front::SourceLoc loc;  // the instantiation it came from, for the kernel's errors
 };
 
 struct PlanNode {
@@ -235,6 +236,7 @@ class Executor {
   }
 
   const std::string& Error() const { return values_[failed_].error; }
+  int FailedTask() const { return failed_; }
   Kernel& KernelOf(int t) { return *values_[t].kernel; }
   const Solid& SolidOf(int t) const { return values_[t].solid; }
   TaskCounts Counts() const {
@@ -434,7 +436,7 @@ class Folder {
 
   int AddLeaf(PolyMesh mesh, uint32_t material) {
     if (mesh.faces.empty()) return kEmpty;
-    leaves.push_back({std::move(mesh), material});
+    leaves.push_back({std::move(mesh), material, current ? current->loc : front::SourceLoc()});
     plan.push_back({PlanNode::kLeaf, int(leaves.size() - 1), {}});
     return int(plan.size() - 1);
   }
@@ -1026,7 +1028,11 @@ class Folder {
                     std::map<int, Solid> memo;
                     return BuildInline(k, p, &memo, s, error, counts);
                   });
-    if (!exec.Run(jobs, progress)) return Fail(exec.Error());
+    if (!exec.Run(jobs, progress)) {
+      const Task& t = tasks[size_t(exec.FailedTask())];  // a leaf's mesh: point at its source
+      if (error.empty() && t.kind == Task::kBuild) errorLoc = leaves[size_t(t.leaf)].loc;
+      return Fail(exec.Error());
+    }
     Kernel& kernel = exec.KernelOf(top);
     const Solid& s = exec.SolidOf(top);
     *out = kernel.ToMesh(s);
@@ -1066,6 +1072,7 @@ FoldResult FoldDag(const eval::Node& root, const FoldOptions& options) {
   double t1 = Now();
   if (!f.Run(top, &res.mesh, options.progress)) {
     res.error = f.error;
+    res.errorLoc = f.errorLoc;
     return res;
   }
   res.dim = res.mesh.triangles.empty() ? 0 : 3;

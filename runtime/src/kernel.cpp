@@ -404,15 +404,19 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
     }
   }
   // Closedness: every directed edge is matched by as many reverse uses.
-  std::unordered_map<uint64_t, int> balance;
+  std::unordered_map<uint64_t, std::array<int, 2>> balance;  // direction balance, total uses
   for (const Face& f : faces)
     for (size_t i = 0; i < f.v.size(); ++i) {
       VertexId a = f.v[i], b = f.v[(i + 1) % f.v.size()];
-      if (a < b) ++balance[uint64_t(a) << 32 | b];
-      else --balance[uint64_t(b) << 32 | a];
+      auto& e = balance[a < b ? uint64_t(a) << 32 | b : uint64_t(b) << 32 | a];
+      e[0] += a < b ? 1 : -1;
+      ++e[1];
     }
-  size_t open = 0;
-  for (auto& [k, c] : balance) open += c != 0;
+  size_t open = 0, odd = 0;
+  for (auto& [k, c] : balance) open += c[0] != 0, odd += c[1] % 2;
+  if (open && !odd)  // every edge has a partner, but some run the same way: a face turned over
+    return fail(Status::kOpenMesh, "mesh faces are not consistently oriented (" +
+                                       std::to_string(open) + " edges used twice in one direction)");
   if (open) return fail(Status::kOpenMesh, "mesh is not closed (" + std::to_string(open) + " unmatched edges)");
   DropFlatComponents(core, &faces);
   if (faces.empty()) {  // every piece enclosed nothing on the grid: the empty solid
