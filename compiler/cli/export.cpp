@@ -100,7 +100,8 @@ int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const Mo
   FoldResult folded;
   if (anyMesh) {
     if (!meshRoot) {
-      diags.Error(front::SourceLoc{}, "nothing to export");
+      std::fprintf(stderr, "%s: error: nothing to export (no 3D geometry at the top level)\n",
+                   options.input.c_str());
       return 1;
     }
     FoldOptions fo;
@@ -112,13 +113,16 @@ int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const Mo
     if (!folded.error.empty()) {
       if (folded.error.find(": error: ") != std::string::npos) {
         std::fprintf(stderr, "%s\n", folded.error.c_str());
-      } else {
+      } else if (folded.errorLoc.Valid()) {
         diags.Error(folded.errorLoc, folded.error);
+      } else {  // no instantiation to point at: name the script
+        std::fprintf(stderr, "%s: error: %s\n", options.input.c_str(), folded.error.c_str());
       }
       return 1;
     }
     if (folded.dim == 0) {
-      diags.Error(front::SourceLoc{}, "the top-level object is empty; nothing to export");
+      std::fprintf(stderr, "%s: error: the top-level object is empty; nothing to export\n",
+                   options.input.c_str());
       return 1;
     }
     if (options.stats) PrintStats(folded);

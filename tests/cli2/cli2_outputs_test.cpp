@@ -129,6 +129,23 @@ TEST_F(Cli2Outputs, FoldFailureWritesNoCsgEither) {
   EXPECT_FALSE(Exists("i.stl"));
 }
 
+// Nothing 3D to write (an empty top level, a 2D one): the error names the script, exit 1, no file.
+TEST_F(Cli2Outputs, EmptyOrFlatTopLevelNamesTheScript) {
+  WriteText(dir_ / "empty.scad", "cube(0);\n");
+  RunResult r = RunBspcsg(dir_, {dir_ / "empty.scad", "-o", dir_ / "e.stl"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err, (dir_ / "empty.scad") +
+                       ": error: the top-level object is empty; nothing to export\n");
+  WriteText(dir_ / "flat.scad", "square(1);\n");
+  r = RunBspcsg(dir_, {dir_ / "flat.scad", "-o", dir_ / "f.stl"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err, (dir_ / "flat.scad") +
+                       ": error: the top-level object is 2D; export a 3D object (extrude it) to "
+                       "write a mesh\n");
+  EXPECT_FALSE(Exists("e.stl"));
+  EXPECT_FALSE(Exists("f.stl"));
+}
+
 // Like make -k: an output that cannot be written is reported, the others are still written
 // (complete), the exit code is 1, and no depfile claims the failed target.
 TEST_F(Cli2Outputs, UnwritableOutputReportedOthersWritten) {
