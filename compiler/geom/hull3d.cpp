@@ -49,7 +49,9 @@ Result<PolyMesh> Hull3D(const std::vector<Vec3>& input) {
   }
   std::sort(P.begin(), P.end());
   P.erase(std::unique(P.begin(), P.end()), P.end());
-  auto noVolume = Result<PolyMesh>::Fail("the points span no volume (all coplanar)");
+  // No volume (fewer than four points, or all coplanar): the empty solid, as OpenSCAD renders
+  // nothing for such a hull.
+  auto noVolume = Success(PolyMesh{});
   if (P.size() < 4) return noVolume;
   // Initial tetrahedron: extreme point, a distinct one, a non-collinear one, a non-coplanar one.
   uint32_t i0 = 0, i1 = static_cast<uint32_t>(P.size() - 1), i2 = UINT32_MAX, i3 = UINT32_MAX;

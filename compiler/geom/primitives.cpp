@@ -36,8 +36,9 @@ std::vector<Vec2> CirclePoints(double r, int n) {
 
 Result<PolyMesh> Cube(const Vec3& size, bool center) {
   for (double s : size)
-    if (!Finite(s) || s < 0) return Bad<PolyMesh>("size must be finite and >= 0");
-  if (size[0] == 0 || size[1] == 0 || size[2] == 0) return Success(PolyMesh{});
+    if (!Finite(s)) return Bad<PolyMesh>("size must be finite");
+  // A size <= 0 makes nothing (OpenSCAD 2021.01: silently).
+  if (size[0] <= 0 || size[1] <= 0 || size[2] <= 0) return Success(PolyMesh{});
   Vec3 lo{0, 0, 0}, hi = size;
   if (center)
     for (int i = 0; i < 3; ++i) lo[i] = -size[i] / 2, hi[i] = size[i] / 2;
@@ -54,8 +55,8 @@ Result<PolyMesh> Cube(const Vec3& size, bool center) {
 }
 
 Result<PolyMesh> Sphere(double r, const FragmentParams& fp) {
-  if (!Finite(r) || r < 0) return Bad<PolyMesh>("radius must be finite and >= 0");
-  if (r == 0) return Success(PolyMesh{});
+  if (!Finite(r)) return Bad<PolyMesh>("radius must be finite");
+  if (r <= 0) return Success(PolyMesh{});  // nothing, as OpenSCAD 2021.01 (silently)
   Result<int> f = Fragments(r, fp);
   if (!f.Ok()) return Bad<PolyMesh>(f.error);
   int n = f.value;
@@ -86,8 +87,8 @@ Result<PolyMesh> Sphere(double r, const FragmentParams& fp) {
 Result<PolyMesh> Cylinder(double h, double r1, double r2, bool center, const FragmentParams& fp) {
   if (!Finite(h) || !Finite(r1) || !Finite(r2))
     return Bad<PolyMesh>("height and radii must be finite");
-  if (h < 0 || r1 < 0 || r2 < 0) return Bad<PolyMesh>("height and radii must be >= 0");
-  if (h == 0 || (r1 == 0 && r2 == 0)) return Success(PolyMesh{});
+  // A height <= 0 or a negative radius makes nothing (OpenSCAD 2021.01: silently).
+  if (h <= 0 || r1 < 0 || r2 < 0 || (r1 == 0 && r2 == 0)) return Success(PolyMesh{});
   Result<int> f = Fragments(std::fmax(r1, r2), fp);
   if (!f.Ok()) return Bad<PolyMesh>(f.error);
   int n = f.value;

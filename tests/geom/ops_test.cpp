@@ -67,10 +67,16 @@ TEST(Hull3D, RandomSphereCloud) {
   EXPECT_TRUE(IsConvex(h.value));
 }
 
-TEST(Hull3D, DegenerateInputsAreErrors) {
-  EXPECT_FALSE(Hull3D({}).Ok());
-  EXPECT_FALSE(Hull3D({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}).Ok());  // coplanar
-  EXPECT_FALSE(Hull3D({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}}).Ok());  // collinear
+// No volume is the empty solid (OpenSCAD renders nothing); only non-finite points are errors.
+TEST(Hull3D, DegenerateInputsAreEmpty) {
+  for (const std::vector<Vec3>& pts : std::vector<std::vector<Vec3>>{
+           {},
+           {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}},    // coplanar
+           {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}, {3, 3, 3}}}) {  // collinear
+    auto h = Hull3D(pts);
+    ASSERT_TRUE(h.Ok()) << h.error;
+    EXPECT_TRUE(h.value.faces.empty());
+  }
   EXPECT_FALSE(Hull3D({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, NAN}}).Ok());
 }
 

@@ -88,16 +88,22 @@ TEST(Primitives, CylinderConeAndFrustumVolumes) {
   EXPECT_NEAR(Volume(fr.value), polyArea * (4 + 2 + 1) / 3, 1e-12);
 }
 
+TEST(Primitives, NegativeSizesMakeNothing) {  // as OpenSCAD 2021.01, silently
+  for (auto r : {Sphere(-1, {}), Cylinder(1, -1, 1, false, {}), Cylinder(-5, 1, 1, false, {}),
+                 Cube({1, -1, 1}, false)}) {
+    ASSERT_TRUE(r.Ok()) << r.error;
+    EXPECT_TRUE(r.value.faces.empty());
+    EXPECT_TRUE(r.value.vertices.empty());
+  }
+}
+
 TEST(Primitives, HostileInputsAreErrors) {
-  EXPECT_FALSE(Sphere(-1, {}).Ok());
   EXPECT_FALSE(Sphere(NAN, {}).Ok());
   EXPECT_FALSE(Sphere(INFINITY, {}).Ok());
   EXPECT_FALSE(Sphere(1, {1e9, 2, 12}).Ok());
-  EXPECT_FALSE(Cylinder(1, -1, 1, false, {}).Ok());
   EXPECT_FALSE(Cylinder(NAN, 1, 1, false, {}).Ok());
   EXPECT_FALSE(Cylinder(1, 1, 1, false, {1e9, 2, 12}).Ok());
   EXPECT_FALSE(Cube({1, NAN, 1}, false).Ok());
-  EXPECT_FALSE(Cube({1, -1, 1}, false).Ok());
   EXPECT_FALSE(Circle(-2, {}).Ok());
   EXPECT_FALSE(Circle(1, {1e9, 2, 12}).Ok());
   EXPECT_FALSE(Square({NAN, 1}, false).Ok());
