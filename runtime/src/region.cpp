@@ -16,7 +16,7 @@ using exact::Int256;
 
 namespace {
 constexpr double kBigFactor = 8.0;  // artificial LP bounds: this many times the model scale
-constexpr int kWorkSeed = 6;  // newest constraints in the first working set (a cell has ~6-10 facets)
+constexpr int kWorkSeed = 2;  // newest constraints in the first working set (with the hot ones)
 constexpr int kWorkGrow = 4;  // most violated constraints added per round
 constexpr int kWorkAll = 16;  // up to this many constraints one Seidel pass over all is cheaper
 
