@@ -337,7 +337,8 @@ def run_tool(tool, op, inputs, out, a, scad=None):
         cmd = [a.bspcsg, "boolean", op] + inputs + ["-o", out, "--stats"]
     elif tool == "openscad":
         scad = out[:-4] + ".scad"
-        body = "".join('import("%s");\n' % p for p in inputs)
+        # Absolute paths: OpenSCAD resolves import() against the script's folder.
+        body = "".join('import("%s");\n' % os.path.abspath(p) for p in inputs)
         word = {"union": "union", "intersection": "intersection", "difference": "difference"}[op]
         with open(scad, "w") as f:
             f.write("%s() {\n%s}\n" % (word, body))

@@ -553,8 +553,11 @@ class Folder {
         if (!s.Ok()) return Fail("resize: " + s.error);
         return take(geom::Transform(u, geom::Affine2{s.value[0], 0, 0, 0, s.value[1], 0}));
       }
-      case NodeKind::kMinkowski:
-        return Fail("minkowski() of 2D shapes is not supported");
+      case NodeKind::kMinkowski: {  // OpenSCAD's ClipperUtils::applyMinkowski (geom/ops2d)
+        std::vector<geom::Polygon2d> shapes;
+        if (!Kids2(n, &shapes)) return false;
+        return take(geom::Minkowski2d(shapes));
+      }
       case NodeKind::kImport:
         return Fail("import(): 2D formats are not supported ('" + P.file + "')");
       default:
