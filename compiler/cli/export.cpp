@@ -126,6 +126,14 @@ int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const Mo
       return 1;
     }
     if (options.stats) PrintStats(folded);
+    // The kernel promises a closed, consistently oriented 2-manifold; say so when it is not
+    // (the files are still written: the best result there is; the counts help a report).
+    if (EdgeReport edges = CheckEdges(folded.mesh); !edges.ClosedManifold())
+      std::fprintf(stderr,
+                   "%s: warning: internal: the result is not a closed 2-manifold (%zu boundary, "
+                   "%zu non-manifold, %zu misoriented edges, %zu degenerate triangles)\n",
+                   options.input.c_str(), edges.boundaryEdges, edges.nonManifoldEdges,
+                   edges.misorientedEdges, edges.degenerateTriangles);
   }
   std::string csgText = csgRoot ? eval::DumpCsg(*csgRoot) : std::string();
   backend::ExportOptions eo = BackendOptions(options);
