@@ -259,6 +259,7 @@ void SplitSheets(const PlaneTable& planes, const std::vector<HalfSpace>& support
     byEdge[a < b ? EdgeKey(a, b) : EdgeKey(b, a)].push_back(h);
   }
   std::vector<uint32_t> twin(nt * 3, UINT32_MAX);
+  std::vector<std::vector<uint32_t>> sheets;  // the paired faces of each non-manifold edge
   bool nonManifold = false;
   for (auto& [key, hs] : byEdge) {
     if (hs.size() == 2 && from(hs[0]) == to(hs[1]) && to(hs[0]) == from(hs[1])) {
@@ -339,19 +340,45 @@ void SplitSheets(const PlaneTable& planes, const std::vector<HalfSpace>& support
       for (size_t k = 0; k < fw.size(); ++k) twin[bw[k]] = fw[k], twin[fw[k]] = bw[k];
       continue;
     }
-    for (size_t k = 0; k < n; k += 2) {
-      uint32_t back = around[(start + k) % n].second, fwd = around[(start + k + 1) % n].second;
-      twin[back] = fwd, twin[fwd] = back;
-    }
+    std::vector<uint32_t> cycle(n);  // backward, forward, backward, ... counter-clockwise
+    for (size_t k = 0; k < n; ++k) cycle[k] = around[(start + k) % n].second;
+    for (size_t k = 0; k < n; k += 2) twin[cycle[k]] = cycle[k + 1], twin[cycle[k + 1]] = cycle[k];
+    sheets.push_back(std::move(cycle));
   }
   // Corners around each vertex joined across paired edges; a vertex with several fans is
   // non-manifold even when its edges are not.
+  auto joinCorners = [&](Dsu& dsu) {
+    for (uint32_t h = 0; h < nt * 3; ++h) {
+      uint32_t t = twin[h];
+      if (t == UINT32_MAX) continue;
+      // Corner at from(h) in h's triangle joins the corner at to(t) (= from(h)) in t's triangle.
+      dsu.Join(h, (t / 3) * 3 + (t % 3 + 1) % 3);
+    }
+  };
   Dsu dsu(nt * 3);
-  for (uint32_t h = 0; h < nt * 3; ++h) {
-    uint32_t t = twin[h];
-    if (t == UINT32_MAX) continue;
-    // Corner at from(h) in h's triangle joins the corner at to(t) (= from(h)) in t's triangle.
-    dsu.Join(h, (t / 3) * 3 + (t % 3 + 1) % 3);
+  joinCorners(dsu);
+  // An edge whose sheets meet again around both of its ends (the surface touches itself along
+  // the edge but each end vertex has one fan) cannot be separated by splitting vertices.
+  // Pairing its faces across the other wedges (each forward face with the next backward one)
+  // splits each end's fan in two; the mesh then is a 2-manifold there.
+  bool repaired = false;
+  for (const auto& cycle : sheets) {
+    const size_t n = cycle.size();
+    bool joinedA = true, joinedB = true;  // every pair in one class at a, at b
+    for (size_t k = 2; k < n; k += 2) {
+      joinedA &= dsu.Find(cycle[k + 1]) == dsu.Find(cycle[1]);  // forward: its corner at a
+      joinedB &= dsu.Find(cycle[k]) == dsu.Find(cycle[0]);      // backward: its corner at b
+    }
+    if (!joinedA || !joinedB) continue;
+    for (size_t k = 1; k < n; k += 2) {
+      uint32_t fwd = cycle[k], back = cycle[(k + 1) % n];
+      twin[fwd] = back, twin[back] = fwd;
+    }
+    repaired = true;
+  }
+  if (repaired) {
+    dsu = Dsu(nt * 3);
+    joinCorners(dsu);
   }
   std::vector<uint32_t> firstClass(mesh->vertices.size(), UINT32_MAX);
   std::unordered_map<uint32_t, uint32_t> copyOf;  // corner class → vertex id
