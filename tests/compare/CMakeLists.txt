@@ -3,10 +3,11 @@
 # 1e-5 relative symmetric difference. (1e-5, not 1e-6: OpenSCAD 2021.01 writes OFF/STL with 6
 # significant digits, which alone moves curved models' volumes by about 1e-6.)
 # Known failures, kept visible as DISABLED.
-# oscad_old_example017: reading bspcsg's own output back (sub-grid slivers) is 1.7e-3 off: the
-# tree built from the snapped file does not match its faces, and the boundary extracted from it
-# is not closed (kernel issue 2). Passed before the build heuristic changed (random faces under
-# axis splits, splinter consumption), which fixed the read-back of five other examples.
+# oscad_old_example017: reading bspcsg's own output back is 1.4e-3 off: the interlocking parts
+# leave sub-grid slits whose two faces snap onto one plane with opposite orientations, and the
+# snapped rebuild labels a cell next to them by their area vote, wrongly (kernel issue 2).
+# Passed before the build heuristic changed (random faces under axis splits, splinter
+# consumption), which fixed the read-back of five other examples.
 set(compare_disabled oscad_old_example017)
 file(GLOB models CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/*.scad)
 foreach(m ${models})
