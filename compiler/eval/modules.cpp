@@ -632,16 +632,17 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     }
     std::string ext = path.extension().string();
     for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    // Parameters of every format (DXF uses them all; meshes print them in the .csg).
+    Value layer = p.Has("layer") ? p.Or("layer") : p.Or("layername");
+    if (layer.IsString()) np.layer = layer.AsString();
+    np.convexity = std::max<int64_t>(1, Convexity(p, 1));
+    double o[2];
+    if (VecN(p.Or("origin"), 2, o)) np.origin = {o[0], o[1]};
+    double sc;
+    if (Num(p.Get("scale"), &sc) && sc > 0) np.importScale = sc;
     if (ext == ".dxf") {
       // 2D: read now, a polygon node printed as OpenSCAD's import(...) line.
       np.fileAsWritten = written;
-      Value layer = p.Has("layer") ? p.Or("layer") : p.Or("layername");
-      if (layer.IsString()) np.layer = layer.AsString();
-      np.convexity = std::max<int64_t>(1, Convexity(p, 1));
-      double o[2];
-      if (VecN(p.Or("origin"), 2, o)) np.origin = {o[0], o[1]};
-      double sc;
-      if (Num(p.Get("scale"), &sc) && sc > 0) np.importScale = sc;
       if (np.frag.fa < kMinFragmentSetting) np.frag.fa = kMinFragmentSetting;
       if (np.frag.fs < kMinFragmentSetting) np.frag.fs = kMinFragmentSetting;
       Node shown;
@@ -664,13 +665,6 @@ const Node* Interpreter::BuiltinModule(const ModuleCallStmt& call, const ArgValu
     np.file = ec ? path.string() : canon.string();
     np.fileAsWritten = written;
     NoteFileRead(np.file);
-    Value layer = p.Has("layer") ? p.Or("layer") : p.Or("layername");
-    if (layer.IsString()) np.layer = layer.AsString();
-    np.convexity = std::max<int64_t>(1, Convexity(p, 1));
-    double o[2];
-    if (VecN(p.Or("origin"), 2, o)) np.origin = {o[0], o[1]};
-    double s;
-    if (Num(p.Get("scale"), &s) && s > 0) np.importScale = s;
     return leaf(NodeKind::kImport);
   }
   if (name == "text") {
