@@ -112,7 +112,9 @@ int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const Mo
     if (progress) progress->Finish();  // before any message on the same terminal
     if (!folded.error.empty()) {
       if (folded.error.find(": error: ") != std::string::npos) {
+        // A file's own error (an imported mesh): first as it is, then where it was imported.
         std::fprintf(stderr, "%s\n", folded.error.c_str());
+        if (folded.errorLoc.Valid()) diags.Note(folded.errorLoc, "imported here");
       } else if (folded.errorLoc.Valid()) {
         diags.Error(folded.errorLoc, folded.error);
       } else {  // no instantiation to point at: name the script

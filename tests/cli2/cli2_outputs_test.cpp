@@ -125,6 +125,10 @@ TEST_F(Cli2Outputs, FoldFailureWritesNoCsgEither) {
   RunResult r = RunBspcsg(dir_, {dir_ / "imp.scad", "-o", dir_ / "i.csg", "-o", dir_ / "i.stl"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.err.find("open.off: error: mesh is not closed"), std::string::npos) << r.err;
+  // ... followed by the import() that read it.
+  EXPECT_NE(r.err.find("\n" + (dir_ / "imp.scad") + ":1:1: note: imported here\n"),
+            std::string::npos)
+      << r.err;
   EXPECT_FALSE(Exists("i.csg"));
   EXPECT_FALSE(Exists("i.stl"));
 }
