@@ -235,18 +235,6 @@ void DropStraightVertices(const VertexTable& verts, const std::vector<VertexId>&
   }
 }
 
-// Union-find over triangle corners (3 * triangle + corner).
-struct Dsu {
-  std::vector<uint32_t> parent;
-  explicit Dsu(size_t n) : parent(n) {
-    for (size_t i = 0; i < n; ++i) parent[i] = uint32_t(i);
-  }
-  uint32_t Find(uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void Join(uint32_t a, uint32_t b) { parent[Find(a)] = Find(b); }
-};
 
 void SplitSheets(const PlaneTable& planes, const std::vector<HalfSpace>& support, TriMesh* mesh) {
   const size_t nt = mesh->triangles.size();

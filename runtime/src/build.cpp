@@ -122,7 +122,6 @@ struct Builder {
   }
 
   HalfSpace FaceSplit(const std::vector<Poly>& polys, bool balanced) {
-    if (heuristic == Heuristic::kAxisBalanced) return polys[Next() % polys.size()].support;
     HalfSpace best = polys[0].support;
     double bestScore = 1e300;
     int cands = std::min<int>(kCandidates, int(polys.size()));
@@ -144,10 +143,10 @@ struct Builder {
     if (allowAxis && heuristic == Heuristic::kAxisBalanced && depth < kAxisMaxDepth &&
         polys.size() >= kAxisMinPolys && AxisSplit(polys, &h)) {
       axis = true;
+    } else if (heuristic == Heuristic::kAxisBalanced) {
+      h = polys[Next() % polys.size()].support;  // a random face (see kCandidates)
     } else {
-      int balancedUntil = heuristic == Heuristic::kFewestSplits ? 0
-                          : heuristic == Heuristic::kBalanced   ? kBalancedLevels
-                                                                : kAxisMaxDepth + kBalancedLevels;
+      const int balancedUntil = heuristic == Heuristic::kBalanced ? kBalancedLevels : 0;
       h = FaceSplit(polys, depth < balancedUntil && polys.size() > 8);
     }
     std::vector<Poly> backs, fronts;

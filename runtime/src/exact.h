@@ -20,6 +20,9 @@ namespace bspcsg::exact {
 using Int256 = boost::multiprecision::int256_t;
 using Int128 = __int128;
 
+// Unit roundoff of IEEE double (2^-53): the float filters' error bounds are multiples of it.
+constexpr double kUnitRoundoff = 0x1p-53;
+
 constexpr int kGridBits = 26;
 constexpr int kNormalBits = 2 * kGridBits + 1;
 constexpr int kOffsetBits = kNormalBits + kGridBits + 2;

@@ -11,7 +11,7 @@ using exact::Int128;
 using exact::Int256;
 
 namespace {
-constexpr double kEps = 1.1102230246251565e-16;  // 2^-53
+constexpr double kEps = exact::kUnitRoundoff;
 
 // Binary GCD (no 128-bit divisions: they dominate plane interning otherwise).
 Int128 Gcd(Int128 a, Int128 b) {

@@ -61,7 +61,7 @@ class PlaneTable {
   // of the sum of magnitudes): at most 5 eps Σ|t| + 4 eps |d|; 8 eps covers it and the rounding
   // of the bound itself.
   double EvalFloat(HalfSpace h, const double x[3], double* err) const {
-    constexpr double kEps = 1.1102230246251565e-16;  // 2^-53
+    constexpr double kEps = exact::kUnitRoundoff;
     const Plane& P = planes_[PlaneOf(h)];
     double t0 = P.fn[0] * x[0], t1 = P.fn[1] * x[1], t2 = P.fn[2] * x[2];
     double v = t0 + t1 + t2 + P.fd;

@@ -34,6 +34,19 @@ inline OpTable Transpose(OpTable t) {  // t^T(a, b) = t(b, a)
   return OpTable((t & 0b1001) | ((t & 0b0010) << 1) | ((t & 0b0100) >> 1));
 }
 
+// Union-find over 0..n-1 (path halving); Join(a, b) puts a's class under b's root.
+struct Dsu {
+  std::vector<uint32_t> parent;
+  explicit Dsu(size_t n) : parent(n) {
+    for (size_t i = 0; i < n; ++i) parent[i] = uint32_t(i);
+  }
+  uint32_t Find(uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void Join(uint32_t a, uint32_t b) { parent[Find(a)] = Find(b); }
+};
+
 struct Core {
   PlaneTable planes;
   VertexTable verts{&planes};

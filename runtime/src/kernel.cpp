@@ -160,12 +160,7 @@ constexpr double kFlatSteps = 0.5;
 template <class FaceT>
 void DropFlatComponents(const Core& core, std::vector<FaceT>* faces) {
   const size_t n = faces->size();
-  std::vector<uint32_t> parent(n);
-  for (size_t i = 0; i < n; ++i) parent[i] = uint32_t(i);
-  auto find = [&](uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  Dsu pieces(n);
   std::unordered_map<uint64_t, uint32_t> byEdge;
   byEdge.reserve(n * 2);
   for (size_t i = 0; i < n; ++i) {
@@ -174,13 +169,13 @@ void DropFlatComponents(const Core& core, std::vector<FaceT>* faces) {
       VertexId a = v[k], b = v[(k + 1) % v.size()];
       auto [it, fresh] = byEdge.emplace(a < b ? uint64_t(a) << 32 | b : uint64_t(b) << 32 | a,
                                         uint32_t(i));
-      if (!fresh) parent[find(uint32_t(i))] = find(it->second);
+      if (!fresh) pieces.Join(uint32_t(i), it->second);
     }
   }
   std::unordered_map<uint32_t, std::pair<exact::Int128, double>> piece;  // 6V exact, area
   for (size_t i = 0; i < n; ++i) {
     const auto& v = (*faces)[i].v;
-    auto& [vol6, area] = piece[find(uint32_t(i))];
+    auto& [vol6, area] = piece[pieces.Find(uint32_t(i))];
     const GridPoint& a = core.verts.Get(v[0]).grid;
     for (size_t k = 1; k + 1 < v.size(); ++k) {
       const GridPoint& b = core.verts.Get(v[k]).grid;
@@ -199,7 +194,7 @@ void DropFlatComponents(const Core& core, std::vector<FaceT>* faces) {
   std::vector<FaceT> kept;
   kept.reserve(n);
   for (size_t i = 0; i < n; ++i) {
-    const auto& [vol6, area] = piece[find(uint32_t(i))];
+    const auto& [vol6, area] = piece[pieces.Find(uint32_t(i))];
     const double volume = std::fabs(double(vol6)) / 6;
     if (vol6 != 0 && 2 * volume >= kFlatSteps * area) kept.push_back(std::move((*faces)[i]));
   }
@@ -234,12 +229,7 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
   std::vector<std::vector<uint32_t>> meshFaces = mesh.faces;
   bool snapChanged = false;  // snapping merged, folded or flattened something
   {
-    std::vector<uint32_t> rep(grid.size());
-    for (size_t i = 0; i < rep.size(); ++i) rep[i] = uint32_t(i);
-    auto find = [&](uint32_t x) {
-      while (rep[x] != x) x = rep[x] = rep[rep[x]];
-      return x;
-    };
+    Dsu rep(grid.size());
     for (const auto& f : meshFaces)
       for (uint32_t i : f)
         if (i >= grid.size()) return fail(Status::kNonManifold, "face index out of range");
@@ -276,7 +266,7 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
           continue;
         const auto& g = meshFaces[it->second];
         exact::Int128 m[3];
-        gridNormal(find(g[0]), find(g[1]), find(g[2]), m);
+        gridNormal(rep.Find(g[0]), rep.Find(g[1]), rep.Find(g[2]), m);
         bool parallel = n[1] * m[2] == n[2] * m[1] && n[2] * m[0] == n[0] * m[2] &&
                         n[0] * m[1] == n[1] * m[0];
         exact::Int128 dot = n[0] * m[0] + n[1] * m[1] + n[2] * m[2];
@@ -300,13 +290,13 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
       for (uint32_t t = 0; t < meshFaces.size(); ++t) {
         auto& f = meshFaces[t];
         if (f.size() != 3) continue;
-        for (uint32_t& i : f) i = find(i);
+        for (uint32_t& i : f) i = rep.Find(i);
         for (int k = 0; k < 3; ++k) byEdge[uint64_t(f[k]) << 32 | f[(k + 1) % 3]] = t;
       }
       for (uint32_t t = 0; t < meshFaces.size(); ++t) {
         auto& f = meshFaces[t];
         if (f.size() != 3 || touched[t] == uint32_t(pass)) continue;
-        uint32_t a = find(f[0]), b = find(f[1]), c = find(f[2]);
+        uint32_t a = rep.Find(f[0]), b = rep.Find(f[1]), c = rep.Find(f[2]);
         if (a == b || b == c || c == a) continue;
         bool flat;
         double ab = len2(a, b), bc = len2(b, c), ca = len2(c, a);
@@ -325,7 +315,7 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
             auto& g = meshFaces[it->second];
             uint32_t sv = UINT32_MAX;
             for (int k = 0; k < 3; ++k)
-              if (find(g[k]) != p && find(g[k]) != q) sv = find(g[k]);
+              if (rep.Find(g[k]) != p && rep.Find(g[k]) != q) sv = rep.Find(g[k]);
             if (sv != UINT32_MAX && sv != r && !byEdge.count(uint64_t(r) << 32 | sv) &&
                 !byEdge.count(uint64_t(sv) << 32 | r)) {
               f = {p, sv, r};
@@ -337,17 +327,17 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
           }
         }
         // A needle (or a cap that cannot flip): collapse the shortest edge.
-        if (ab <= bc && ab <= ca) rep[b] = a;
-        else if (bc <= ca) rep[c] = b;
-        else rep[a] = c;
+        if (ab <= bc && ab <= ca) rep.Join(b, a);
+        else if (bc <= ca) rep.Join(c, b);
+        else rep.Join(a, c);
         touched[t] = uint32_t(pass);
         changed = snapChanged = true;
       }
       if (!changed) break;
     }
     for (auto& f : meshFaces)
-      for (uint32_t& i : f) i = find(i);
-    for (size_t i = 0; i < grid.size(); ++i) grid[i] = grid[find(uint32_t(i))];
+      for (uint32_t& i : f) i = rep.Find(i);
+    for (size_t i = 0; i < grid.size(); ++i) grid[i] = grid[rep.Find(uint32_t(i))];
   }
   // Faces → convex planar polygons (or triangles), on grid vertex ids.
   struct Face {

@@ -83,10 +83,6 @@ bool Region::StrictlyInside(const double x[3]) const {
   return true;
 }
 
-namespace {
-constexpr double kFilterEps = 1.1102230246251565e-16;  // 2^-53, unit roundoff
-}  // namespace
-
 bool Region::CertifyEmpty(const HalfSpace* hsIn, int count) const {
   // Pad with box half-spaces (a zero multiplier is allowed) to exactly four constraints.
   std::vector<std::array<HalfSpace, 4>> tries;
@@ -128,7 +124,7 @@ bool Region::CertifyEmpty(const HalfSpace* hsIn, int count) const {
         double perm = std::fabs(a[0]) * (std::fabs(b[1] * c[2]) + std::fabs(b[2] * c[1])) +
                       std::fabs(a[1]) * (std::fabs(b[0] * c[2]) + std::fabs(b[2] * c[0])) +
                       std::fabs(a[2]) * (std::fabs(b[0] * c[1]) + std::fabs(b[1] * c[0]));
-        lerr[j] = 8 * kFilterEps * perm;
+        lerr[j] = 8 * exact::kUnitRoundoff * perm;
         lf[j] = (j & 1) ? -d : d;
         if (std::fabs(lf[j]) <= lerr[j]) {
           sure = lf[j] == 0 && lerr[j] == 0;  // exactly zero only if every term is
@@ -145,9 +141,9 @@ bool Region::CertifyEmpty(const HalfSpace* hsIn, int count) const {
           double ej = double(e[j]);
           double t = lf[j] * ej;
           sum += t;
-          serr += lerr[j] * std::fabs(ej) + 4 * kFilterEps * std::fabs(t);
+          serr += lerr[j] * std::fabs(ej) + 4 * exact::kUnitRoundoff * std::fabs(t);
         }
-        serr = (serr + 8 * kFilterEps * std::fabs(sum)) * (1 + 8 * kFilterEps);
+        serr = (serr + 8 * exact::kUnitRoundoff * std::fabs(sum)) * (1 + 8 * exact::kUnitRoundoff);
         if (fneg) sum = -sum;
         if (sum > serr) return true;
         if (sum < -serr) continue;
@@ -292,8 +288,8 @@ bool Region::SolveMin(const double obj[3], double x[3], int cert[4]) {
   // bound a deep cell most tightly, and those recent solves found violated), then every
   // constraint of R checked at its optimum; the most violated join the set and it is solved
   // again. An infeasible working set is a subset of R, so its certificate is one of R; a working
-  // optimum that no constraint violates is R's optimum. (Members of the set are never violated
-  // at its optimum, so the check needs no membership test.)
+  // optimum that no constraint violates is R's optimum. (Members of the set are satisfied at its
+  // optimum up to the LP's tolerance; one flagged by float noise is not added twice.)
   const int nc = int(cons_.size());
   work_.clear();
   lpDone_ = 0;
