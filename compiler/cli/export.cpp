@@ -98,12 +98,12 @@ int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const Mo
     anyMesh |= formats.back() != backend::Format::kCsg;
   }
   FoldResult folded;
+  auto scriptError = [&](const std::string& message) {  // no location: name the script
+    std::fprintf(stderr, "%s: error: %s\n", options.input.c_str(), message.c_str());
+    return 1;
+  };
   if (anyMesh) {
-    if (!meshRoot) {
-      std::fprintf(stderr, "%s: error: nothing to export (no 3D geometry at the top level)\n",
-                   options.input.c_str());
-      return 1;
-    }
+    if (!meshRoot) return scriptError("nothing to export (no 3D geometry at the top level)");
     FoldOptions fo;
     fo.jobs = FoldJobs(options.jobs);
     if (progress)
@@ -117,16 +117,12 @@ int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const Mo
         if (folded.errorLoc.Valid()) diags.Note(folded.errorLoc, "imported here");
       } else if (folded.errorLoc.Valid()) {
         diags.Error(folded.errorLoc, folded.error);
-      } else {  // no instantiation to point at: name the script
-        std::fprintf(stderr, "%s: error: %s\n", options.input.c_str(), folded.error.c_str());
+      } else {
+        return scriptError(folded.error);
       }
       return 1;
     }
-    if (folded.dim == 0) {
-      std::fprintf(stderr, "%s: error: the top-level object is empty; nothing to export\n",
-                   options.input.c_str());
-      return 1;
-    }
+    if (folded.dim == 0) return scriptError("the top-level object is empty; nothing to export");
     if (options.stats) PrintStats(folded);
     // The kernel promises a closed, consistently oriented 2-manifold; say so when it is not
     // (the files are still written: the best result there is; the counts help a report).
