@@ -79,51 +79,57 @@ Mat4 Mul4(const Mat4& a, const Mat4& b) {
 
 namespace {
 
-// Exact (hex float) text of a double for the unique-table key; -0 and 0 are one key.
+// The unique-table key is binary: every double as its 8 bytes (-0 and 0 are one key), every
+// integer as its 8 bytes, every variable-length part preceded by its length, so two different
+// nodes never share a key. (It was hex-float text; printing it was a tenth of a small model's run.)
+void KeyBytes(std::string& k, const void* p, size_t n) { k.append(static_cast<const char*>(p), n); }
 void KeyNum(std::string& k, double d) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%a,", d == 0 ? 0.0 : d);
-  k += buf;
+  if (d == 0) d = 0.0;
+  KeyBytes(k, &d, sizeof d);
+}
+void KeyInt(std::string& k, int64_t i) { KeyBytes(k, &i, sizeof i); }
+void KeyStr(std::string& k, const std::string& s) {
+  KeyInt(k, static_cast<int64_t>(s.size()));
+  k += s;
 }
 
 std::string MakeKey(NodeKind kind, const NodeParams& p, const std::vector<const Node*>& children,
                     uint8_t flags, uint8_t dim) {
   std::string k;
-  k.reserve(256);
-  k += std::to_string(static_cast<int>(kind)) + ":" + std::to_string(flags) + ":" +
-       std::to_string(dim) + ":";
+  k.reserve(320 + 24 * p.points.size());
+  k += static_cast<char>(static_cast<int>(kind));
+  k += static_cast<char>(flags);
+  k += static_cast<char>(dim);
   KeyNum(k, p.frag.fn);
   KeyNum(k, p.frag.fa);
   KeyNum(k, p.frag.fs);
   for (double d : p.size) KeyNum(k, d);
-  k += p.center ? "c" : "-";
   for (double d : {p.r, p.r1, p.r2, p.h, p.height, p.twist, p.angle, p.importScale}) KeyNum(k, d);
-  k += "|";
+  KeyInt(k, static_cast<int64_t>(p.points.size()));
   for (const auto& pt : p.points)
     for (double d : pt) KeyNum(k, d);
-  k += "|";
+  KeyInt(k, static_cast<int64_t>(p.faces.size()));
   for (const auto& f : p.faces) {
-    for (int64_t i : f) k += std::to_string(i) + ",";
-    k += ";";
+    KeyInt(k, static_cast<int64_t>(f.size()));
+    for (int64_t i : f) KeyInt(k, i);
   }
-  k += p.hasPaths ? "P" : "-";
-  k += p.hasTwist ? "T" : "-";
-  k += p.hasSlices ? "S" : "-";
-  k += std::to_string(p.convexity) + "," + std::to_string(p.slices) + ",";
+  k += static_cast<char>(p.center | p.hasPaths << 1 | p.hasTwist << 2 | p.hasSlices << 3 |
+                         p.offsetDelta << 4 | p.chamfer << 5 | p.cut << 6);
+  KeyInt(k, p.convexity);
+  KeyInt(k, p.slices);
   for (double d : p.scale2) KeyNum(k, d);
   for (const auto& row : p.matrix)
     for (double d : row) KeyNum(k, d);
   for (double d : p.rgba) KeyNum(k, d);
   for (double d : p.newsize) KeyNum(k, d);
-  for (bool b : p.autosize) k += b ? "1" : "0";
-  k += p.offsetDelta ? "D" : "-";
-  k += p.chamfer ? "C" : "-";
-  k += p.cut ? "X" : "-";
-  k += "|" + p.file + "|" + p.fileAsWritten + "|" + p.layer + "|";
-  k += p.csgText + "|";
+  for (bool b : p.autosize) k += b ? '1' : '0';
+  KeyStr(k, p.file);
+  KeyStr(k, p.fileAsWritten);
+  KeyStr(k, p.layer);
+  KeyStr(k, p.csgText);
   for (double d : p.origin) KeyNum(k, d);
-  k += "#";
-  for (const Node* c : children) k += std::to_string(c->id) + ",";
+  KeyInt(k, static_cast<int64_t>(children.size()));
+  for (const Node* c : children) KeyInt(k, c->id);
   return k;
 }
 

@@ -11,8 +11,11 @@ target_link_libraries(backend_test_meshes PUBLIC bspcsg_runtime)
 target_include_directories(backend_test_meshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(backend_tests backend_test.cpp)
-target_link_libraries(backend_tests PRIVATE bspcsg_backend backend_test_meshes TinyGLTF::TinyGLTF
-                      draco::draco nlohmann_json::nlohmann_json GTest::gtest_main)
+# tinygltf comes compiled into bspcsg_backend (tinygltf_impl.cpp), Draco and stb as static
+# archives, as bspcsg links them.
+target_link_libraries(backend_tests PRIVATE bspcsg_backend backend_test_meshes
+                      ${BSPCSG_STB_STATIC} draco::draco_static nlohmann_json::nlohmann_json
+                      GTest::gtest_main)
 target_include_directories(backend_tests SYSTEM PRIVATE /usr/include/stb)
 target_compile_definitions(backend_tests PRIVATE BSPCSG_BACKEND_DATA="${BSPCSG_TEST_DATA}/backend")
 gtest_discover_tests(backend_tests DISCOVERY_TIMEOUT 60)
