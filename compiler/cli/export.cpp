@@ -123,6 +123,10 @@ int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const Mo
       }
       return 1;
     }
+    for (const auto& [loc, message] : folded.warnings) {
+      if (loc.Valid()) diags.Warning(loc, message);
+      else std::fprintf(stderr, "%s: warning: %s\n", options.input.c_str(), message.c_str());
+    }
     if (folded.dim == 0) return scriptError("the top-level object is empty; nothing to export");
     if (options.stats) PrintStats(folded);
     // The kernel promises a closed, consistently oriented 2-manifold; say so when it is not

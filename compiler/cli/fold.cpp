@@ -240,6 +240,7 @@ class Executor {
   int FailedTask() const { return failed_; }
   Kernel& KernelOf(int t) { return *values_[t].kernel; }
   const Solid& SolidOf(int t) const { return values_[t].solid; }
+  bool Vanished(int t) const { return values_[t].vanished; }
   TaskCounts Counts() const {
     TaskCounts c;
     for (const Value& v : values_) c.Add(v.counts);
@@ -268,6 +269,7 @@ class Executor {
     int remaining = 0;     // uses not yet served
     std::mutex importing;  // imports from one kernel are serialised (kernels are not thread-safe)
     std::string error;
+    bool vanished = false;  // a build task whose leaf mesh snapped to nothing on the grid
     TaskCounts counts;
     double seconds = 0;  // this task's run time
     double chain = 0;    // the longest chain of dependent tasks ending with this one
@@ -354,6 +356,7 @@ class Executor {
         return false;
       }
       ++out.counts.leaves;
+      out.vanished = out.solid.IsEmpty() && !l.mesh.faces.empty();
       return true;
     }
     if (T.kind == Task::kTransform) {
@@ -424,6 +427,7 @@ class Folder {
   std::vector<Color> palette{Color{}};
   std::string error;
   front::SourceLoc errorLoc;
+  std::vector<std::pair<front::SourceLoc, std::string>> warnings;
   const Node* current = nullptr;  // the node being lowered, for error locations
 
   uint32_t MaterialOf(const std::array<double, 4>& rgba) {
@@ -1037,6 +1041,25 @@ class Folder {
       if (error.empty() && t.kind == Task::kBuild) errorLoc = leaves[size_t(t.leaf)].loc;
       return Fail(exec.Error());
     }
+    // A leaf with faces whose solid is empty was thinner than the grid step everywhere: say so
+    // (once per leaf, in task order, so the messages do not depend on -j).
+    std::vector<bool> warned(leaves.size(), false);
+    for (size_t t = 0; t < tasks.size(); ++t) {
+      if (tasks[t].kind != Task::kBuild || !exec.Vanished(int(t)) || warned[size_t(tasks[t].leaf)])
+        continue;
+      warned[size_t(tasks[t].leaf)] = true;
+      double span = 0;
+      for (int k = 0; k < 3; ++k) span = std::max(span, box.max[k] - box.min[k]);
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "object vanishes: it is thinner than the grid step %g everywhere (one grid "
+                    "of 2^%d steps covers the whole model, which is %g wide)",
+                    step, Kernel::kGridBits, span);
+      const front::SourceLoc& loc = leaves[size_t(tasks[t].leaf)].loc;
+      bool repeat = false;  // instances of one DAG node share its location
+      for (const auto& w : warnings) repeat |= w.first == loc;
+      if (!repeat) warnings.push_back({loc, buf});
+    }
     Kernel& kernel = exec.KernelOf(top);
     const Solid& s = exec.SolidOf(top);
     *out = kernel.ToMesh(s);
@@ -1080,6 +1103,7 @@ FoldResult FoldDag(const eval::Node& root, const FoldOptions& options) {
     return res;
   }
   res.dim = res.mesh.triangles.empty() ? 0 : 3;
+  res.warnings = std::move(f.warnings);
   res.stats = f.stats;
   res.stats.secondsLower = t1 - t0;
   res.stats.secondsFold = Now() - t1;

@@ -40,6 +40,8 @@ struct FoldResult {
   int dim = 3;                // 2: the top level is 2D only (no mesh); 0: empty
   std::string error;          // non-empty: the model could not be built
   front::SourceLoc errorLoc;  // the instantiation the error comes from (when known)
+  // Leaves lost to grid snapping (the instantiation, the message), in a -j independent order.
+  std::vector<std::pair<front::SourceLoc, std::string>> warnings;
   FoldStats stats;
 };
 

@@ -20,6 +20,8 @@ constexpr int kCandidates = 6;         // splitting-plane candidates scored per 
                                        // heuristics; under axis splits one random face does
                                        // better: scoring cost more than it saved, measured)
 constexpr size_t kScoreSample = 160;   // faces sampled to score a candidate
+constexpr size_t kPoolLists = 8;       // spent face lists kept for reuse ...
+constexpr size_t kPoolMaxFaces = 4096; // ... when they hold at most this many faces
 
 struct Builder {
   Core& core;
@@ -61,6 +63,21 @@ struct Builder {
       n[2] += u[0] * w[1] - u[1] * w[0];
     }
     return std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  }
+
+  // Spent face lists keep their storage for the next node's: a node's two lists are reserved
+  // at its face count (no regrowth moves), and allocating them fresh was a fifth of a build.
+  std::vector<std::vector<Poly>> pool;
+  std::vector<Poly> Take(size_t n) {
+    std::vector<Poly> v;
+    if (!pool.empty()) v = std::move(pool.back()), pool.pop_back();
+    v.reserve(n);
+    return v;
+  }
+  void Give(std::vector<Poly>&& v) {
+    v.clear();
+    if (pool.size() < kPoolLists && v.capacity() <= kPoolMaxFaces) pool.push_back(std::move(v));
+    else std::vector<Poly>().swap(v);
   }
 
   uint64_t Next() {
@@ -149,8 +166,7 @@ struct Builder {
       const int balancedUntil = heuristic == Heuristic::kBalanced ? kBalancedLevels : 0;
       h = FaceSplit(polys, depth < balancedUntil && polys.size() > 8);
     }
-    std::vector<Poly> backs, fronts;
-    backs.reserve(polys.size()), fronts.reserve(polys.size());  // no regrowth moves
+    std::vector<Poly> backs = Take(polys.size()), fronts = Take(polys.size());
     Poly b, f;
     double vote = 0;
     const Plane& H = core.planes.Get(PlaneOf(h));
@@ -200,13 +216,15 @@ struct Builder {
       polys = std::move(backs.empty() ? fronts : backs);
       return BuildFace(polys, depth);
     }
-    polys.clear();
-    polys.shrink_to_fit();
+    Give(std::move(polys));
     // An empty half-cell touches the faces consumed on h from their inside (back); snapped
     // slivers that flipped are outvoted by area.
     const bool frontIsOut = vote >= 0;
-    NodeId in = backs.empty() ? (frontIsOut ? kIn : kOut) : Build(backs, depth + 1);
-    NodeId out = fronts.empty() ? (frontIsOut ? kOut : kIn) : Build(fronts, depth + 1);
+    NodeId in = frontIsOut ? kIn : kOut, out = frontIsOut ? kOut : kIn;
+    if (backs.empty()) Give(std::move(backs));
+    else in = Build(backs, depth + 1);
+    if (fronts.empty()) Give(std::move(fronts));
+    else out = Build(fronts, depth + 1);
     return core.nodes.MakeNode(h, in, out);
   }
 };

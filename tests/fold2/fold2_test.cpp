@@ -224,3 +224,43 @@ TEST(Fold2Errors, SameFirstErrorForEveryJobs) {
 
 }  // namespace
 }  // namespace bspcsg::cli
+
+namespace bspcsg::cli {
+namespace {
+
+TEST(Fold2Warnings, CubeThinnerThanTheGridStepVanishesWithAWarningAtItsLine) {
+  // The model spans 2e6, so the grid step is 2e6 / 2^26 rounded up to a power of two (0.0625):
+  // the 0.001 cube snaps to nothing. Its line and column are reported once, for every -j.
+  std::string script = "cube(1e6);\ntranslate([2e6, 0, 0]) cube(0.001);\n";
+  for (int jobs : {1, 2}) {
+    FoldOptions o;
+    o.jobs = jobs;
+    Folded f = FoldScript(script, o);
+    ASSERT_TRUE(f.evaluated);
+    ASSERT_TRUE(f.result.error.empty()) << f.result.error;
+    EXPECT_DOUBLE_EQ(Volume(f.result.mesh), 1e18);
+    ASSERT_EQ(f.result.warnings.size(), 1u);
+    EXPECT_EQ(f.result.warnings[0].first.line, 2u);
+    EXPECT_EQ(f.result.warnings[0].first.col, 24u);
+    EXPECT_NE(f.result.warnings[0].second.find("vanishes"), std::string::npos);
+    EXPECT_NE(f.result.warnings[0].second.find("0.0625"), std::string::npos);
+  }
+}
+
+TEST(Fold2Warnings, RepeatedInstancesOfOneVanishingNodeWarnOnce) {
+  std::string script = "cube(1e6);\nfor (x = [0 : 3]) translate([2e6 + x, 0, 0]) cube(0.001);\n";
+  Folded f = FoldScript(script);
+  ASSERT_TRUE(f.evaluated);
+  EXPECT_EQ(f.result.warnings.size(), 1u);
+}
+
+TEST(Fold2Warnings, NoWarningWhenEveryLeafSurvives) {
+  Folded f = FoldScript("cube(10);\ntranslate([20, 0, 0]) cube(0.001);\n");
+  ASSERT_TRUE(f.evaluated);
+  EXPECT_TRUE(f.result.warnings.empty());
+  EXPECT_EQ(f.result.mesh.triangles.size(), 24u);  // both boxes
+  EXPECT_NEAR(Volume(f.result.mesh), 1000 + 1e-9, 1e-10);
+}
+
+}  // namespace
+}  // namespace bspcsg::cli
