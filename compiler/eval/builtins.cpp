@@ -203,6 +203,8 @@ Value B_len(const Args& a, BuiltinHost& h) {
 Value B_concat(const Args& a, BuiltinHost&) {
   ValueList out;
   for (const Value& v : a) {
+    if (out.size() + (v.IsVector() ? v.AsVector().size() : 1) > kMaxVectorElements)
+      ThrowVectorTooLong();
     if (v.IsVector())
       out.insert(out.end(), v.AsVector().begin(), v.AsVector().end());
     else
@@ -214,6 +216,7 @@ Value B_concat(const Args& a, BuiltinHost&) {
 Value B_str(const Args& a, BuiltinHost&) {
   std::string s;
   for (const Value& v : a) AppendValue(s, v, false);
+  if (s.size() > kMaxStringBytes) ThrowStringTooLong();
   return Value::String(std::move(s));
 }
 

@@ -287,6 +287,7 @@ void Interpreter::Iterate(const Value& v, uint32_t maxRange, SourceLoc loc, F f)
 }
 
 void Interpreter::EvalElement(const Expr& e, const ScopePtr& scope, ValueList& out) {
+  if (out.size() > kMaxVectorElements) ThrowVectorTooLong();  // Eval reports it at the list
   switch (e.kind) {
     case ExprKind::kLcFor: {
       const auto& f = e.As<LcForExpr>();
@@ -445,6 +446,14 @@ Value Interpreter::EvalBinary(const BinaryExpr& e, const ScopePtr& scope) {
 }
 
 Value Interpreter::Eval(const Expr& e, const ScopePtr& scope) {
+  try {
+    return EvalKind(e, scope);
+  } catch (const ValueTooLarge& x) {  // reported at the innermost expression
+    Fail(e.loc, x.message);
+  }
+}
+
+Value Interpreter::EvalKind(const Expr& e, const ScopePtr& scope) {
   switch (e.kind) {
     case ExprKind::kNumber:
       return Value::Number(e.As<NumberExpr>().value);
@@ -865,6 +874,15 @@ static const Node* WithFlags(Dag& dag, const Node* n, uint8_t flags) {
 
 void Interpreter::Instantiate(const Stmt& s, const ScopePtr& scope, std::vector<const Node*>& out,
                               std::vector<SourceLoc>* locs) {
+  try {
+    InstantiateStmt(s, scope, out, locs);
+  } catch (const ValueTooLarge& x) {  // a statement's own use of a value (echo's text)
+    Fail(s.loc, x.message);
+  }
+}
+
+void Interpreter::InstantiateStmt(const Stmt& s, const ScopePtr& scope,
+                                  std::vector<const Node*>& out, std::vector<SourceLoc>* locs) {
   uint8_t mods = 0;
   SourceLoc modLoc;
   const Node* node = nullptr;

@@ -171,7 +171,8 @@ class Interpreter : public BuiltinHost {
  private:
   friend struct ModuleCalls;
   // Expressions
-  Value Eval(const front::Expr& e, const ScopePtr& scope);
+  Value Eval(const front::Expr& e, const ScopePtr& scope);  // EvalKind + value-size errors
+  Value EvalKind(const front::Expr& e, const ScopePtr& scope);
   Value EvalIdent(const front::IdentExpr& e, const Scope& scope, bool silent);
   Value EvalCall(const front::CallExpr& e, const ScopePtr& scope);
   Value EvalRange(const front::RangeExpr& e, const ScopePtr& scope);
@@ -209,6 +210,8 @@ class Interpreter : public BuiltinHost {
                 const BodyPlan* plan = nullptr, std::vector<front::SourceLoc>* locs = nullptr);
   void Hoist(const BodyPlan& plan, Scope& scope);
   void Instantiate(const front::Stmt& s, const ScopePtr& scope, std::vector<const Node*>& out,
+                   std::vector<front::SourceLoc>* locs = nullptr);
+  void InstantiateStmt(const front::Stmt& s, const ScopePtr& scope, std::vector<const Node*>& out,
                    std::vector<front::SourceLoc>* locs = nullptr);
   const Node* ModuleCall(const front::ModuleCallStmt& call, const ScopePtr& scope);
   const Node* UserModule(const front::ModuleDefStmt& def, const ScopePtr& defScope,

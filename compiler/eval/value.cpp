@@ -256,7 +256,17 @@ static void AppendRange(std::string& out, const Range& r) {
   out += ']';
 }
 
+void ThrowStringTooLong() {
+  throw ValueTooLarge{"string too long (limit kMaxStringBytes = " +
+                      std::to_string(kMaxStringBytes) + " bytes)"};
+}
+void ThrowVectorTooLong() {
+  throw ValueTooLarge{"vector too long (limit kMaxVectorElements = " +
+                      std::to_string(kMaxVectorElements) + " elements)"};
+}
+
 void AppendValue(std::string& out, const Value& v, bool quoteStrings) {
+  if (out.size() > kMaxStringBytes) ThrowStringTooLong();
   switch (v.type()) {
     case Type::kUndef:
       out += "undef";

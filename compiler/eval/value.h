@@ -86,6 +86,18 @@ class Value {
 std::string FormatNumber(double d);
 // Appends the echo text of v (strings quoted, unescaped) to out.
 void AppendValue(std::string& out, const Value& v, bool quoteStrings);
+
+// Size limits of single values, so that a doubling loop (str(s, s), concat(l, l), a list that
+// shares itself as x = [x, x] and is then printed) ends in an error at its expression instead
+// of exhausting memory. OpenSCAD has none (it runs out of memory).
+inline constexpr size_t kMaxStringBytes = size_t{1} << 26;      // 64 MiB of text
+inline constexpr size_t kMaxVectorElements = size_t{1} << 24;   // 16 Mi elements (512 MiB)
+// Thrown where a value would pass a limit; the evaluator reports it at the expression.
+struct ValueTooLarge {
+  std::string message;
+};
+[[noreturn]] void ThrowStringTooLong();
+[[noreturn]] void ThrowVectorTooLong();
 // Text of a function value, "function(x) (x * 2)"; implemented by the evaluator.
 std::string ClosureText(const Closure& c);
 

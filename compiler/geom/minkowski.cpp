@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <unordered_map>
 
 #include "geom/hull3d.h"
@@ -60,14 +61,26 @@ Result<std::vector<PolyMesh>> Minkowski(const PolyMesh& a, const PolyMesh& b) {
       for (const Vec3& q : convex.vertices) out.push_back({p[0] + q[0], p[1] + q[1], p[2] + q[2]});
     return out;
   };
+  auto tooMany = [](double count) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "too many vertex sums (%.4g; limit kMaxMinkowskiSums = %.4g): use operands "
+                  "with fewer vertices (a lower $fn)",
+                  count, kMaxMinkowskiSums);
+    return R::Fail(buf);
+  };
   std::vector<PolyMesh> pieces;
   if (ca && cb) {
+    double count = double(a.vertices.size()) * double(b.vertices.size());
+    if (count > kMaxMinkowskiSums) return tooMany(count);
     Result<PolyMesh> h = Hull3D(sums(shape.vertices));  // shape = b, convex = a
     if (!h.Ok()) return R::Fail(h.error);
     pieces.push_back(std::move(h.value));
     return Success(std::move(pieces));
   }
   TriMesh t = Triangulate(shape);
+  double count = 3.0 * double(t.triangles.size()) * double(convex.vertices.size());
+  if (count > kMaxMinkowskiSums) return tooMany(count);
   for (const auto& tri : t.triangles) {
     Result<PolyMesh> h = Hull3D(sums({t.vertices[tri[0]], t.vertices[tri[1]], t.vertices[tri[2]]}));
     if (!h.Ok()) continue;  // flat piece (degenerate triangle and flat operand): no volume

@@ -18,6 +18,10 @@ bool IsConvex(const PolyMesh& mesh);
 //    unions the pieces with the exact kernel;
 //  * both non-convex: error (decompose one of them into convex parts first).
 // Empty operands give an empty list. Degenerate triangles of a (zero area) are skipped.
+// More vertex sums than kMaxMinkowskiSums (|a| × |b| when both are convex, 3 × triangles ×
+// |convex| otherwise) is an error naming the limit: two $fn = 200 spheres would need 4e8 sums
+// (~10 GB) before the hulls even start.
+inline constexpr double kMaxMinkowskiSums = 1e7;
 Result<std::vector<PolyMesh>> Minkowski(const PolyMesh& a, const PolyMesh& b);
 
 }  // namespace bspcsg::geom

@@ -92,6 +92,37 @@ TEST(Recursion, RunawayModuleStops) {
             "kMaxCallDepth = 10000)\n");
 }
 
+TEST(ValueLimits, StrDoublingStopsAtTheStringLimit) {
+  auto r = RunScript("function d(s, n) = n == 0 ? s : d(str(s, s), n - 1);\necho(len(d(\"a\", 40)));");
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.echo, "");
+  EXPECT_EQ(r.diagnostics,
+            "t.scad:1:38: error: string too long (limit kMaxStringBytes = 67108864 bytes)\n");
+}
+
+TEST(ValueLimits, ConcatDoublingStopsAtTheVectorLimit) {
+  auto r = RunScript("function d(l, n) = n == 0 ? l : d(concat(l, l), n - 1);\necho(len(d([1], 40)));");
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.diagnostics,
+            "t.scad:1:41: error: vector too long (limit kMaxVectorElements = 16777216 elements)\n");
+}
+
+TEST(ValueLimits, PrintingASelfSharingListStopsAtTheStringLimit) {
+  // x = [x, x] forty times is 2^40 leaves in 40 small vectors: fine to hold, not to print.
+  auto r = RunScript("function d(x, n) = n == 0 ? x : d([x, x], n - 1);\nx = d(1, 40);\n"
+                     "echo(len(x));\necho(x);\n");
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.echo, "ECHO: 2\n");
+  EXPECT_EQ(r.diagnostics,
+            "t.scad:4:1: error: string too long (limit kMaxStringBytes = 67108864 bytes)\n");
+}
+
+TEST(ValueLimits, ListsJustUnderTheLimitsAreFine) {
+  auto r = RunScript("function d(l, n) = n == 0 ? l : d(concat(l, l), n - 1);\necho(len(d([1], 16)));");
+  EXPECT_TRUE(r.ok);
+  EXPECT_EQ(r.echo, "ECHO: 65536\n");
+}
+
 TEST(Recursion, DeepNonTailRecursionWorks) {
   auto r = RunScript("function f(n) = n == 0 ? 0 : 1 + f(n - 1); echo(f(9000));");
   EXPECT_TRUE(r.ok);

@@ -90,6 +90,22 @@ TEST(Minkowski, ConvexCubePlusCubeIsOneHull) {
   EXPECT_DOUBLE_EQ(Volume(r.value[0]), 27);
 }
 
+TEST(Minkowski, TwoFineSpheresPassTheSumLimitAndFailCleanly) {
+  // $fn = 200: 20,000 vertices each, 4e8 sums (over kMaxMinkowskiSums): an error, at once.
+  FragmentParams fine;
+  fine.fn = 200;
+  auto s = Sphere(10, fine).value;
+  ASSERT_EQ(s.vertices.size(), 20000u);
+  auto r = Minkowski(s, s);
+  ASSERT_FALSE(r.Ok());
+  EXPECT_NE(r.error.find("kMaxMinkowskiSums"), std::string::npos) << r.error;
+  // A cube rounded by the same sphere is 8 x 20,000 sums: fine.
+  auto rounded = Minkowski(Cube({1, 1, 1}, false).value, s);
+  ASSERT_TRUE(rounded.Ok()) << rounded.error;
+  ASSERT_EQ(rounded.value.size(), 1u);
+  EXPECT_GT(Volume(rounded.value[0]), 4.0 / 3 * M_PI * 1000 * 0.99);
+}
+
 TEST(Minkowski, NonConvexGivesConvexPieces) {
   // L-shaped prism (non-convex) ⊕ small cube: pieces = one hull per triangle + translated copy.
   auto l = Polygon({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}}, std::nullopt).value;
