@@ -8,6 +8,7 @@
 // side tests against them never leave the float filter. Where there is no such neighbour
 // (coplanar neighbours, boundary of a snapped mesh) the plane through the edge and the face's
 // dominant normal axis serves.
+#include "flat_map.h"
 #include "internal.h"
 
 #include <cstdlib>
@@ -19,8 +20,7 @@ std::vector<Poly> FacePolygons(Core& core, const std::vector<std::vector<VertexI
   constexpr HalfSpace kNoSupport = ~HalfSpace(0);
   auto grid = [&](VertexId v) -> const GridPoint& { return core.verts.Get(v).grid; };
   std::vector<HalfSpace> support(faces.size(), kNoSupport);
-  std::unordered_map<uint64_t, uint32_t> faceOfEdge;  // directed edge → a face using it
-  faceOfEdge.reserve(faces.size() * 3);
+  FlatMap64<uint32_t> faceOfEdge(faces.size() * 3);  // directed edge → a face using it
   for (size_t fi = 0; fi < faces.size(); ++fi) {
     const auto& f = faces[fi];
     // Support plane from the first non-collinear triple; none: a face without area.
@@ -31,8 +31,9 @@ std::vector<Poly> FacePolygons(Core& core, const std::vector<std::vector<VertexI
       support[fi] = kNoSupport;
       continue;
     }
+    bool added;
     for (size_t i = 0; i < f.size(); ++i)
-      faceOfEdge.emplace(uint64_t(f[i]) << 32 | f[(i + 1) % f.size()], uint32_t(fi));
+      faceOfEdge.Emplace(uint64_t(f[i]) << 32 | f[(i + 1) % f.size()], uint32_t(fi), &added);
   }
   // The side of the face's first vertex off h (0: all on h).
   auto sideOf = [&](const std::vector<VertexId>& f, HalfSpace h) {
@@ -55,10 +56,9 @@ std::vector<Poly> FacePolygons(Core& core, const std::vector<std::vector<VertexI
     const size_t n = f.size();
     for (VertexId v : f) p.v.push_back(v);
     for (size_t i = 0; i < n; ++i) {
-      auto nb = faceOfEdge.find(uint64_t(f[(i + 1) % n]) << 32 | f[i]);
-      if (nb != faceOfEdge.end() && support[nb->second] != kNoSupport &&
-          PlaneOf(support[nb->second]) != PlaneOf(p.support)) {
-        const HalfSpace h = support[nb->second];
+      const uint32_t* nb = faceOfEdge.Find(uint64_t(f[(i + 1) % n]) << 32 | f[i]);
+      if (nb && support[*nb] != kNoSupport && PlaneOf(support[*nb]) != PlaneOf(p.support)) {
+        const HalfSpace h = support[*nb];
         if (int side = sideOf(f, h); side != 0) {
           p.e.push_back(side > 0 ? Flip(h) : h);  // the polygon lies behind its edge planes
           continue;

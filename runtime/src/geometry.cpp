@@ -35,18 +35,41 @@ Int128 Gcd(Int128 a, Int128 b) {
 }
 }  // namespace
 
-size_t PlaneTable::KeyHash::operator()(const Key& k) const {
-  uint64_t h = uint64_t(k.a) * 0x9E3779B97F4A7C15ull;
-  h ^= uint64_t(k.b) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
-  h ^= uint64_t(k.c) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
-  h ^= uint64_t(k.d) * 0x27D4EB2F165667C5ull + uint64_t(k.d >> 64) + (h << 6) + (h >> 2);
-  return size_t(h ^ (h >> 31));
+uint64_t PlaneTable::Hash(const int64_t n[3], Int128 d) {
+  uint64_t h = uint64_t(n[0]) * 0x9E3779B97F4A7C15ull;
+  h ^= uint64_t(n[1]) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
+  h ^= uint64_t(n[2]) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
+  h ^= uint64_t(d) * 0x27D4EB2F165667C5ull + uint64_t(d >> 64) + (h << 6) + (h >> 2);
+  return h ^ (h >> 31);
+}
+
+void PlaneTable::Grow() {
+  std::vector<uint32_t> slots(slots_.size() * 2, 0);
+  size_t mask = slots.size() - 1;
+  for (uint32_t id = 0; id < planes_.size(); ++id) {
+    size_t i = Hash(planes_[id].n, planes_[id].d) & mask;
+    while (slots[i]) i = (i + 1) & mask;
+    slots[i] = id + 1;
+  }
+  slots_ = std::move(slots);
+  mask_ = mask;
 }
 
 HalfSpace PlaneTable::Intern(const int64_t nIn[3], Int128 dIn) {
-  Int128 g = Gcd(Gcd(nIn[0], nIn[1]), Gcd(nIn[2], dIn));
-  Int128 n[3] = {nIn[0] / g, nIn[1] / g, nIn[2] / g};
-  Int128 d = dIn / g;
+  // Canonical form: divided by the gcd of all four, leading non-zero coefficient positive. The
+  // normal's gcd is found in 64 bits first; d takes part only when it is not already 1.
+  uint64_t g64 = std::gcd(std::gcd(uint64_t(nIn[0] < 0 ? -nIn[0] : nIn[0]),
+                                   uint64_t(nIn[1] < 0 ? -nIn[1] : nIn[1])),
+                          uint64_t(nIn[2] < 0 ? -nIn[2] : nIn[2]));
+  int64_t n[3] = {nIn[0], nIn[1], nIn[2]};
+  Int128 d = dIn;
+  if (g64 > 1) {
+    Int128 g = Gcd(Int128(g64), dIn);
+    if (g > 1) {
+      for (auto& v : n) v = int64_t(v / g);
+      d = dIn / g;
+    }
+  }
   bool flip = false;
   int lead = n[0] != 0 ? 0 : (n[1] != 0 ? 1 : 2);
   if (n[lead] < 0) {
@@ -54,24 +77,24 @@ HalfSpace PlaneTable::Intern(const int64_t nIn[3], Int128 dIn) {
     for (auto& v : n) v = -v;
     d = -d;
   }
-  Key key{int64_t(n[0]), int64_t(n[1]), int64_t(n[2]), d};
-  auto it = index_.find(key);
-  uint32_t id;
-  if (it != index_.end()) {
-    id = it->second;
-  } else {
-    id = uint32_t(planes_.size());
-    Plane P;
-    for (int i = 0; i < 3; ++i) P.n[i] = key.a * (i == 0) + key.b * (i == 1) + key.c * (i == 2);
-    P.d = d;
-    for (int i = 0; i < 3; ++i) P.fn[i] = double(P.n[i]);
-    P.fd = double(d);
-    double len = std::sqrt(P.fn[0] * P.fn[0] + P.fn[1] * P.fn[1] + P.fn[2] * P.fn[2]);
-    for (int i = 0; i < 3; ++i) P.un[i] = P.fn[i] / len;
-    P.ud = P.fd / len;
-    planes_.push_back(P);
-    index_.emplace(key, id);
+  size_t i = Hash(n, d) & mask_;
+  for (; slots_[i]; i = (i + 1) & mask_) {
+    const Plane& P = planes_[slots_[i] - 1];
+    if (P.n[0] == n[0] && P.n[1] == n[1] && P.n[2] == n[2] && P.d == d)
+      return (slots_[i] - 1) << 1 | (flip ? 1u : 0u);
   }
+  uint32_t id = uint32_t(planes_.size());
+  Plane P;
+  for (int k = 0; k < 3; ++k) P.n[k] = n[k];
+  P.d = d;
+  for (int k = 0; k < 3; ++k) P.fn[k] = double(P.n[k]);
+  P.fd = double(d);
+  double len = std::sqrt(P.fn[0] * P.fn[0] + P.fn[1] * P.fn[1] + P.fn[2] * P.fn[2]);
+  for (int k = 0; k < 3; ++k) P.un[k] = P.fn[k] / len;
+  P.ud = P.fd / len;
+  planes_.push_back(P);
+  slots_[i] = id + 1;
+  if (2 * planes_.size() > slots_.size()) Grow();
   return id << 1 | (flip ? 1u : 0u);
 }
 

@@ -70,16 +70,12 @@ class PlaneTable {
   }
 
  private:
-  struct Key {
-    int64_t a, b, c;
-    exact::Int128 d;
-    bool operator==(const Key&) const = default;
-  };
-  struct KeyHash {
-    size_t operator()(const Key& k) const;
-  };
+  static uint64_t Hash(const int64_t n[3], exact::Int128 d);
+  void Grow();
   std::vector<Plane> planes_;
-  std::unordered_map<Key, uint32_t, KeyHash> index_;
+  // Open addressing over planes_: plane id + 1, 0 = empty; at most half full.
+  std::vector<uint32_t> slots_ = std::vector<uint32_t>(1 << 10, 0);
+  size_t mask_ = (1 << 10) - 1;
 };
 
 // Vertices are referenced by 32-bit ids into the VertexTable.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "flat_map.h"
 #include "internal.h"
 
 namespace bspcsg {
@@ -291,7 +292,7 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
       *flat = n[0] == 0 && n[1] == 0 && n[2] == 0;
       return !*flat && !(dot > 0);
     };
-    std::unordered_map<uint64_t, uint32_t> byEdge;  // directed edge of a triangle → triangle
+    FlatMap64<uint32_t> byEdge(3 * meshFaces.size());  // directed edge of a triangle → triangle
     std::vector<uint32_t> touched(meshFaces.size(), UINT32_MAX);  // pass that last changed it
     int currentPass = 0;
     auto OpposedNeighbour = [&](uint32_t t, uint32_t a, uint32_t b, uint32_t c) {
@@ -299,10 +300,9 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
       gridNormal(a, b, c, n);  // |n_i| < 2^53: products below < 2^107
       const uint32_t v[3] = {a, b, c};
       for (int k = 0; k < 3; ++k) {
-        auto it = byEdge.find(uint64_t(v[(k + 1) % 3]) << 32 | v[k]);
-        if (it == byEdge.end() || it->second == t || touched[it->second] == uint32_t(currentPass))
-          continue;
-        const auto& g = meshFaces[it->second];
+        const uint32_t* it = byEdge.Find(uint64_t(v[(k + 1) % 3]) << 32 | v[k]);
+        if (!it || *it == t || touched[*it] == uint32_t(currentPass)) continue;
+        const auto& g = meshFaces[*it];
         exact::Int128 m[3];
         gridNormal(rep.Find(g[0]), rep.Find(g[1]), rep.Find(g[2]), m);
         bool parallel =
@@ -326,7 +326,7 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
     for (int pass = 0; pass < kMaxSnapRepairPasses; ++pass) {
       bool changed = false;
       currentPass = pass;
-      byEdge.clear();
+      byEdge.Clear();
       for (uint32_t t = 0; t < meshFaces.size(); ++t) {
         auto& f = meshFaces[t];
         if (f.size() != 3) continue;
@@ -352,17 +352,18 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
             p = b, q = c, r = a;
           else if (ca >= ab && ca >= bc)
             p = c, q = a, r = b;
-          auto it = byEdge.find(uint64_t(q) << 32 | p);
-          if (it != byEdge.end() && it->second != t && touched[it->second] != uint32_t(pass)) {
-            auto& g = meshFaces[it->second];
+          const uint32_t* it = byEdge.Find(uint64_t(q) << 32 | p);
+          if (it && *it != t && touched[*it] != uint32_t(pass)) {
+            const uint32_t other = *it;
+            auto& g = meshFaces[other];
             uint32_t sv = UINT32_MAX;
             for (int k = 0; k < 3; ++k)
               if (rep.Find(g[k]) != p && rep.Find(g[k]) != q) sv = rep.Find(g[k]);
-            if (sv != UINT32_MAX && sv != r && !byEdge.count(uint64_t(r) << 32 | sv) &&
-                !byEdge.count(uint64_t(sv) << 32 | r)) {
+            if (sv != UINT32_MAX && sv != r && !byEdge.Contains(uint64_t(r) << 32 | sv) &&
+                !byEdge.Contains(uint64_t(sv) << 32 | r)) {
               f = {p, sv, r};
               g = {r, sv, q};
-              touched[t] = touched[it->second] = uint32_t(pass);
+              touched[t] = touched[other] = uint32_t(pass);
               changed = snapChanged = true;
               continue;
             }
@@ -439,7 +440,7 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
     }
   }
   // Closedness: every directed edge is matched by as many reverse uses.
-  std::unordered_map<uint64_t, std::array<int, 2>> balance;  // direction balance, total uses
+  FlatMap64<std::array<int, 2>> balance(3 * faces.size());  // direction balance, total uses
   for (const Face& f : faces)
     for (size_t i = 0; i < f.v.size(); ++i) {
       VertexId a = f.v[i], b = f.v[(i + 1) % f.v.size()];
@@ -448,7 +449,7 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
       ++e[1];
     }
   size_t open = 0, odd = 0;
-  for (auto& [k, c] : balance) open += c[0] != 0, odd += c[1] % 2;
+  balance.ForEach([&](uint64_t, const std::array<int, 2>& c) { open += c[0] != 0, odd += c[1] % 2; });
   if (open && !odd)  // every edge has a partner, but some run the same way: a face turned over
     return fail(Status::kOpenMesh, "mesh faces are not consistently oriented (" +
                                        std::to_string(open) +
