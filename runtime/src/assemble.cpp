@@ -17,21 +17,22 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "flat_map.h"
 #include "internal.h"
 
 namespace bspcsg::kernel {
 
 namespace {
-struct Key3Hash {
-  size_t operator()(const std::array<double, 3>& k) const {
-    uint64_t a, b, c;
-    std::memcpy(&a, &k[0], 8);
-    std::memcpy(&b, &k[1], 8);
-    std::memcpy(&c, &k[2], 8);
-    uint64_t h = a * 0x9E3779B97F4A7C15ull ^ b * 0xC2B2AE3D27D4EB4Full ^ c * 0x165667B19E3779F9ull;
-    return size_t(h ^ (h >> 29));
-  }
-};
+// Hash of a rounded output position (its coordinates' bits); never FlatMap64's empty key.
+uint64_t RoundedKey(const double r[3]) {
+  uint64_t a, b, c;
+  std::memcpy(&a, &r[0], 8);
+  std::memcpy(&b, &r[1], 8);
+  std::memcpy(&c, &r[2], 8);
+  uint64_t h = a * 0x9E3779B97F4A7C15ull ^ b * 0xC2B2AE3D27D4EB4Full ^ c * 0x165667B19E3779F9ull;
+  h ^= h >> 29;
+  return h == FlatMap64<uint32_t>::kEmpty ? 0 : h;
+}
 
 struct OutPoly {
   HalfSpace support;
@@ -87,13 +88,14 @@ void MergeFragments(const VertexTable& verts, const std::vector<VertexId>& rep,
                     std::vector<OutPoly>* polysIn) {
   std::vector<OutPoly>& polys = *polysIn;
   constexpr uint32_t kShared = UINT32_MAX - 1;   // directed edge used twice: never merge across
-  std::unordered_map<uint64_t, uint32_t> owner;  // directed edge → the polygon that has it
-  owner.reserve(polys.size() * 4);
+  constexpr uint32_t kGone = UINT32_MAX;         // the edge's polygon was merged away
+  FlatMap64<uint32_t> owner(polys.size() * 4);  // directed edge → the polygon that has it
   for (uint32_t i = 0; i < polys.size(); ++i) {
     const auto& v = polys[i].v;
     for (size_t k = 0; k < v.size(); ++k) {
-      auto [it, fresh] = owner.emplace(EdgeKey(v[k], v[(k + 1) % v.size()]), i);
-      if (!fresh) it->second = kShared;
+      bool fresh;
+      uint32_t* o = owner.Emplace(EdgeKey(v[k], v[(k + 1) % v.size()]), i, &fresh);
+      if (!fresh) *o = kShared;
     }
   }
   std::vector<uint8_t> dead(polys.size(), 0);
@@ -105,9 +107,9 @@ void MergeFragments(const VertexTable& verts, const std::vector<VertexId>& rep,
       OutPoly& A = polys[i];
       const size_t nA = A.v.size();
       for (size_t ka = 0; ka < nA && !grew; ++ka) {
-        auto it = owner.find(EdgeKey(A.v[(ka + 1) % nA], A.v[ka]));
-        if (it == owner.end() || it->second == kShared || it->second == i) continue;
-        uint32_t j = it->second;
+        const uint32_t* it = owner.Find(EdgeKey(A.v[(ka + 1) % nA], A.v[ka]));
+        if (!it || *it == kShared || *it == kGone || *it == i) continue;
+        uint32_t j = *it;
         OutPoly& B = polys[j];
         if (dead[j] || B.support != A.support || B.tag != A.tag) continue;
         const size_t nB = B.v.size();
@@ -143,16 +145,17 @@ void MergeFragments(const VertexTable& verts, const std::vector<VertexId>& rep,
         if (merged.v.size() < 3) continue;
         auto drop = [&](const OutPoly& P) {
           for (size_t k = 0; k < P.v.size(); ++k) {
-            auto e = owner.find(EdgeKey(P.v[k], P.v[(k + 1) % P.v.size()]));
-            if (e != owner.end() && e->second != kShared) owner.erase(e);
+            uint32_t* e = owner.Find(EdgeKey(P.v[k], P.v[(k + 1) % P.v.size()]));
+            if (e && *e != kShared) *e = kGone;
           }
         };
         drop(A);
         drop(B);
         for (size_t k = 0; k < merged.v.size(); ++k) {
-          auto [e, fresh] =
-              owner.emplace(EdgeKey(merged.v[k], merged.v[(k + 1) % merged.v.size()]), i);
-          if (!fresh && e->second != kShared) e->second = i;
+          bool fresh;
+          uint32_t* e =
+              owner.Emplace(EdgeKey(merged.v[k], merged.v[(k + 1) % merged.v.size()]), i, &fresh);
+          if (!fresh && *e != kShared) *e = i;
         }
         std::swap(A, merged);
         dead[j] = 1;
@@ -242,16 +245,29 @@ void SplitSheets(const PlaneTable& planes, const std::vector<HalfSpace>& support
   const size_t nt = mesh->triangles.size();
   auto from = [&](uint32_t h) { return mesh->triangles[h / 3][h % 3]; };
   auto to = [&](uint32_t h) { return mesh->triangles[h / 3][(h % 3 + 1) % 3]; };
-  std::unordered_map<uint64_t, std::vector<uint32_t>> byEdge;
-  byEdge.reserve(nt * 2);
-  for (uint32_t h = 0; h < nt * 3; ++h) {
+  // Half-edges grouped by undirected edge: a chain per edge (in half-edge order) through
+  // `next`, its first and last half-edge in the map. Groups are visited in order of their first
+  // half-edge; each edge's pairing depends only on its own group.
+  auto keyOf = [&](uint32_t h) {
     uint32_t a = from(h), b = to(h);
-    byEdge[a < b ? EdgeKey(a, b) : EdgeKey(b, a)].push_back(h);
+    return a < b ? EdgeKey(a, b) : EdgeKey(b, a);
+  };
+  FlatMap64<std::array<uint32_t, 2>> ends(nt * 2);  // edge → first, last half-edge
+  std::vector<uint32_t> next(nt * 3, UINT32_MAX);
+  for (uint32_t h = 0; h < nt * 3; ++h) {
+    bool fresh;
+    auto* e = ends.Emplace(keyOf(h), {h, h}, &fresh);
+    if (!fresh) next[(*e)[1]] = h, (*e)[1] = h;
   }
   std::vector<uint32_t> twin(nt * 3, UINT32_MAX);
   std::vector<std::vector<uint32_t>> sheets;  // the paired faces of each non-manifold edge
   bool nonManifold = false;
-  for (auto& [key, hs] : byEdge) {
+  std::vector<uint32_t> hs;
+  for (uint32_t first = 0; first < nt * 3; ++first) {
+    const uint64_t key = keyOf(first);
+    if ((*ends.Find(key))[0] != first) continue;
+    hs.clear();
+    for (uint32_t h = first; h != UINT32_MAX; h = next[h]) hs.push_back(h);
     if (hs.size() == 2 && from(hs[0]) == to(hs[1]) && to(hs[0]) == from(hs[1])) {
       twin[hs[0]] = hs[1], twin[hs[1]] = hs[0];
       continue;
@@ -399,7 +415,10 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
   TriMesh mesh;
   // Output vertices by rounded position; a bucket holds the distinct exact points that round
   // to it (rare: sub-ulp neighbours stay distinct vertices, so the topology stays exact).
-  std::unordered_map<std::array<double, 3>, std::vector<uint32_t>, Key3Hash> weld;
+  // Output vertices with the same rounded position hash are chained through sameHash (newest
+  // first) from the map; a match must have the same rounded position and the same exact point.
+  FlatMap64<uint32_t> weldHead(faces.size() * 2);
+  std::vector<uint32_t> sameHash;
   std::vector<VertexId> rep;  // output vertex → one exact vertex at that point
   std::vector<OutPoly> polys;
   polys.reserve(faces.size());
@@ -411,18 +430,24 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
     for (size_t i = 0; i < f.v.size(); ++i) {
       uint32_t id = outOfId[f.v[i]];
       if (id == UINT32_MAX) {
-        const double* r = core.verts.Exact(f.v[i]).rounded;
-        std::array<double, 3> key = {r[0], r[1], r[2]};
-        auto& bucket = weld[key];
-        for (uint32_t c : bucket)
-          if (SamePoint(core.verts, rep[c], f.v[i])) {
+        const double* rp = core.verts.Exact(f.v[i]).rounded;
+        const double r[3] = {rp[0], rp[1], rp[2]};  // (Exact below may grow the table)
+        const uint64_t key = RoundedKey(r);
+        bool fresh;
+        uint32_t* head = weldHead.Emplace(key, UINT32_MAX, &fresh);
+        for (uint32_t c = *head; c != UINT32_MAX; c = sameHash[c]) {
+          const double* q = core.verts.Exact(rep[c]).rounded;
+          if (q[0] == r[0] && q[1] == r[1] && q[2] == r[2] &&
+              SamePoint(core.verts, rep[c], f.v[i])) {
             id = c;
             break;
           }
+        }
         if (id == UINT32_MAX) {
           id = uint32_t(rep.size());
           rep.push_back(f.v[i]);
-          bucket.push_back(id);
+          sameHash.push_back(*head);
+          *head = id;
         }
         outOfId[f.v[i]] = id;
       }
@@ -443,17 +468,16 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
   // 2. T-junctions. Directed edges are counted with multiplicity; an edge whose reverse count
   // differs marks its end vertices. Every edge at a marked vertex is then split at the vertices
   // lying exactly on it, found by walking from its ends along all edges on the same line.
-  std::unordered_map<uint64_t, int> directed;
-  directed.reserve(polys.size() * 4);
+  FlatMap64<int> directed(polys.size() * 4);
   for (const OutPoly& p : polys)
     for (size_t i = 0; i < p.v.size(); ++i) ++directed[EdgeKey(p.v[i], p.v[(i + 1) % p.v.size()])];
   std::vector<uint8_t> marked(rep.size(), 0);
   bool anyMarked = false;
-  for (const auto& [key, c] : directed) {
+  directed.ForEach([&](uint64_t key, int c) {
     uint32_t a = uint32_t(key >> 32), b = uint32_t(key);
-    auto it = directed.find(EdgeKey(b, a));
-    if (it == directed.end() || it->second != c) marked[a] = marked[b] = 1, anyMarked = true;
-  }
+    const int* it = directed.Find(EdgeKey(b, a));
+    if (!it || *it != c) marked[a] = marked[b] = 1, anyMarked = true;
+  });
   if (anyMarked) {
     // All edges at marked vertices, as adjacency lists in one array (adj[adjStart[x]..]).
     std::vector<uint32_t> adjStart(rep.size() + 1, 0), adj;

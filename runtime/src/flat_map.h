@@ -37,7 +37,8 @@ class FlatMap64 {
       if (keys_[i] == kEmpty) return nullptr;
     }
   }
-  bool Contains(uint64_t key) { return Find(key) != nullptr; }
+  const V* Find(uint64_t key) const { return const_cast<FlatMap64*>(this)->Find(key); }
+  bool Contains(uint64_t key) const { return Find(key) != nullptr; }
   // The value for key, value-initialised when new.
   V& operator[](uint64_t key) {
     bool added;

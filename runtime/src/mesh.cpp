@@ -2,15 +2,16 @@
 #include "bspcsg/mesh.h"
 
 #include <algorithm>
-#include <unordered_map>
+#include <array>
+
+#include "flat_map.h"
 
 namespace bspcsg {
 
 EdgeReport CheckEdges(const TriMesh& mesh) {
   EdgeReport r;
   // key: (min, max) vertex; value: count forward (min→max) and backward.
-  std::unordered_map<uint64_t, std::array<uint32_t, 2>> uses;
-  uses.reserve(mesh.triangles.size() * 2);
+  kernel::FlatMap64<std::array<uint32_t, 2>> uses(mesh.triangles.size() * 2);
   for (const auto& t : mesh.triangles) {
     if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
       ++r.degenerateTriangles;
@@ -23,13 +24,13 @@ EdgeReport CheckEdges(const TriMesh& mesh) {
       ++uses[key][forward ? 0 : 1];
     }
   }
-  r.edges = uses.size();
-  for (const auto& [key, c] : uses) {
+  r.edges = uses.Size();
+  uses.ForEach([&](uint64_t, const std::array<uint32_t, 2>& c) {
     uint32_t total = c[0] + c[1];
     if (total == 1) ++r.boundaryEdges;
     else if (total > 2) ++r.nonManifoldEdges;
     else if (c[0] != 1) ++r.misorientedEdges;
-  }
+  });
   return r;
 }
 
