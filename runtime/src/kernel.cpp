@@ -197,18 +197,19 @@ template <class FaceT>
 void DropFlatComponents(const Core& core, std::vector<FaceT>* faces) {
   const size_t n = faces->size();
   Dsu pieces(n);
-  std::unordered_map<uint64_t, uint32_t> byEdge;
-  byEdge.reserve(n * 2);
+  FlatMap64<uint32_t> byEdge(n * 2);
   for (size_t i = 0; i < n; ++i) {
     const auto& v = (*faces)[i].v;
     for (size_t k = 0; k < v.size(); ++k) {
       VertexId a = v[k], b = v[(k + 1) % v.size()];
-      auto [it, fresh] =
-          byEdge.emplace(a < b ? uint64_t(a) << 32 | b : uint64_t(b) << 32 | a, uint32_t(i));
-      if (!fresh) pieces.Join(uint32_t(i), it->second);
+      bool fresh;
+      const uint32_t* other =
+          byEdge.Emplace(a < b ? uint64_t(a) << 32 | b : uint64_t(b) << 32 | a, uint32_t(i), &fresh);
+      if (!fresh) pieces.Join(uint32_t(i), *other);
     }
   }
-  std::unordered_map<uint32_t, std::pair<exact::Int128, double>> piece;  // 6V exact, area
+  // Per piece (indexed by its representative face): 6V exact, area.
+  std::vector<std::pair<exact::Int128, double>> piece(n, {0, 0.0});
   for (size_t i = 0; i < n; ++i) {
     const auto& v = (*faces)[i].v;
     auto& [vol6, area] = piece[pieces.Find(uint32_t(i))];
@@ -667,12 +668,12 @@ bool CopySolid(const Core& a, Core& b, const AxisMap& m, const int64_t lo[3], co
     return planeMap[p];
   };
   auto half = [&](HalfSpace h) { return plane(PlaneOf(h)) ^ (h & 1u); };
-  std::unordered_map<NodeId, NodeId> nodeMap;
+  FlatMap64<NodeId> nodeMap;
   std::vector<std::pair<NodeId, bool>> stack{{root, false}};  // post-order: trees can be deep
   while (!stack.empty() && ok) {
     auto [n, expanded] = stack.back();
     stack.pop_back();
-    if (IsLeaf(n) || nodeMap.count(n)) continue;
+    if (IsLeaf(n) || nodeMap.Contains(n)) continue;
     const Node& N = a.nodes.Get(n);
     if (!expanded) {
       stack.push_back({n, true});
@@ -680,16 +681,16 @@ bool CopySolid(const Core& a, Core& b, const AxisMap& m, const int64_t lo[3], co
       stack.push_back({N.above, false});
       continue;
     }
-    auto get = [&](NodeId c) { return IsLeaf(c) ? c : nodeMap.at(c); };
-    nodeMap[n] = b.nodes.MakeNode(plane(N.plane), get(N.below), get(N.above));
+    auto get = [&](NodeId c) { return IsLeaf(c) ? c : *nodeMap.Find(c); };
+    NodeId made = b.nodes.MakeNode(plane(N.plane), get(N.below), get(N.above));
+    nodeMap[n] = made;
   }
   if (!ok) return false;
-  *outRoot = IsLeaf(root) ? root : nodeMap.at(root);
+  *outRoot = IsLeaf(root) ? root : *nodeMap.Find(root);
   if (!faces) return true;
-  std::unordered_map<VertexId, VertexId> vertMap;
+  FlatMap64<VertexId> vertMap;
   auto vert = [&](VertexId v) {
-    auto it = vertMap.find(v);
-    if (it != vertMap.end()) return it->second;
+    if (const VertexId* it = vertMap.Find(v)) return *it;
     const Vertex& V = a.verts.Get(v);
     VertexId r;
     if (V.isGrid) {
@@ -707,7 +708,7 @@ bool CopySolid(const Core& a, Core& b, const AxisMap& m, const int64_t lo[3], co
       uint32_t p0 = V.planes[0], p1 = V.planes[1], p2 = V.planes[2];  // V dies on a regrow
       r = b.verts.AddIntersection(PlaneOf(plane(p0)), PlaneOf(plane(p1)), PlaneOf(plane(p2)));
     }
-    vertMap.emplace(v, r);
+    vertMap[v] = r;
     return r;
   };
   bool reflect = m.Reflects();
