@@ -124,6 +124,7 @@ bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId
     if (!A.isGrid || !B.isGrid || !C.isGrid) continue;
     exact::Int128 p[3];
     for (int k = 0; k < 3; ++k) p[k] = exact::Int128(A.grid[k]) + B.grid[k] + C.grid[k];
+    const double pf[3] = {double(p[0]), double(p[1]), double(p[2])};  // exact: |p| < 2^27
     NodeId nf = root, nb = root;
     bool known = true;
     while (known) {
@@ -136,9 +137,24 @@ bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId
         continue;
       }
       const Plane& P = core.planes.Get(N.plane);
-      exact::Int128 v = P.n[0] * p[0] + P.n[1] * p[1] + P.n[2] * p[2] + 3 * P.d;
-      if (v == 0) known = false;  // the point lies on another plane: no verdict from it
-      NodeId child = v < 0 ? N.below : N.above;
+      // Float filter first (p is exact in doubles, n too; d and every operation round by at
+      // most eps relative: 10 eps of the terms' magnitudes bounds the error), then 128 bits.
+      const double t0 = P.fn[0] * pf[0], t1 = P.fn[1] * pf[1], t2 = P.fn[2] * pf[2],
+                   t3 = 3 * P.fd;
+      const double fv = (t0 + t1) + (t2 + t3);
+      const double err = 10 * exact::kUnitRoundoff *
+                         (std::fabs(t0) + std::fabs(t1) + std::fabs(t2) + std::fabs(t3));
+      int sign;
+      if (fv > err) {
+        sign = 1;
+      } else if (fv < -err) {
+        sign = -1;
+      } else {
+        exact::Int128 v = P.n[0] * p[0] + P.n[1] * p[1] + P.n[2] * p[2] + 3 * P.d;
+        sign = v < 0 ? -1 : (v > 0 ? 1 : 0);
+      }
+      if (sign == 0) known = false;  // the point lies on another plane: no verdict from it
+      NodeId child = sign < 0 ? N.below : N.above;
       if (nf == n) nf = child;
       if (nb == n) nb = child;
     }

@@ -101,26 +101,26 @@ struct Builder {
     }
   }
 
+  std::vector<double> cent;  // AxisSplit's face centroids along one axis (reused)
+
   bool AxisSplit(const std::vector<Poly>& polys, HalfSpace* out) {
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    std::vector<double> cent[3];
-    for (auto& c : cent) c.reserve(polys.size());
-    for (const Poly& p : polys) {
-      double c[3] = {0, 0, 0};
+    for (const Poly& p : polys)
       for (VertexId v : p.v) {
         const double* x = core.verts.Get(v).x;
-        for (int k = 0; k < 3; ++k) {
-          lo[k] = std::min(lo[k], x[k]);
-          hi[k] = std::max(hi[k], x[k]);
-          c[k] += x[k];
-        }
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], x[k]), hi[k] = std::max(hi[k], x[k]);
       }
-      for (int k = 0; k < 3; ++k) cent[k].push_back(c[k] / double(p.v.size()));
-    }
     int order[3] = {0, 1, 2};
     std::sort(order, order + 3, [&](int a, int b) { return hi[a] - lo[a] > hi[b] - lo[b]; });
     for (int k : order) {
-      auto& c = cent[k];
+      // Centroids along axis k only (most cells split on their longest axis).
+      auto& c = cent;
+      c.clear();
+      for (const Poly& p : polys) {
+        double sum = 0;
+        for (VertexId v : p.v) sum += core.verts.Get(v).x[k];
+        c.push_back(sum / double(p.v.size()));
+      }
       std::nth_element(c.begin(), c.begin() + c.size() / 2, c.end());
       double m = std::floor(c[c.size() / 2]);
       if (!(m > lo[k] && m < hi[k])) m = std::floor((lo[k] + hi[k]) / 2);

@@ -391,9 +391,12 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
     std::vector<VertexId> v;
   };
   std::vector<Face> faces;
+  faces.reserve(meshFaces.size());
+  std::vector<VertexId> ids;  // one face's, reused
+  std::vector<GridPoint> pts;
   for (const auto& f : meshFaces) {
-    std::vector<VertexId> ids;
-    std::vector<GridPoint> pts;
+    ids.clear();
+    pts.clear();
     for (uint32_t i : f) {
       VertexId id = core.verts.AddGrid(grid[i]);
       if (!ids.empty() && ids.back() == id) {
