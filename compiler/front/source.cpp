@@ -120,8 +120,15 @@ std::optional<uint32_t> SourceManager::LoadFile(const std::string& path, std::st
   for (uint32_t i = 0; i < files_.size(); ++i) {
     if (!files_[i]->path.empty() && files_[i]->path == key) return i;
   }
-  if (fs::is_directory(path, ec)) {
+  fs::file_status st = fs::status(path, ec);
+  if (fs::is_directory(st)) {
     if (error) *error = "is a directory";
+    return std::nullopt;
+  }
+  // A device (a link to /dev/zero) never ends: reading it would exhaust memory. Pipes stay
+  // allowed (`bspcsg <(gen.sh) -o out.stl`), bounded by the size limit below.
+  if (fs::is_character_file(st) || fs::is_block_file(st)) {
+    if (error) *error = "not a regular file (a device)";
     return std::nullopt;
   }
   std::ifstream in(path, std::ios::binary);
@@ -130,15 +137,26 @@ std::optional<uint32_t> SourceManager::LoadFile(const std::string& path, std::st
     return std::nullopt;
   }
   auto f = std::make_unique<File>();
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  const char* tooLarge = "file too large (limit kMaxSourceBytes = 1 GiB)";
+  if (fs::is_regular_file(st)) {
+    uintmax_t size = fs::file_size(path, ec);
+    if (!ec && size >= kMaxSourceBytes) {
+      if (error) *error = tooLarge;
+      return std::nullopt;
+    }
+    if (!ec) f->text.reserve(size);
+  }
+  // Read in chunks, checking the limit as it grows (a pipe's size is unknown up front).
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    f->text.append(buf, static_cast<size_t>(in.gcount()));
+    if (f->text.size() >= kMaxSourceBytes) {
+      if (error) *error = tooLarge;
+      return std::nullopt;
+    }
+  }
   if (in.bad()) {
     if (error) *error = "read error";
-    return std::nullopt;
-  }
-  f->text = std::move(ss).str();
-  if (f->text.size() >= kMaxSourceBytes) {
-    if (error) *error = "file too large (limit kMaxSourceBytes = 1 GiB)";
     return std::nullopt;
   }
   f->name = path;

@@ -590,6 +590,16 @@ bool ReadFile(const std::string& path, std::string* data, std::string* problem) 
     *problem = "cannot open file: is a directory";
     return false;
   }
+  // A device (a link to /dev/zero or /dev/urandom) never ends: it would be read up to the limit
+  // (gigabytes, seconds). Pipes stay allowed (`bspcsg boolean union <(gen) b.stl`).
+  if (S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode)) {
+    *problem = "cannot open file: not a regular file (a device)";
+    return false;
+  }
+  if (S_ISREG(st.st_mode) && uint64_t(st.st_size) > kMaxFileBytes) {
+    *problem = "file larger than 4 GiB";
+    return false;
+  }
   FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) {
     *problem = "cannot open file";
@@ -598,13 +608,14 @@ bool ReadFile(const std::string& path, std::string* data, std::string* problem) 
   data->clear();
   char buf[1 << 16];
   size_t n;
+  if (S_ISREG(st.st_mode)) data->reserve(size_t(st.st_size));
   while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) {
-    data->append(buf, n);
-    if (data->size() > kMaxFileBytes) {
+    if (data->size() + n > kMaxFileBytes) {  // checked first: no growth past the limit
       std::fclose(f);
       *problem = "file larger than 4 GiB";
       return false;
     }
+    data->append(buf, n);
   }
   bool failed = std::ferror(f) != 0;
   std::fclose(f);

@@ -4,7 +4,9 @@
 #include <array>
 #include <bit>
 #include <charconv>
+#include <cfloat>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "atomic_file.h"
@@ -48,6 +50,22 @@ Vec3 UnitNormal(const TriMesh& m, const std::array<uint32_t, 3>& t) {
   double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   if (len == 0 || !std::isfinite(len)) return {0, 0, 0};
   return {n[0] / len, n[1] / len, n[2] / len};
+}
+
+// Binary STL stores float32: a coordinate beyond FLT_MAX would be written as inf (a file with
+// no valid geometry). Returns the first such vertex coordinate's problem, or "" when all fit.
+std::string BinaryStlRangeProblem(const TriMesh& m) {
+  for (const Vec3& p : m.vertices)
+    for (double c : p)
+      if (!(std::fabs(c) <= double(FLT_MAX))) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf,
+                      "coordinate %g does not fit binary STL's 32-bit floats (largest %g); "
+                      "write .off, .obj or .ply, or scale the model",
+                      c, double(FLT_MAX));
+        return buf;
+      }
+  return "";
 }
 
 void EncodeBinaryStl(const TriMesh& m, std::string* s) {
@@ -170,10 +188,15 @@ bool EncodeMesh(const std::string& path, const TriMesh& mesh, std::string* bytes
   bytes->clear();
   switch (format) {
     case MeshFormat::kStl:
-      if (options.asciiStl)
+      if (options.asciiStl) {
         EncodeAsciiStl(mesh, bytes);
-      else
-        EncodeBinaryStl(mesh, bytes);
+        return true;
+      }
+      if (std::string problem = BinaryStlRangeProblem(mesh); !problem.empty()) {
+        *error = path + ": error: " + problem;
+        return false;
+      }
+      EncodeBinaryStl(mesh, bytes);
       return true;
     case MeshFormat::kOff:
       EncodeOff(mesh, bytes);

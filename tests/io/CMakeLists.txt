@@ -3,6 +3,7 @@ add_executable(io_tests
   atomic_file_test.cpp
   mesh_check_test.cpp
   mesh_io_test.cpp
+  hostile_io_test.cpp
 )
 target_link_libraries(io_tests PRIVATE bspcsg_io GTest::gtest_main)
 target_include_directories(io_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)

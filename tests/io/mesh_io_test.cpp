@@ -307,9 +307,15 @@ TEST(MeshIoError, NonFiniteCoordinate) {
   WriteText(dir / "inf.obj", "v 0 0 0\nv 1e999 0 0\nv 0 1 0\nf 1 2 3\n");
   EXPECT_EQ(ReadError(dir / "inf.obj"),
             dir / "inf.obj: error: non-finite vertex coordinate (vertex 1)");
-  TriMesh t = AwkwardTetra();
-  std::string bytes, error;
-  ASSERT_TRUE(EncodeMesh("x.stl", t, &bytes, &error));  // 1e300 → float inf in triangle 1
+  // Binary STL whose triangle 1 has inf as its last corner's z (the writer refuses such
+  // coordinates, hostile_io_test.cpp, so the bytes are made here).
+  std::string bytes(80, ' ');
+  auto put = [&](auto v) { bytes.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  put(uint32_t(2));
+  for (float z : {1.0f, INFINITY}) {
+    for (float c : {0.f, 0.f, 0.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, z}) put(c);
+    put(uint16_t(0));
+  }
   WriteText(dir / "inf.stl", bytes);
   EXPECT_EQ(ReadError(dir / "inf.stl"),
             dir / "inf.stl: error: non-finite vertex coordinate (vertex 5)");
