@@ -417,7 +417,10 @@ Value B_rands(const Args& a, BuiltinHost& h) {
   ValueList out;
   n = std::fabs(n);  // as OpenSCAD: the count's sign is ignored
   if (!(n >= 1)) return Value::Vector(std::move(out));
-  size_t count = n > kMaxRands ? static_cast<size_t>(kMaxRands) : static_cast<size_t>(n);
+  if (n > kMaxRands)  // was silently cut to kMaxRands values
+    throw ValueTooLarge{"rands(): too many values (" + FormatNumber(n) +
+                        "; limit kMaxRands = 1e+7)"};
+  size_t count = static_cast<size_t>(n);
   std::uniform_real_distribution<double> dist(lo, hi);
   out.reserve(count);
   for (size_t i = 0; i < count; ++i) out.push_back(Value::Number(lo == hi ? lo : dist(h.Random())));

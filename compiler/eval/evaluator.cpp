@@ -4,6 +4,7 @@
 #include <pthread.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <iostream>
 
@@ -1188,15 +1189,31 @@ void Interpreter::Run(uint32_t mainFile) {
       diags_.Error(SourceLoc{}, "-D expects name=value, got '" + d + "'");
       throw EvalAbort{};
     }
+    // The name: one identifier ([$]word characters), blanks around it ignored (OpenSCAD parses
+    // "name=value;" as a statement, so anything else there is its syntax error).
     std::string name = d.substr(0, eq);
-    while (!name.empty() && name.back() == ' ') name.pop_back();
+    auto blank = [](char c) { return c == ' ' || c == '\t'; };
+    while (!name.empty() && blank(name.back())) name.pop_back();
+    name.erase(0, std::min(name.size(), name.find_first_not_of(" \t")));
+    bool word = !name.empty() && name != "$";
+    for (size_t i = 0; i < name.size(); ++i) {
+      unsigned char c = static_cast<unsigned char>(name[i]);
+      if (!std::isalnum(c) && c != '_' && !(c == '$' && i == 0)) word = false;
+    }
+    if (!word) {
+      diags_.Error(SourceLoc{}, "-D expects name=value with a variable name, got '" + d + "'");
+      throw EvalAbort{};
+    }
+    // A trailing ';' is accepted, as OpenSCAD's "name=value;" line makes it an empty statement.
+    std::string value = d.substr(eq + 1);
+    while (!value.empty() && (blank(value.back()) || value.back() == '\n')) value.pop_back();
+    if (!value.empty() && value.back() == ';') value.pop_back();
     // OpenSCAD appends "\n\x03\n" and then one "name=value;" line per -D to the main file, so
     // its messages about a -D expression name the main file at that line: do the same.
     std::string_view mainText = sources_.Text(mainFile);
     size_t line = static_cast<size_t>(std::count(mainText.begin(), mainText.end(), '\n')) + 3 +
                   defineExprs_.size();
-    uint32_t id =
-        sources_.AddString(sources_.Name(mainFile), std::string(line - 1, '\n') + d.substr(eq + 1));
+    uint32_t id = sources_.AddString(sources_.Name(mainFile), std::string(line - 1, '\n') + value);
     ExprPtr e = ParseExpression(sources_, id, diags_);
     if (!e) throw EvalAbort{};
     defines.emplace_back(Symbol::Intern(name), e.get());

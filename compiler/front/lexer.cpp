@@ -15,6 +15,16 @@
 namespace bspcsg::front {
 namespace {
 
+// Source text quoted in a message is cut to this many bytes (at a UTF-8 boundary) plus "...":
+// a literal of megabytes of digits must not become a megabyte message.
+constexpr size_t kMaxQuotedBytes = 40;
+std::string Clip(std::string_view text) {
+  if (text.size() <= kMaxQuotedBytes) return std::string(text);
+  size_t n = kMaxQuotedBytes;
+  while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;
+  return std::string(text.substr(0, n)) + "...";
+}
+
 bool IsDigit(char c) { return c >= '0' && c <= '9'; }
 bool IsIdentChar(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || IsDigit(c) || c == '_';
@@ -463,7 +473,7 @@ Token Lexer::LexInvalidWord(uint32_t start, uint32_t badPos) {
   std::string_view word(f.text + start, f.pos - start);
   if (word.size() > static_cast<size_t>(DecodeUtf8Length(f.text + badPos, f.size - badPos)) &&
       valid) {
-    message += " in identifier '" + std::string(word) + "'";
+    message += " in identifier '" + Clip(word) + "'";
   }
   Error(badLoc, message);
   return Make(Tok::kError, start, startLoc);
@@ -499,7 +509,7 @@ Token Lexer::LexNumberOrIdent(uint32_t start, SourceLoc loc) {
   Token tok = Make(Tok::kNumber, start, loc);
   tok.number = ParseDouble(t + start, t + p);
   if (std::isinf(tok.number)) {  // OpenSCAD rejects literals beyond the double range
-    Error(loc, "number '" + std::string(t + start, p - start) + "' is out of range");
+    Error(loc, "number '" + Clip(std::string_view(t + start, p - start)) + "' is out of range");
     tok.kind = Tok::kError;
   }
   return tok;

@@ -6,6 +6,7 @@ add_executable(eval_tests
   csg_test.cpp
   library_test.cpp
   parity_test.cpp
+  hostile_test.cpp
 )
 target_link_libraries(eval_tests PRIVATE bspcsg_eval GTest::gtest_main)
 target_compile_definitions(eval_tests PRIVATE BSPCSG_TEST_DATA="${BSPCSG_TEST_DATA}")
