@@ -39,10 +39,11 @@ static Result<Polygon2d> Boolean2dImpl(Op2d op, const std::vector<Polygon2d>& sh
     }
     return Success(clip::FromTree(result));
   }
+  if (op == Op2d::kUnion) return Success(clip::UnionPaths(all));
   for (size_t i = 0; i < all.size(); ++i)
     clipper.AddPaths(all[i], i == 0 ? ClipperLib::ptSubject : ClipperLib::ptClip, true);
-  clipper.Execute(op == Op2d::kUnion ? ClipperLib::ctUnion : ClipperLib::ctDifference, result,
-                  ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  clipper.Execute(ClipperLib::ctDifference, result, ClipperLib::pftNonZero,
+                  ClipperLib::pftNonZero);
   return Success(clip::FromTree(result));
 }
 

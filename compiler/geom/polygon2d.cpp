@@ -1,6 +1,7 @@
 // geom/polygon2d.cpp — Polygon2d basics (area, affine transform) and the Clipper bridge.
 #include "geom/polygon2d.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "geom/clipper_bridge.h"
@@ -72,6 +73,101 @@ bool SanitizedPaths(const Polygon2d& poly, ClipperLib::Paths* out) {
   return true;
 }
 
+namespace {
+// x extent of a set of paths; lo > hi when it has no points.
+std::pair<ClipperLib::cInt, ClipperLib::cInt> XExtent(const ClipperLib::Path* begin,
+                                                      const ClipperLib::Path* end) {
+  std::pair<ClipperLib::cInt, ClipperLib::cInt> e{1, 0};
+  bool any = false;
+  for (const ClipperLib::Path* path = begin; path != end; ++path)
+    for (const ClipperLib::IntPoint& pt : *path) {
+      e.first = any ? std::min(e.first, pt.X) : pt.X;
+      e.second = any ? std::max(e.second, pt.X) : pt.X;
+      any = true;
+    }
+  return e;
+}
+
+// Indices of the items grouped by touching x extents (transitively): items of different
+// groups cannot overlap. Empty items are left out; each group in input order, the groups in
+// the order of their first item (deterministic).
+std::vector<std::vector<size_t>> TouchingGroups(
+    const std::vector<std::pair<ClipperLib::cInt, ClipperLib::cInt>>& extents) {
+  std::vector<size_t> order;
+  for (size_t i = 0; i < extents.size(); ++i)
+    if (extents[i].first <= extents[i].second) order.push_back(i);
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return extents[a].first != extents[b].first ? extents[a].first < extents[b].first : a < b;
+  });
+  std::vector<std::vector<size_t>> groups;
+  ClipperLib::cInt groupHi = 0;
+  for (size_t i : order) {
+    if (groups.empty() || extents[i].first > groupHi) {
+      groups.emplace_back();
+      groupHi = extents[i].second;
+    }
+    groups.back().push_back(i);
+    groupHi = std::max(groupHi, extents[i].second);
+  }
+  for (auto& g : groups) std::sort(g.begin(), g.end());
+  std::sort(groups.begin(), groups.end(),
+            [](const auto& a, const auto& b) { return a.front() < b.front(); });
+  return groups;
+}
+
+void Append(Polygon2d&& part, Polygon2d* out) {
+  for (Outline2d& o : part.outlines) out->outlines.push_back(std::move(o));
+}
+}  // namespace
+
+Polygon2d UnionPaths(const std::vector<ClipperLib::Paths>& inputs) {
+  auto run = [&](const std::vector<size_t>& items, Polygon2d* out) {
+    ClipperLib::Clipper clipper;
+    for (size_t k = 0; k < items.size(); ++k)
+      clipper.AddPaths(inputs[items[k]], k == 0 ? ClipperLib::ptSubject : ClipperLib::ptClip,
+                       true);
+    ClipperLib::PolyTree tree;
+    clipper.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    Append(FromTree(tree), out);
+  };
+  Polygon2d result;
+  result.sanitized = true;
+  if (inputs.size() <= kMinClusteredUnion) {
+    std::vector<size_t> all(inputs.size());
+    for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+    run(all, &result);
+    return result;
+  }
+  std::vector<std::pair<ClipperLib::cInt, ClipperLib::cInt>> extents;
+  for (const ClipperLib::Paths& p : inputs)
+    extents.push_back(XExtent(p.data(), p.data() + p.size()));
+  for (const auto& g : TouchingGroups(extents)) run(g, &result);
+  return result;
+}
+
+Polygon2d Sanitized(const ClipperLib::Paths& paths) {
+  auto run = [](const ClipperLib::Paths& group, Polygon2d* out) {
+    ClipperLib::PolyTree tree;
+    SanitizeTree(group, &tree);
+    Append(FromTree(tree), out);
+  };
+  Polygon2d result;
+  result.sanitized = true;
+  if (paths.size() <= kMinClusteredUnion) {
+    run(paths, &result);
+    return result;
+  }
+  std::vector<std::pair<ClipperLib::cInt, ClipperLib::cInt>> extents;
+  for (const ClipperLib::Path& p : paths) extents.push_back(XExtent(&p, &p + 1));
+  ClipperLib::Paths group;
+  for (const auto& g : TouchingGroups(extents)) {
+    group.clear();
+    for (size_t i : g) group.push_back(paths[i]);
+    run(group, &result);
+  }
+  return result;
+}
+
 }  // namespace clip
 
 double SignedArea(const Outline2d& o) {
@@ -109,9 +205,7 @@ Result<Polygon2d> Transform(const Polygon2d& poly, const Affine2& m) {
     out.sanitized = false;
     if (!clip::ToPaths(out, &paths))
       return Result<Polygon2d>::Fail("2D coordinates out of range (limit kMaxClipperCoord)");
-    ClipperLib::PolyTree tree;
-    clip::SanitizeTree(paths, &tree);
-    return Success(clip::FromTree(tree));
+    return Success(clip::Sanitized(paths));
   }
   return Success(out);
 }

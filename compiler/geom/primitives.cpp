@@ -215,9 +215,7 @@ Result<Polygon2d> Polygon(const std::vector<Vec2>& points,
   ClipperLib::Paths cp;
   if (!clip::ToPaths(raw, &cp))
     return Bad<Polygon2d>("coordinates out of range (limit kMaxClipperCoord)");
-  ClipperLib::PolyTree tree;
-  clip::SanitizeTree(cp, &tree);
-  return Success(clip::FromTree(tree));
+  return Success(clip::Sanitized(cp));
 }
 
 }  // namespace bspcsg::geom

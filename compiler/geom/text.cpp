@@ -433,16 +433,11 @@ Result<Polygon2d> RenderText(const TextParams& p, std::string* warning) {
   hb_font_destroy(hbFont);
 
   if (shapes.empty()) return Success(Polygon2d{});
-  ClipperLib::Clipper clipper;
-  for (size_t i = 0; i < shapes.size(); ++i) {
-    ClipperLib::Paths paths;
-    if (!clip::ToPaths(shapes[i], &paths))
+  std::vector<ClipperLib::Paths> paths(shapes.size());
+  for (size_t i = 0; i < shapes.size(); ++i)
+    if (!clip::ToPaths(shapes[i], &paths[i]))
       return Result<Polygon2d>::Fail("text(): coordinates out of range (limit kMaxClipperCoord)");
-    clipper.AddPaths(paths, i == 0 ? ClipperLib::ptSubject : ClipperLib::ptClip, true);
-  }
-  ClipperLib::PolyTree tree;
-  clipper.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-  return Success(clip::FromTree(tree));
+  return Success(clip::UnionPaths(paths));
 }
 
 }  // namespace bspcsg::geom

@@ -7,6 +7,9 @@
 #include <filesystem>
 
 #include "eval/eval_harness.h"
+#include "geom/ops2d.h"
+#include "geom/primitives.h"
+#include "geom/text.h"
 
 namespace bspcsg::eval {
 namespace {
@@ -59,6 +62,55 @@ TEST(Hostile, SourceLinkedToDevice) {
   EXPECT_FALSE(sources.LoadFile(path, &error).has_value());
   EXPECT_EQ(error, "not a regular file (a device)");
   std::filesystem::remove_all(dir);
+}
+
+// Clipper's scanline is quadratic in shapes side by side: a text() of 10000 glyphs took 44 s
+// (union of the glyphs, then the polygon's sanitise), 20000 squares in a row 5 s.
+TEST(Hostile, TextTenThousandGlyphs) {
+  geom::TextParams tp;
+  tp.text = std::string(10000, 'W');
+  geom::DetectTextProperties(&tp);
+  std::string warning;
+  geom::Result<geom::Polygon2d> text = geom::RenderText(tp, &warning);
+  ASSERT_TRUE(text.Ok()) << text.error;
+  ASSERT_EQ(text.value.outlines.size(), 10000u);
+  // The fold rebuilds it as a polygon (as the node prints it): sanitised again.
+  std::vector<geom::Vec2> points;
+  std::vector<std::vector<int64_t>> paths;
+  for (const geom::Outline2d& o : text.value.outlines) {
+    paths.emplace_back();
+    for (const geom::Vec2& v : o.vertices) {
+      paths.back().push_back(static_cast<int64_t>(points.size()));
+      points.push_back(v);
+    }
+  }
+  geom::Result<geom::Polygon2d> poly = geom::Polygon(points, paths);
+  ASSERT_TRUE(poly.Ok()) << poly.error;
+  EXPECT_EQ(poly.value.outlines.size(), 10000u);
+  EXPECT_DOUBLE_EQ(geom::SignedArea(poly.value), geom::SignedArea(text.value));
+}
+
+// Union of many 2D shapes: separate runs where x extents do not touch, one where they do.
+TEST(Hostile, UnionOfSquaresInARow) {
+  auto row = [](size_t n, double pitch) {
+    std::vector<geom::Polygon2d> squares;
+    for (size_t i = 0; i < n; ++i) {
+      geom::Polygon2d sq = geom::Square({1, 1}, false).value;
+      for (geom::Vec2& v : sq.outlines[0].vertices) v[0] += pitch * static_cast<double>(i);
+      squares.push_back(sq);
+    }
+    return geom::Boolean2d(geom::Op2d::kUnion, squares);
+  };
+  geom::Result<geom::Polygon2d> apart = row(20000, 2);
+  ASSERT_TRUE(apart.Ok());
+  ASSERT_EQ(apart.value.outlines.size(), 20000u);
+  EXPECT_GE(apart.value.outlines[19999].vertices[0][0], 39998.0);  // runs in input order
+  EXPECT_DOUBLE_EQ(geom::SignedArea(apart.value), 20000);
+  geom::Result<geom::Polygon2d> touching = row(1000, 1);  // one run: one 1000 x 1 rectangle
+  ASSERT_TRUE(touching.Ok());
+  ASSERT_EQ(touching.value.outlines.size(), 1u);
+  EXPECT_EQ(touching.value.outlines[0].vertices.size(), 4u);
+  EXPECT_DOUBLE_EQ(geom::SignedArea(touching.value), 1000);
 }
 
 }  // namespace
