@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "geom/predicates.h"
@@ -12,6 +13,12 @@
 
 namespace bspcsg::geom {
 namespace {
+
+std::string Num(double v) {  // "%g": a slice count of 1e300 is not 300 digits
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 constexpr double kGridFine = 0.00000095367431640625;  // 2^-20: OpenSCAD's GRID_FINE
 constexpr double kDegToRad = M_PI / 180.0;
 
@@ -152,8 +159,8 @@ Result<int> LinearExtrudeSlices(const Polygon2d& shape, const LinearExtrudeParam
   }
   if (std::isnan(n)) return Result<int>::Fail("cannot compute the slice count");
   if (n > kMaxSlices)
-    return Result<int>::Fail("too many slices: " + std::to_string(n) +
-                             " (limit kMaxSlices = " + std::to_string(kMaxSlices) + ")");
+    return Result<int>::Fail("too many slices: " + Num(n) + " (limit kMaxSlices = " +
+                             std::to_string(kMaxSlices) + ")");
   return Success(static_cast<int>(n));
 }
 
@@ -168,9 +175,8 @@ Result<PolyMesh> LinearExtrude(const Polygon2d& shape, const LinearExtrudeParams
   Result<int> ns = LinearExtrudeSlices(shape, p);
   if (!ns.Ok()) return Result<PolyMesh>::Fail(ns.error);
   int slices = ns.value;
-  if ((slices + 1.0) * VertexCount(shape) > kMaxPrimitiveVertices)
-    return Result<PolyMesh>::Fail(
-        "too many vertices (limit kMaxPrimitiveVertices)");
+  if (double vertices = (slices + 1.0) * VertexCount(shape); vertices > kMaxPrimitiveVertices)
+    return Result<PolyMesh>::Fail(TooManyVertices(vertices));
   double sx = std::max(p.scaleX, 0.0), sy = std::max(p.scaleY, 0.0);
   double h1 = p.center ? -p.height / 2.0 : 0, h2 = p.center ? p.height / 2.0 : p.height;
 
@@ -258,9 +264,8 @@ Result<PolyMesh> RotateExtrude(const Polygon2d& shape, const RotateExtrudeParams
   Result<int> f = Fragments(maxX - minX, p.fp);
   if (!f.Ok()) return Result<PolyMesh>::Fail(f.error);
   int fragments = static_cast<int>(std::fmax(f.value * std::fabs(angle) / 360, 1));
-  if ((fragments + 1.0) * VertexCount(shape) > kMaxPrimitiveVertices)
-    return Result<PolyMesh>::Fail(
-        "too many vertices (limit kMaxPrimitiveVertices)");
+  if (double vertices = (fragments + 1.0) * VertexCount(shape); vertices > kMaxPrimitiveVertices)
+    return Result<PolyMesh>::Fail(TooManyVertices(vertices));
   bool full = angle == 360;
   bool flipFaces = (minX >= 0 && angle > 0 && !full) || (minX < 0 && (angle < 0 || full));
 

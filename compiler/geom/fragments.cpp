@@ -40,6 +40,11 @@ Result<int> Fragments(double r, double fn, double fs, double fa) {
   return Success(static_cast<int>(n));
 }
 
+std::string TooManyVertices(double n) {
+  return "too many vertices: " + Num(n) + " (limit kMaxPrimitiveVertices = " +
+         Num(kMaxPrimitiveVertices) + ")";
+}
+
 double SinDeg(double x) {
   x = Reduce(x);
   bool oppose = x >= 180.0;

@@ -62,7 +62,7 @@ Result<PolyMesh> Sphere(double r, const FragmentParams& fp) {
   int n = f.value;
   int rings = (n + 1) / 2;
   if (double(n) * rings > kMaxPrimitiveVertices)
-    return Bad<PolyMesh>("too many vertices (limit kMaxPrimitiveVertices)");
+    return Bad<PolyMesh>(TooManyVertices(double(n) * rings));
   std::vector<std::vector<Vec3>> ring(rings);
   for (int i = 0; i < rings; ++i) {
     double phi = (180.0 * (i + 0.5)) / rings;

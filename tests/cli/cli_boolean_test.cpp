@@ -284,5 +284,23 @@ TEST(CliDiff, SubGridSliversAreReported) {
   EXPECT_LT(e, 1e-5);  // reading back is exact this test must change
 }
 
+// bspcsg's own output of OpenSCAD's example001 (sphere minus three cylinders): once snapped, a few
+// of its sliver faces fold, so the faces cannot match any tree and which cells come out IN
+// depends on the build's random choices. The kernel now tries more seeds and keeps the tree whose
+// volume is nearest the file's: read error 1.5e-4 before, 7.4e-10 now.
+TEST(CliDiff, FoldedSliversKeepTheTreeNearestTheFileVolume) {
+  TempDir dir;
+  std::string f = std::string(BSPCSG_TEST_DATA) + "/runtime/reimport_example001.off";
+  RunResult r = RunBspcsg(dir, {"diff", f, f});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  size_t at = r.out.find("\"read_error_a\":");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  double e = std::atof(r.out.c_str() + at + 15);
+  EXPECT_LT(e, 1e-8) << r.out;
+  at = r.out.find("\"volume_a\":");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_NEAR(std::atof(r.out.c_str() + at + 11), 18241.62343, 1e-3) << r.out;
+}
+
 }  // namespace
 }  // namespace bspcsg::testing
