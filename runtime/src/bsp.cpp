@@ -77,9 +77,16 @@ PolySide SplitPoly(const Poly& p, HalfSpace h, VertexTable& verts, Poly* back, P
     sideVec.resize(n);
     s = sideVec.data();
   }
+  for (size_t i = 0; i < n; ++i) s[i] = int8_t(verts.Side(h, p.v[i]));
+  return SplitPolySided(p, h, verts, s, back, front);
+}
+
+PolySide SplitPolySided(const Poly& p, HalfSpace h, VertexTable& verts, const int8_t* s,
+                        Poly* back, Poly* front) {
+  if (PlaneOf(p.support) == PlaneOf(h)) return PolySide::kCoplanar;
+  const size_t n = p.v.size();
   bool anyBack = false, anyFront = false;
   for (size_t i = 0; i < n; ++i) {
-    s[i] = int8_t(verts.Side(h, p.v[i]));
     anyBack |= s[i] < 0;
     anyFront |= s[i] > 0;
   }

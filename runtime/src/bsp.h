@@ -64,6 +64,9 @@ enum class PolySide : uint8_t { kBack, kFront, kSpanning, kCoplanar };
 // Classifies `p` against h; when spanning, splits it exactly into the part behind h (back)
 // and in front of h (front). New vertices are intersections (support, edge, h).
 PolySide SplitPoly(const Poly& p, HalfSpace h, VertexTable& verts, Poly* back, Poly* front);
+// The same with the sides of p's vertices already known (side[i] = verts.Side(h, p.v[i])).
+PolySide SplitPolySided(const Poly& p, HalfSpace h, VertexTable& verts, const int8_t* side,
+                        Poly* back, Poly* front);
 PolySide ClassifyPoly(const Poly& p, HalfSpace h, const VertexTable& verts, int* spanCount);
 void FlipPoly(Poly* p);
 

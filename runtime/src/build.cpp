@@ -103,6 +103,28 @@ struct Builder {
 
   std::vector<double> cent;  // AxisSplit's face centroids along one axis (reused)
 
+  // Sides of vertices against the current node's plane: a vertex is shared by ~6 faces of a
+  // cell, so each is classified once per node. Entry (stamp << 2) | (side + 1); a new stamp
+  // per node invalidates every entry at once.
+  std::vector<uint32_t> sideCache;
+  uint32_t stamp = 0;
+  std::vector<int8_t> sideBuf;
+
+  void NextStamp() {
+    if (++stamp == (1u << 30)) std::fill(sideCache.begin(), sideCache.end(), 0), stamp = 1;
+  }
+  const int8_t* Sides(const Poly& p, HalfSpace h) {
+    const size_t n = p.v.size();
+    if (sideBuf.size() < n) sideBuf.resize(n);
+    if (sideCache.size() < core.verts.Size()) sideCache.resize(core.verts.Size() * 3 / 2 + 64, 0);
+    for (size_t i = 0; i < n; ++i) {
+      uint32_t& c = sideCache[p.v[i]];
+      if ((c >> 2) != stamp) c = (stamp << 2) | uint32_t(core.verts.Side(h, p.v[i]) + 1);
+      sideBuf[i] = int8_t(int(c & 3) - 1);
+    }
+    return sideBuf.data();
+  }
+
   bool AxisSplit(const std::vector<Poly>& polys, HalfSpace* out) {
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
     for (const Poly& p : polys)
@@ -183,8 +205,12 @@ struct Builder {
                    (S.un[0] * H.un[0] + S.un[1] * H.un[1] + S.un[2] * H.un[2]);
       vote += (dot >= 0 ? 1 : -1) * Area(p);
     };
+    NextStamp();
     for (Poly& p : polys) {
-      switch (SplitPoly(p, h, core.verts, &b, &f)) {
+      const PolySide side = PlaneOf(p.support) == PlaneOf(h)
+                                ? PolySide::kCoplanar
+                                : SplitPolySided(p, h, core.verts, Sides(p, h), &b, &f);
+      switch (side) {
         case PolySide::kBack: keep(std::move(p), backs); break;
         case PolySide::kFront: keep(std::move(p), fronts); break;
         case PolySide::kSpanning:
