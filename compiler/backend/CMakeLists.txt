@@ -1,5 +1,5 @@
-# backend/: glTF 2.0 (.gltf/.glb, tinygltf), Draco (.drc, KHR_draco_mesh_compression) and the
-# headless PNG renderer (library bspcsg_backend; public header backend.h).
+# backend/: glTF 2.0 (.gltf/.glb, tinygltf), Draco (.drc, KHR_draco_mesh_compression), the
+# headless PNG renderer and SVG/DXF for 2D objects (library bspcsg_backend; public header backend.h).
 find_package(TinyGLTF REQUIRED)
 find_package(draco REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -13,6 +13,7 @@ add_library(bspcsg_backend
   camera.cpp
   rasterizer.cpp
   render_png.cpp
+  shape2d_writers.cpp
   tinygltf_impl.cpp
 )
 target_include_directories(bspcsg_backend

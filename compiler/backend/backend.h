@@ -1,6 +1,7 @@
 // backend.h — the one public header of bspcsg_backend: output formats by name/extension, and the
 // writers this library owns: glTF 2.0 (.gltf + .bin, .glb, optionally KHR_draco_mesh_compression),
-// Draco (.drc) and a headless PNG render. STL/OFF/OBJ/PLY are io's (compiler/io/mesh_io.h).
+// Draco (.drc), a headless PNG render and SVG/DXF of a 2D object. STL/OFF/OBJ/PLY are io's
+// (compiler/io/mesh_io.h).
 // Every writer is deterministic (same mesh and options: same bytes) and replaces the output file
 // atomically (temp + rename), so a failed run never leaves a half-written file.
 #pragma once
@@ -8,17 +9,21 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "bspcsg/mesh.h"
 
 namespace bspcsg::backend {
 
-enum class Format { kStl, kOff, kObj, kPly, kGltf, kGlb, kDrc, kPng, kCsg, kEcho };
+enum class Format { kStl, kOff, kObj, kPly, kGltf, kGlb, kDrc, kPng, kCsg, kEcho, kSvg, kDxf };
+// The formats of a 2D top-level object (WriteSvg, WriteDxf); every other one needs 3D.
+inline bool Is2dFormat(Format f) { return f == Format::kSvg || f == Format::kDxf; }
 
 // By extension, case-insensitive (".glb", ".GLTF", ...). nullopt for unknown or missing.
 std::optional<Format> FormatFromPath(std::string_view path);
 // By --export-format name, case-insensitive: "stl" (also "asciistl", "binstl"), "off", "obj",
-// "ply", "gltf", "glb", "drc" (also "draco"), "png", "csg", "echo". nullopt for unknown.
+// "ply", "gltf", "glb", "drc" (also "draco"), "png", "svg", "dxf", "csg", "echo". nullopt for
+// unknown.
 std::optional<Format> FormatFromName(std::string_view name);
 // Canonical lower-case name ("glb") and extension without dot ("glb").
 std::string_view FormatName(Format format);
@@ -85,6 +90,16 @@ struct RenderOptions {
 
 bool RenderPng(const TriMesh& mesh, const RenderOptions& options, const std::string& path,
                std::string* error);
+
+// ---- 2D: SVG and DXF --------------------------------------------------------------------------
+// One outline of a 2D shape, closed implicitly; outer outlines counter-clockwise, holes clockwise.
+using Outline2 = std::vector<std::array<double, 2>>;
+// The file contents (deterministic; coordinates in shortest round-trip form).
+std::string EncodeSvg(const std::vector<Outline2>& outlines);
+std::string EncodeDxf(const std::vector<Outline2>& outlines);
+// Atomic writes; false with *error set for a non-finite coordinate or a failed write.
+bool WriteSvg(const std::vector<Outline2>& outlines, const std::string& path, std::string* error);
+bool WriteDxf(const std::vector<Outline2>& outlines, const std::string& path, std::string* error);
 
 // ---- one entry for the driver -------------------------------------------------------------
 struct ExportOptions {

@@ -19,7 +19,7 @@ constexpr FormatEntry kFormats[] = {
     {"off", Format::kOff},   {"obj", Format::kObj},      {"ply", Format::kPly},
     {"gltf", Format::kGltf}, {"glb", Format::kGlb},      {"drc", Format::kDrc},
     {"draco", Format::kDrc}, {"png", Format::kPng},      {"csg", Format::kCsg},
-    {"echo", Format::kEcho},
+    {"echo", Format::kEcho}, {"svg", Format::kSvg},     {"dxf", Format::kDxf},
 };
 
 std::string Lower(std::string_view text) {

@@ -1,5 +1,5 @@
 // cli/export.cpp — WriteOutputs: fold the DAG once (fold.h), then write each -o: .csg text, mesh
-// files through io/ and the back ends (backend/). Every write is atomic (io/atomic_file.h).
+// files through io/ and the back ends (backend/), a 2D top-level object as .svg/.dxf. Every write is atomic (io/atomic_file.h).
 #include "export.h"
 
 #include <cstdio>
@@ -128,6 +128,14 @@ int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const Mo
       else std::fprintf(stderr, "%s: warning: %s\n", options.input.c_str(), message.c_str());
     }
     if (folded.dim == 0) return scriptError("the top-level object is empty; nothing to export");
+    if (options.stats && folded.dim == 2) {
+      size_t vertices = 0;
+      for (const geom::Outline2d& o : folded.shape.outlines) vertices += o.vertices.size();
+      std::fprintf(stderr, "stats: 2D: %zu outlines, %zu vertices, time %.3fs\n",
+                   folded.shape.outlines.size(), vertices, folded.stats.secondsLower);
+    }
+  }
+  if (anyMesh && folded.dim == 3) {
     if (options.stats) PrintStats(folded);
     // The kernel promises a closed, consistently oriented 2-manifold; say so when it is not
     // (the files are still written: the best result there is; the counts help a report).
@@ -148,6 +156,22 @@ int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const Mo
     if (formats[i] == backend::Format::kCsg) {
       ok = io::WriteFileAtomically(path, csgText, &problem);
       if (!ok) error = path + ": error: " + problem;
+    } else if (backend::Is2dFormat(formats[i]) != (folded.dim == 2)) {
+      // OpenSCAD refuses these too ("Current top level object is not a 2D/3D object").
+      ok = false;
+      error = folded.dim == 2
+                  ? path + ": error: the top-level object is 2D: write it as .svg or .dxf, or "
+                           "extrude it (linear_extrude, rotate_extrude) to write a mesh"
+                  : path + ": error: the top-level object is 3D: .svg and .dxf take a 2D object "
+                           "(projection() makes one)";
+    } else if (folded.dim == 2) {
+      std::vector<backend::Outline2> outlines;
+      for (const geom::Outline2d& o : folded.shape.outlines) {
+        outlines.emplace_back();
+        for (const geom::Vec2& v : o.vertices) outlines.back().push_back({v[0], v[1]});
+      }
+      ok = formats[i] == backend::Format::kSvg ? backend::WriteSvg(outlines, path, &error)
+                                               : backend::WriteDxf(outlines, path, &error);
     } else {
       ok = WriteMeshOutput(folded.mesh, formats[i], path, eo, &error);
     }

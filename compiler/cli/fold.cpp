@@ -1085,9 +1085,22 @@ FoldResult FoldDag(const eval::Node& root, const FoldOptions& options) {
   Folder f;
   f.jobs = options.jobs > 0 ? options.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
   double t0 = Now();
-  if (root.dim == 2) {
-    res.dim = 2;
-    res.error = "the top-level object is 2D; export a 3D object (extrude it) to write a mesh";
+  if (root.dim == 2) {  // the 2D library only, sanitised as OpenSCAD exports a 2D object
+    geom::Polygon2d shape;
+    bool ok = f.Lower2(root, &shape);
+    if (ok && !shape.sanitized && !shape.Empty()) {
+      geom::Result<geom::Polygon2d> clean = geom::Boolean2d(geom::Op2d::kUnion, {shape});
+      ok = clean.Ok() || f.Fail(clean.error);
+      if (ok) shape = std::move(clean.value);
+    }
+    if (!ok) {
+      res.error = f.error;
+      res.errorLoc = f.errorLoc;
+      return res;
+    }
+    res.dim = shape.Empty() ? 0 : 2;
+    res.shape = std::move(shape);
+    res.stats.secondsLower = Now() - t0;
     return res;
   }
   int top;

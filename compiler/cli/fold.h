@@ -18,6 +18,7 @@
 #include "bspcsg/kernel.h"
 #include "bspcsg/mesh.h"
 #include "eval/csg.h"
+#include "geom/polygon2d.h"
 
 namespace bspcsg::cli {
 
@@ -37,7 +38,8 @@ struct FoldStats {
 
 struct FoldResult {
   TriMesh mesh;               // closed 2-manifold, triangleMaterial indexes mesh.materials
-  int dim = 3;                // 2: the top level is 2D only (no mesh); 0: empty
+  int dim = 3;                // 2: the top level is 2D (shape, no mesh); 0: empty
+  geom::Polygon2d shape;      // dim 2: sanitised (quantised to 1/65536, outer CCW, holes CW)
   std::string error;          // non-empty: the model could not be built
   front::SourceLoc errorLoc;  // the instantiation the error comes from (when known)
   // Leaves lost to grid snapping (the instantiation, the message), in a -j independent order.

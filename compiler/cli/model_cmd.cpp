@@ -21,8 +21,9 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: bspcsg MODEL [-o OUT]... [options]\n"
-    "  -o FILE        write FILE: .csg (CSG tree) or a mesh (.stl .off .obj .ply .glb .gltf .drc "
-    ".png);\n"
+    "  -o FILE        write FILE: .csg (CSG tree), a mesh (.stl .off .obj .ply .glb .gltf .drc "
+    ".png)\n"
+    "                 or, for a 2D top-level object, .svg or .dxf;\n"
     "                 repeatable: the model is built once and every FILE written\n"
     "  --dump-csg     print the CSG tree in OpenSCAD's .csg form to stdout\n"
     "  --dump-dag     print each distinct CSG DAG node once, with ids, to stdout\n"
@@ -32,7 +33,7 @@ constexpr const char* kUsage =
     "  -d FILE        write a make-style dependency file (every -o is a target)\n"
     "  -q             quiet: only errors\n"
     "  --stats        BSP sizes, LP counters, output size and time per phase on stderr\n"
-    "  --export-format FMT   stl off obj ply glb gltf drc png csg (default: from -o's extension;\n"
+    "  --export-format FMT   stl off obj ply glb gltf drc png svg dxf csg (default: from -o's extension;\n"
     "                 only with a single -o)\n"
     "  --draco        KHR_draco_mesh_compression in .glb/.gltf; --draco-bits N (default 14)\n"
     "  --camera=...   PNG view, as OpenSCAD (tx,ty,tz,rx,ry,rz,dist or eye,center)\n"
@@ -47,7 +48,8 @@ constexpr const char* kUsage =
     "  bspcsg diff A B [--tolerance T]   volumes of A, B, A-B, B-A as JSON; exit 3 if different\n"
     "Exit codes: 0 ok, 1 model or input error, 2 usage error, 3 diff outside tolerance.\n";
 
-constexpr const char* kExtensions = ".csg, .stl, .off, .obj, .ply, .glb, .gltf, .drc or .png";
+constexpr const char* kExtensions =
+    ".csg, .stl, .off, .obj, .ply, .glb, .gltf, .drc, .png, .svg or .dxf";
 constexpr const char* kFormatNames =
     "stl, asciistl, binstl, off, obj, ply, glb, gltf, drc, draco, png or csg";
 

@@ -1,13 +1,15 @@
 # tests/cli2: `bspcsg MODEL` with several -o (one fold, every file written, depfile targets),
-# --export-format, -j, failures that leave no file, and the progress bar (target cli2_tests).
+# --export-format, -j, failures that leave no file, the progress bar, and 2D objects as .svg/.dxf
+# (target cli2_tests).
 # cli2_outputs_test runs the binary; cli2_progress_test drives ProgressBar with a fake clock.
 add_executable(cli2_tests
   cli2_outputs_test.cpp
+  cli2_export2d_test.cpp
   cli2_progress_test.cpp
   pty_util.h
   ${CMAKE_SOURCE_DIR}/compiler/cli/progress.cpp
 )
-target_link_libraries(cli2_tests PRIVATE bspcsg_io GTest::gtest_main)
+target_link_libraries(cli2_tests PRIVATE bspcsg_io bspcsg_backend GTest::gtest_main)
 target_include_directories(cli2_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/compiler)
 target_compile_definitions(cli2_tests PRIVATE BSPCSG_EXE="$<TARGET_FILE:bspcsg>")
 add_dependencies(cli2_tests bspcsg)

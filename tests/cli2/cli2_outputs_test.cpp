@@ -133,7 +133,8 @@ TEST_F(Cli2Outputs, FoldFailureWritesNoCsgEither) {
   EXPECT_FALSE(Exists("i.stl"));
 }
 
-// Nothing 3D to write (an empty top level, a 2D one): the error names the script, exit 1, no file.
+// Nothing 3D to write: an empty top level names the script, a 2D one names the mesh output (it
+// could be written as .svg or .dxf); exit 1, no file.
 TEST_F(Cli2Outputs, EmptyOrFlatTopLevelNamesTheScript) {
   WriteText(dir_ / "empty.scad", "cube(0);\n");
   RunResult r = RunBspcsg(dir_, {dir_ / "empty.scad", "-o", dir_ / "e.stl"});
@@ -143,9 +144,9 @@ TEST_F(Cli2Outputs, EmptyOrFlatTopLevelNamesTheScript) {
   WriteText(dir_ / "flat.scad", "square(1);\n");
   r = RunBspcsg(dir_, {dir_ / "flat.scad", "-o", dir_ / "f.stl"});
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_EQ(r.err, (dir_ / "flat.scad") +
-                       ": error: the top-level object is 2D; export a 3D object (extrude it) to "
-                       "write a mesh\n");
+  EXPECT_EQ(r.err, (dir_ / "f.stl") +
+                       ": error: the top-level object is 2D: write it as .svg or .dxf, or "
+                       "extrude it (linear_extrude, rotate_extrude) to write a mesh\n");
   EXPECT_FALSE(Exists("e.stl"));
   EXPECT_FALSE(Exists("f.stl"));
 }
