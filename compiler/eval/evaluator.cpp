@@ -206,25 +206,45 @@ void Interpreter::DoEcho(const std::vector<Argument>& args, const ScopePtr& scop
 
 void Interpreter::DoAssert(const std::vector<Argument>& args, const ScopePtr& scope,
                            SourceLoc loc) {
+  // OpenSCAD 2021.01 (evaluate_assert): the arguments are resolved against the parameters
+  // (condition, message) in one pass, warning as for any call; then BOTH are evaluated, in
+  // that order, whatever the condition's value (the message's echo and warnings appear even
+  // when the assertion holds). Arguments that bind to no parameter are never evaluated.
   const Expr* cond = nullptr;
   const Expr* message = nullptr;
   size_t positional = 0;
+  bool tooMany = false;
+  std::vector<Symbol> named;
   for (const Argument& a : args) {
-    std::string n = a.name.Str();
-    if (n == "condition" || (n.empty() && positional == 0)) {
-      cond = a.value.get();
-    } else if (n == "message" || (n.empty() && positional == 1)) {
-      message = a.value.get();
+    if (a.name.Empty()) {
+      if (positional < 2)
+        (positional++ == 0 ? cond : message) = a.value.get();
+      else if (!tooMany) {
+        Warning(loc, "Too many unnamed arguments supplied");
+        tooMany = true;
+      }
+      continue;
     }
-    if (n.empty()) ++positional;
+    std::string n = a.name.Str();
+    bool isCond = n == "condition", isMessage = n == "message";
+    if (!isCond && !isMessage && !a.name.IsSpecial())
+      Warning(a.loc, "variable " + n + " not specified as parameter");
+    bool seen = (isCond && cond) || (isMessage && message);
+    for (Symbol s : named) seen = seen || s == a.name;
+    if (seen) Warning(a.loc, "argument " + n + " supplied more than once");
+    named.push_back(a.name);
+    if (isCond) cond = a.value.get();
+    if (isMessage) message = a.value.get();
   }
-  Value c = cond ? Eval(*cond, scope) : Value();
+  Value c;
+  if (cond)
+    c = Eval(*cond, scope);
+  else
+    Warning(loc, "Ignoring unknown variable 'condition'");
+  Value m = message ? Eval(*message, scope) : Value();
   if (c.Truthy() || unwinding_) return;
-  std::string text = "Assertion '" + (cond ? ExprText(*cond) : std::string()) + "' failed";
-  if (message) {
-    Value m = Eval(*message, scope);
-    text += ": " + m.ToEcho();
-  }
+  std::string text = "Assertion" + (cond ? " '" + ExprText(*cond) + "'" : std::string()) + " failed";
+  if (!m.IsUndef()) text += ": " + m.ToEcho();
   Fail(loc, text);
 }
 
@@ -581,8 +601,10 @@ Value Interpreter::EvalCall(const CallExpr& e, const ScopePtr& scope) {
       if (name == sIsUndef_ && e.args.size() == 1 && e.args[0].value->kind == ExprKind::kIdent) {
         args.push_back(EvalIdent(e.args[0].value->As<IdentExpr>(), *scope, true));
       } else {
-        args.resize(e.args.size());
-        for (size_t i = e.args.size(); i-- > 0;) args[i] = Eval(*e.args[i].value, scope);
+        // Unlike user functions and modules (last to first), OpenSCAD 2021.01's builtin
+        // functions evaluate their arguments first to last: rands() after a seeded rands()
+        // in concat(f(a), f(b)) draws in that order (BOSL2 shuffle()).
+        for (const Argument& a : e.args) args.push_back(Eval(*a.value, scope));
       }
       loc_ = e.loc;
       return f(args, *this);
