@@ -7,7 +7,10 @@ add_executable(bspcsg
   export.cpp
   build_cmd.cpp
   progress.cpp
+  param_set.cpp
 )
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(bspcsg PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(bspcsg PRIVATE bspcsg_runtime)
 target_link_libraries(bspcsg PRIVATE Threads::Threads)
 foreach(lib bspcsg_front bspcsg_eval bspcsg_geom bspcsg_io bspcsg_backend)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <thread>
 
 #include "commands.h"
@@ -13,6 +14,7 @@
 #include "front/source.h"
 #include "io/atomic_file.h"
 #include "model_options.h"
+#include "param_set.h"
 #include "progress.h"
 
 namespace bspcsg::cli {
@@ -28,6 +30,8 @@ constexpr const char* kUsage =
     "  --dump-csg     print the CSG tree in OpenSCAD's .csg form to stdout\n"
     "  --dump-dag     print each distinct CSG DAG node once, with ids, to stdout\n"
     "  -D name=value  set a top-level variable (value is an expression); repeatable\n"
+    "  -p FILE.json -P NAME   use parameter set NAME of a customizer file (OpenSCAD's\n"
+    "                 format); its values set the model's parameters, -D still wins\n"
     "  -I dir         add an include/use/import search directory; repeatable (then\n"
     "                 BSPCSG_PATH, OPENSCADPATH, the user and installed libraries)\n"
     "  -d FILE        write a make-style dependency file (every -o is a target)\n"
@@ -51,7 +55,7 @@ constexpr const char* kUsage =
 constexpr const char* kExtensions =
     ".csg, .stl, .off, .obj, .ply, .glb, .gltf, .drc, .png, .svg or .dxf";
 constexpr const char* kFormatNames =
-    "stl, asciistl, binstl, off, obj, ply, glb, gltf, drc, draco, png or csg";
+    "stl, asciistl, binstl, off, obj, ply, glb, gltf, drc, draco, png, svg, dxf or csg";
 
 // -j's value: a decimal count, 0 = all cores.
 bool ParseJobs(const std::string& text, int* jobs) {
@@ -107,6 +111,12 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o, st
     } else if (a.rfind("-D", 0) == 0) {
       if (!value("-D", &v)) return false;
       o->defines.push_back(v);
+    } else if (a.rfind("-p", 0) == 0) {
+      if (!value("-p", &v)) return false;
+      o->paramFile = v;
+    } else if (a.rfind("-P", 0) == 0) {
+      if (!value("-P", &v)) return false;
+      o->paramSet = v;
     } else if (a.rfind("-I", 0) == 0) {
       if (!value("-I", &v)) return false;
       o->includeDirs.push_back(v);
@@ -161,6 +171,11 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o, st
   }
   if (o->input.empty()) {
     *error = "no input file";
+    return false;
+  }
+  if (o->paramFile.empty() != o->paramSet.empty()) {
+    *error = o->paramFile.empty() ? "-P NAME needs -p FILE.json (the parameter file)"
+                                  : "-p FILE.json needs -P NAME (the parameter set to use)";
     return false;
   }
   if (!o->exportFormat.empty()) {
@@ -240,7 +255,19 @@ int RunModel(const std::vector<std::string>& args) {
     anyMesh |= !csg;
   }
   eval::EvalOptions eo;
-  eo.defines = options.defines;
+  std::string paramFileRead;
+  if (!options.paramFile.empty()) {  // first, so that -D overrides a set's value
+    std::string error;
+    if (!ParameterSetDefines(options.paramFile, options.paramSet, sources, *file, &eo.defines,
+                             &error)) {
+      std::fprintf(stderr, "%s\n", error.c_str());
+      return 1;
+    }
+    std::error_code ec;
+    paramFileRead = std::filesystem::weakly_canonical(options.paramFile, ec).string();
+    if (ec) paramFileRead = options.paramFile;
+  }
+  eo.defines.insert(eo.defines.end(), options.defines.begin(), options.defines.end());
   eo.quiet = options.quiet;
   // OpenSCAD sets $preview only for previews; exports (mesh) render with $preview = false.
   // Its .csg export and plain runs evaluate as a preview.
@@ -277,6 +304,7 @@ int RunModel(const std::vector<std::string>& args) {
   if (rc != 0 || options.depfile.empty()) return rc;
   // One rule for every output (make treats them as built together), each file read once.
   std::vector<std::string> deps = result.filesRead;
+  if (!paramFileRead.empty()) deps.push_back(paramFileRead);
   for (const std::string& f : preview.filesRead)
     if (std::find(deps.begin(), deps.end(), f) == deps.end()) deps.push_back(f);
   std::string dep;

@@ -11,6 +11,7 @@ struct ModelOptions {
   std::string depfile;                   // -d FILE: make-style dependency list of `outputs`
   std::vector<std::string> defines;      // -D name=value (repeatable; value is an expression)
   std::vector<std::string> includeDirs;  // -I dir (repeatable)
+  std::string paramFile, paramSet;       // -p FILE.json -P NAME: a customizer parameter set
   bool dumpCsg = false;                  // --dump-csg: the CSG tree (OpenSCAD .csg) to stdout
   bool dumpDag = false;                  // --dump-dag: each distinct DAG node once, to stdout
   bool quiet = false;                    // -q: no ECHO/warnings, errors only
