@@ -60,6 +60,10 @@ backend::ExportOptions BackendOptions(const ModelOptions& options) {
   }
   if (!options.imgsize.empty())
     backend::ParseImageSize(options.imgsize, &eo.render.width, &eo.render.height, &ignored);
+  eo.render.viewAll = options.viewAll;
+  eo.render.autoCenter = options.autoCenter;
+  eo.render.orthographic = options.orthographic;
+  eo.render.edges = options.edges;
   return eo;
 }
 
@@ -127,6 +131,8 @@ int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const Mo
       if (loc.Valid()) diags.Warning(loc, message);
       else std::fprintf(stderr, "%s: warning: %s\n", options.input.c_str(), message.c_str());
     }
+    if (options.hardWarnings && !folded.warnings.empty())
+      return scriptError("--hardwarnings: a warning is an error; nothing written");
     if (folded.dim == 0) return scriptError("the top-level object is empty; nothing to export");
     if (options.stats && folded.dim == 2) {
       size_t vertices = 0;
@@ -148,6 +154,13 @@ int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const Mo
   }
   std::string csgText = csgRoot ? eval::DumpCsg(*csgRoot) : std::string();
   backend::ExportOptions eo = BackendOptions(options);
+  if (!options.colorScheme.empty())
+    for (backend::Format f : formats)
+      if (f == backend::Format::kPng) {
+        std::fprintf(stderr, "%s: warning: --colorscheme=%s is not supported; Cornfield is used\n",
+                     options.input.c_str(), options.colorScheme.c_str());
+        break;
+      }
   int rc = 0;
   for (size_t i = 0; i < options.outputs.size(); ++i) {
     const std::string& path = options.outputs[i];

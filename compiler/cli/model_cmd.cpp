@@ -41,7 +41,9 @@ constexpr const char* kUsage =
     "                 only with a single -o)\n"
     "  --draco        KHR_draco_mesh_compression in .glb/.gltf; --draco-bits N (default 14)\n"
     "  --camera=...   PNG view, as OpenSCAD (tx,ty,tz,rx,ry,rz,dist or eye,center)\n"
-    "  --imgsize=W,H  PNG size (default 800,600)\n"
+    "  --imgsize=W,H  PNG size (default 800,600); --viewall, --autocenter, --projection=o|p,\n"
+    "                 --view=edges as OpenSCAD's (--render, --preview, --csglimit accepted)\n"
+    "  --hardwarnings any warning is an error: exit 1, nothing written\n"
     "  -j N           fold independent subtrees on N threads (default and 0: all cores); the\n"
     "                 output is the same for every N\n"
     "A progress bar is drawn on stderr when it is a terminal and the build takes over 1 s.\n"
@@ -133,6 +135,36 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o, st
       o->stats = true;
     } else if (a == "--draco") {
       o->draco = true;
+    } else if (a == "--hardwarnings") {
+      o->hardWarnings = true;
+    } else if (a == "--render" || a.rfind("--render=", 0) == 0 || a == "--preview" ||
+               a.rfind("--preview=", 0) == 0 || a.rfind("--csglimit=", 0) == 0) {
+      // OpenSCAD's PNG modes and preview limit: every output here is the full render.
+    } else if (a == "--autocenter") {
+      o->autoCenter = true;
+    } else if (a == "--viewall") {
+      o->viewAll = true;
+    } else if (a.rfind("--projection=", 0) == 0 || a.rfind("--view=", 0) == 0 ||
+               a.rfind("--colorscheme=", 0) == 0) {
+      std::string flag = a.substr(0, a.find('=')), val = a.substr(a.find('=') + 1);
+      if (flag == "--projection") {
+        if (val == "o" || val == "ortho" || val == "orthogonal") o->orthographic = true;
+        else if (val == "p" || val == "perspective") o->orthographic = false;
+        else return *error = "--projection is o(rtho) or p(erspective), not '" + val + "'", false;
+      } else if (flag == "--view") {  // a list of axes, crosshairs, edges, scales, wireframe
+        for (size_t at = 0; at <= val.size();) {
+          size_t comma = std::min(val.find(',', at), val.size());
+          std::string item = val.substr(at, comma - at);
+          if (item == "edges") o->edges = true;
+          else if (item != "axes" && item != "crosshairs" && item != "scales" &&
+                   item != "wireframe" && !item.empty())
+            return *error = "--view takes axes, crosshairs, edges, scales, wireframe; not '" +
+                            item + "'", false;
+          at = comma + 1;
+        }
+      } else if (val != "Cornfield") {
+        o->colorScheme = val;  // warned about when a PNG is written
+      }
     } else if (a == "-j" ||
                (a.rfind("-j", 0) == 0 && a.size() > 2 && isdigit((unsigned char)a[2]))) {
       if (!value("-j", &v)) return false;
@@ -276,6 +308,11 @@ int RunModel(const std::vector<std::string>& args) {
   eo.renderWarnings = anyMesh;
   eval::EvalResult result = eval::Evaluate(sources, diags, *file, eo);
   if (!result.ok) return 1;
+  if (options.hardWarnings && diags.WarningCount() > 0) {
+    std::fprintf(stderr, "%s: error: --hardwarnings: a warning is an error; nothing written\n",
+                 options.input.c_str());
+    return 1;
+  }
   const eval::Node* root = result.dag.Root();
   // .csg next to mesh outputs: the .csg is the preview's tree, as in a run with that -o alone.
   // The second evaluation is silent (its ECHOs and warnings repeat the first one's); its

@@ -22,6 +22,11 @@ struct ModelOptions {
   int dracoBits = 14;                    // --draco-bits N: position quantization
   std::string camera;                    // --camera=... (PNG)
   std::string imgsize;                   // --imgsize=W,H (PNG)
+  bool viewAll = false, autoCenter = false;  // --viewall, --autocenter (PNG)
+  bool orthographic = false;             // --projection=o (PNG)
+  bool edges = false;                    // --view=edges (PNG)
+  std::string colorScheme;               // --colorscheme other than Cornfield (not supported)
+  bool hardWarnings = false;             // --hardwarnings: a warning fails the build
 };
 
 // Parses the arguments of RunModel. On a usage error returns false with *error set.

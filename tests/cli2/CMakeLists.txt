@@ -1,11 +1,13 @@
 # tests/cli2: `bspcsg MODEL` with several -o (one fold, every file written, depfile targets),
-# --export-format, -j, failures that leave no file, the progress bar, 2D objects as .svg/.dxf, -p/-P parameter sets
+# --export-format, -j, failures that leave no file, the progress bar, 2D objects as .svg/.dxf, -p/-P parameter sets, OpenSCAD's
+# PNG and --hardwarnings flags
 # (target cli2_tests).
 # cli2_outputs_test runs the binary; cli2_progress_test drives ProgressBar with a fake clock.
 add_executable(cli2_tests
   cli2_outputs_test.cpp
   cli2_export2d_test.cpp
   cli2_paramset_test.cpp
+  cli2_openscad_flags_test.cpp
   cli2_progress_test.cpp
   pty_util.h
   ${CMAKE_SOURCE_DIR}/compiler/cli/progress.cpp

@@ -1,0 +1,86 @@
+// tests/cli2/cli2_openscad_flags_test.cpp — OpenSCAD command-line flags that scripts and CI
+// jobs pass: --render/--preview/--csglimit are accepted (every output is the full render),
+// --projection, --view=edges, --viewall/--autocenter change the PNG, --colorscheme other than
+// Cornfield warns, --hardwarnings turns a warning into exit 1 with nothing written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "cli/cli_test_util.h"
+
+namespace bspcsg::testing {
+namespace {
+
+class OpenscadFlags : public ::testing::Test {
+ protected:
+  void SetUp() override { WriteText(dir_ / "c.scad", "cube([3, 2, 1]);\n"); }
+  std::string Png(const std::string& name, std::vector<std::string> flags) {
+    std::vector<std::string> args = {dir_ / "c.scad", "-o", dir_ / name, "--imgsize=64,48"};
+    args.insert(args.end(), flags.begin(), flags.end());
+    RunResult r = RunBspcsg(dir_, args);
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return ReadText(dir_ / name);
+  }
+  TempDir dir_;
+};
+
+TEST_F(OpenscadFlags, RenderPreviewAndCsglimitChangeNothing) {
+  std::string plain = Png("a.png", {});
+  ASSERT_FALSE(plain.empty());
+  EXPECT_TRUE(Png("b.png", {"--render"}) == plain);
+  EXPECT_TRUE(Png("c.png", {"--preview=throwntogether", "--csglimit=10"}) == plain);
+}
+
+TEST_F(OpenscadFlags, ProjectionEdgesAndViewallChangeThePicture) {
+  std::string plain = Png("a.png", {});
+  std::string ortho = Png("o.png", {"--projection=o"});
+  EXPECT_FALSE(ortho == plain);
+  EXPECT_TRUE(Png("p.png", {"--projection=p"}) == plain);
+  EXPECT_FALSE(Png("e.png", {"--view=axes,edges"}) == plain);
+  std::string far = Png("f.png", {"--camera=0,0,0,55,0,25,500"});
+  EXPECT_FALSE(far == plain);
+  EXPECT_FALSE(Png("v.png", {"--camera=0,0,0,55,0,25,500", "--viewall", "--autocenter"}) == far);
+}
+
+TEST_F(OpenscadFlags, BadProjectionOrViewIsAUsageError) {
+  RunResult r = RunBspcsg(dir_, {dir_ / "c.scad", "-o", dir_ / "x.png", "--projection=x"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
+            "bspcsg: error: --projection is o(rtho) or p(erspective), not 'x'");
+  r = RunBspcsg(dir_, {dir_ / "c.scad", "-o", dir_ / "x.png", "--view=foo"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "x.png"));
+}
+
+TEST_F(OpenscadFlags, OtherColorschemeWarns) {
+  RunResult r = RunBspcsg(dir_, {dir_ / "c.scad", "-o", dir_ / "x.png", "--imgsize=8,8",
+                                 "--colorscheme=Tomorrow"});
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.err, (dir_ / "c.scad") +
+                       ": warning: --colorscheme=Tomorrow is not supported; Cornfield is used\n");
+}
+
+TEST_F(OpenscadFlags, HardwarningsFailsOnAWarningAndWritesNothing) {
+  WriteText(dir_ / "w.scad", "echo(nope);\ncube(1);\n");
+  RunResult r = RunBspcsg(dir_, {dir_ / "w.scad", "-o", dir_ / "w.stl", "--hardwarnings"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.err.find("warning: Ignoring unknown variable 'nope'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find((dir_ / "w.scad") +
+                       ": error: --hardwarnings: a warning is an error; nothing written\n"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "w.stl"));
+  r = RunBspcsg(dir_, {dir_ / "w.scad", "-o", dir_ / "w.stl"});  // without: a warning only
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "w.stl"));
+  // A fold warning (an object thinner than the grid) counts too.
+  WriteText(dir_ / "thin.scad", "cube(1e6); translate([0, 0, 2e6]) cube(1e-9);\n");
+  r = RunBspcsg(dir_, {dir_ / "thin.scad", "-o", dir_ / "t.stl", "--hardwarnings"});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_NE(r.err.find("object vanishes"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "t.stl"));
+}
+
+}  // namespace
+}  // namespace bspcsg::testing
