@@ -143,17 +143,15 @@ Value B_max(const Args& a, BuiltinHost& h) { return MinMax(a, h, true); }
 
 Value B_norm(const Args& a, BuiltinHost& h) {
   if (!CountIs(a, 1, "norm", h)) return Value();
-  if (!a[0].IsVector()) {
-    h.Warn("Incorrect arguments to norm()");
-    return Value();
-  }
+  // OpenSCAD 2021.01: a non-vector gives undef silently; a vector with any element that is
+  // not a number (string, bool, undef, vector) warns.
+  if (!a[0].IsVector()) return Value();
   double s = 0;
   for (const Value& e : a[0].AsVector()) {
-    if (e.IsVector()) {
+    if (!e.IsNumber()) {
       h.Warn("Incorrect arguments to norm()");
       return Value();
     }
-    if (!e.IsNumber()) return Value();
     s += e.AsNumber() * e.AsNumber();
   }
   return Value::Number(std::sqrt(s));
