@@ -654,10 +654,49 @@ void Interpreter::BindParams(const std::vector<Parameter>& params, const ArgValu
         Warning(a.loc, "variable " + a.name.Str() + " not specified as parameter");
     }
   }
+  // OpenSCAD evaluates every default (its warnings included), even when overridden, in
+  // order and before the arguments are bound: plain names resolve in the defining scope (an
+  // earlier parameter is not visible), special variables dynamically, through the defaults
+  // of the earlier $-parameters and then the caller's chain (function f(a = $fn) called as
+  // let($fn = 9) f() gets 9; an argument $fn = 4 to the same call is not seen).
+  ScopePtr dflts;
+  auto defaultScope = [&]() -> const ScopePtr& {
+    if (!dflts) {
+      dflts = std::make_shared<Scope>();
+      dflts->parent = defScope;
+      dflts->caller = body.caller;
+    }
+    return dflts;
+  };
   for (size_t i = 0; i < params.size(); ++i) {
-    // OpenSCAD evaluates every default (its warnings included), even when overridden.
-    Value dflt = params[i].defaultValue ? Eval(*params[i].defaultValue, defScope) : Value();
+    Value dflt;
+    if (const Expr* d = params[i].defaultValue.get()) {
+      dflt = Eval(*d, LexicalOnly(*d) ? defScope : defaultScope());
+      if (params[i].name.IsSpecial()) defaultScope()->Set(params[i].name, dflt);
+    }
     body.Set(params[i].name, bound[i] ? *bound[i] : std::move(dflt));
+  }
+}
+
+// A default whose value cannot depend on special variables (a literal, a plain name, or a
+// vector or negation of those) is evaluated in the defining scope directly.
+bool Interpreter::LexicalOnly(const Expr& e) {
+  switch (e.kind) {
+    case ExprKind::kNumber:
+    case ExprKind::kString:
+    case ExprKind::kBool:
+    case ExprKind::kUndef:
+      return true;
+    case ExprKind::kIdent:
+      return !e.As<IdentExpr>().name.IsSpecial();
+    case ExprKind::kUnary:
+      return LexicalOnly(*e.As<UnaryExpr>().operand);
+    case ExprKind::kVector:
+      for (const ExprPtr& x : e.As<VectorExpr>().elements)
+        if (!LexicalOnly(*x)) return false;
+      return true;
+    default:
+      return false;
   }
 }
 

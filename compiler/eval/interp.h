@@ -194,6 +194,7 @@ class Interpreter : public BuiltinHost {
                      Symbol calleeName);
   void BindParams(const std::vector<front::Parameter>& params, const ArgValues& args,
                   const ScopePtr& defScope, Scope& body, front::SourceLoc loc);
+  static bool LexicalOnly(const front::Expr& e);
   const front::FunctionDefStmt* FindFunction(const Scope& scope, Symbol name, ScopePtr* where);
   const front::ModuleDefStmt* FindModule(const Scope& scope, Symbol name, ScopePtr* where);
   // Iteration of for(): calls f(value) for each value; false = stopped (range too long).
