@@ -1,8 +1,9 @@
 # backend/: glTF 2.0 (.gltf/.glb, tinygltf), Draco (.drc, KHR_draco_mesh_compression), the
-# headless PNG renderer and SVG/DXF for 2D objects (library bspcsg_backend; public header backend.h).
+# 3MF/AMF, the headless PNG renderer and SVG/DXF for 2D objects (library bspcsg_backend; public header backend.h).
 find_package(TinyGLTF REQUIRED)
 find_package(draco REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(ZLIB REQUIRED)
 
 add_library(bspcsg_backend
   format.cpp
@@ -14,6 +15,8 @@ add_library(bspcsg_backend
   rasterizer.cpp
   render_png.cpp
   shape2d_writers.cpp
+  mesh3mf_writer.cpp
+  zip_writer.cpp
   tinygltf_impl.cpp
 )
 target_include_directories(bspcsg_backend
@@ -27,7 +30,8 @@ target_include_directories(bspcsg_backend SYSTEM PRIVATE /usr/include/stb)
 find_library(BSPCSG_STB_STATIC NAMES libstb.a stb REQUIRED)
 target_link_libraries(bspcsg_backend
   PUBLIC bspcsg_runtime
-  PRIVATE bspcsg_io ${BSPCSG_STB_STATIC} draco::draco_static nlohmann_json::nlohmann_json)
+  PRIVATE bspcsg_io ${BSPCSG_STB_STATIC} draco::draco_static nlohmann_json::nlohmann_json
+          ZLIB::ZLIB)
 get_target_property(tinygltf_include TinyGLTF::TinyGLTF INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(bspcsg_backend SYSTEM PUBLIC ${tinygltf_include})
 target_compile_definitions(bspcsg_backend PRIVATE BSPCSG_VERSION="${PROJECT_VERSION}")

@@ -1,6 +1,6 @@
 // backend.h — the one public header of bspcsg_backend: output formats by name/extension, and the
 // writers this library owns: glTF 2.0 (.gltf + .bin, .glb, optionally KHR_draco_mesh_compression),
-// Draco (.drc), a headless PNG render and SVG/DXF of a 2D object. STL/OFF/OBJ/PLY are io's
+// Draco (.drc), 3MF, AMF, a headless PNG render and SVG/DXF of a 2D object. STL/OFF/OBJ/PLY are io's
 // (compiler/io/mesh_io.h).
 // Every writer is deterministic (same mesh and options: same bytes) and replaces the output file
 // atomically (temp + rename), so a failed run never leaves a half-written file.
@@ -15,15 +15,17 @@
 
 namespace bspcsg::backend {
 
-enum class Format { kStl, kOff, kObj, kPly, kGltf, kGlb, kDrc, kPng, kCsg, kEcho, kSvg, kDxf };
+enum class Format {
+  kStl, kOff, kObj, kPly, kGltf, kGlb, kDrc, kPng, kCsg, kEcho, kSvg, kDxf, k3mf, kAmf
+};
 // The formats of a 2D top-level object (WriteSvg, WriteDxf); every other one needs 3D.
 inline bool Is2dFormat(Format f) { return f == Format::kSvg || f == Format::kDxf; }
 
 // By extension, case-insensitive (".glb", ".GLTF", ...). nullopt for unknown or missing.
 std::optional<Format> FormatFromPath(std::string_view path);
 // By --export-format name, case-insensitive: "stl" (also "asciistl", "binstl"), "off", "obj",
-// "ply", "gltf", "glb", "drc" (also "draco"), "png", "svg", "dxf", "csg", "echo". nullopt for
-// unknown.
+// "ply", "gltf", "glb", "drc" (also "draco"), "png", "3mf", "amf", "svg", "dxf", "csg", "echo".
+// nullopt for unknown.
 std::optional<Format> FormatFromName(std::string_view name);
 // Canonical lower-case name ("glb") and extension without dot ("glb").
 std::string_view FormatName(Format format);
@@ -91,6 +93,14 @@ struct RenderOptions {
 bool RenderPng(const TriMesh& mesh, const RenderOptions& options, const std::string& path,
                std::string* error);
 
+// ---- 3MF and AMF ---------------------------------------------------------------------------
+// 3MF: a ZIP package with one mesh object in millimetres; colors (when the mesh has any other
+// than OpenSCAD's default) as one <basematerials> group. AMF: plain XML, one <volume> per color.
+std::string Encode3mfModel(const TriMesh& mesh);  // the package's 3D/3dmodel.model
+bool Write3mf(const TriMesh& mesh, const std::string& path, std::string* error);
+std::string EncodeAmf(const TriMesh& mesh);
+bool WriteAmf(const TriMesh& mesh, const std::string& path, std::string* error);
+
 // ---- 2D: SVG and DXF --------------------------------------------------------------------------
 // One outline of a 2D shape, closed implicitly; outer outlines counter-clockwise, holes clockwise.
 using Outline2 = std::vector<std::array<double, 2>>;
@@ -108,7 +118,7 @@ struct ExportOptions {
   RenderOptions render;  // kPng
 };
 
-// True for the formats this library writes: kGltf, kGlb, kDrc, kPng. (kStl/kOff/kObj/kPly are
+// True for the formats this library writes: kGltf, kGlb, kDrc, kPng, k3mf, kAmf. (kStl/kOff/kObj/kPly are
 // io::WriteMesh's; kCsg and kEcho are the driver's.)
 bool IsBackendFormat(Format format);
 // Writes `mesh` to `path` in `format` (one of IsBackendFormat), whatever the path's extension.

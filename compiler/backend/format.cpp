@@ -20,6 +20,7 @@ constexpr FormatEntry kFormats[] = {
     {"gltf", Format::kGltf}, {"glb", Format::kGlb},      {"drc", Format::kDrc},
     {"draco", Format::kDrc}, {"png", Format::kPng},      {"csg", Format::kCsg},
     {"echo", Format::kEcho}, {"svg", Format::kSvg},     {"dxf", Format::kDxf},
+    {"3mf", Format::k3mf},   {"amf", Format::kAmf},
 };
 
 std::string Lower(std::string_view text) {
@@ -58,7 +59,7 @@ std::string_view FormatName(Format format) {
 
 bool IsBackendFormat(Format format) {
   return format == Format::kGltf || format == Format::kGlb || format == Format::kDrc ||
-         format == Format::kPng;
+         format == Format::kPng || format == Format::k3mf || format == Format::kAmf;
 }
 
 bool WriteBackendFormat(const TriMesh& mesh, Format format, const ExportOptions& options,
@@ -74,6 +75,10 @@ bool WriteBackendFormat(const TriMesh& mesh, Format format, const ExportOptions&
       return WriteDraco(mesh, options.draco, path, error);
     case Format::kPng:
       return RenderPng(mesh, options.render, path, error);
+    case Format::k3mf:
+      return Write3mf(mesh, path, error);
+    case Format::kAmf:
+      return WriteAmf(mesh, path, error);
     default:
       *error = "cannot write '" + path + "': format '" + std::string(FormatName(format)) +
                "' is not written by the backend";

@@ -4,22 +4,15 @@
 // R12 file: empty BLOCKS, one LINE per outline edge on layer 0 (OpenSCAD adds an OBJECTS
 // section, which R12 does not have; ezdxf's audit removes it). Coordinates are written
 // in the shortest form that reads back to the same double (OpenSCAD's 6 digits lose geometry).
-#include <charconv>
 #include <cmath>
 #include <string>
 
 #include "backend.h"
+#include "number_text.h"
 #include "output_file.h"
 
 namespace bspcsg::backend {
 namespace {
-
-void AppendNumber(std::string* out, double v) {
-  if (v == 0) v = 0;  // no "-0"
-  char buf[32];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out->append(buf, r.ptr);
-}
 
 bool Finite(const std::vector<Outline2>& outlines, const std::string& path, std::string* error) {
   for (const Outline2& o : outlines)

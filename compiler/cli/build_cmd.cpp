@@ -51,7 +51,7 @@ int RunBuild(const std::vector<std::string>& args) {
   if (models.empty() || outDir.empty()) {
     std::fprintf(
         stderr,
-        "usage: bspcsg build MODEL... --out-dir DIR [--format glb|gltf|stl|off|obj|ply|drc|png|svg|dxf]"
+        "usage: bspcsg build MODEL... --out-dir DIR [--format glb|gltf|stl|off|obj|ply|3mf|amf|drc|png|svg|dxf]"
         " [model options]\n");
     return 2;
   }

@@ -23,8 +23,8 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: bspcsg MODEL [-o OUT]... [options]\n"
-    "  -o FILE        write FILE: .csg (CSG tree), a mesh (.stl .off .obj .ply .glb .gltf .drc "
-    ".png)\n"
+    "  -o FILE        write FILE: .csg (CSG tree), a mesh (.stl .off .obj .ply .3mf .amf .glb "
+    ".gltf .drc .png)\n"
     "                 or, for a 2D top-level object, .svg or .dxf;\n"
     "                 repeatable: the model is built once and every FILE written\n"
     "  --dump-csg     print the CSG tree in OpenSCAD's .csg form to stdout\n"
@@ -37,12 +37,12 @@ constexpr const char* kUsage =
     "  -d FILE        write a make-style dependency file (every -o is a target)\n"
     "  -q             quiet: only errors\n"
     "  --stats        BSP sizes, LP counters, output size and time per phase on stderr\n"
-    "  --export-format FMT   stl off obj ply glb gltf drc png svg dxf csg (default: from -o's extension;\n"
+    "  --export-format FMT   stl off obj ply 3mf amf glb gltf drc png svg dxf csg (default: from -o's extension;\n"
     "                 only with a single -o)\n"
     "  --draco        KHR_draco_mesh_compression in .glb/.gltf; --draco-bits N (default 14)\n"
     "  --camera=...   PNG view, as OpenSCAD (tx,ty,tz,rx,ry,rz,dist or eye,center)\n"
     "  --imgsize=W,H  PNG size (default 800,600); --viewall, --autocenter, --projection=o|p,\n"
-    "                 --view=edges as OpenSCAD's (--render, --preview, --csglimit accepted)\n"
+    "                 --view=edges as OpenSCAD's (--render, --preview, --csglimit: no effect)\n"
     "  --hardwarnings any warning is an error: exit 1, nothing written\n"
     "  -j N           fold independent subtrees on N threads (default and 0: all cores); the\n"
     "                 output is the same for every N\n"
@@ -55,9 +55,9 @@ constexpr const char* kUsage =
     "Exit codes: 0 ok, 1 model or input error, 2 usage error, 3 diff outside tolerance.\n";
 
 constexpr const char* kExtensions =
-    ".csg, .stl, .off, .obj, .ply, .glb, .gltf, .drc, .png, .svg or .dxf";
+    ".csg, .stl, .off, .obj, .ply, .3mf, .amf, .glb, .gltf, .drc, .png, .svg or .dxf";
 constexpr const char* kFormatNames =
-    "stl, asciistl, binstl, off, obj, ply, glb, gltf, drc, draco, png, svg, dxf or csg";
+    "stl, asciistl, binstl, off, obj, ply, 3mf, amf, glb, gltf, drc, draco, png, svg, dxf or csg";
 
 // -j's value: a decimal count, 0 = all cores.
 bool ParseJobs(const std::string& text, int* jobs) {

@@ -1,4 +1,4 @@
-# tests/backend: glTF/GLB, Draco and PNG back ends. backend_tests (GoogleTest) reads outputs back
+# tests/backend: glTF/GLB, Draco, PNG, 3MF/AMF back ends. backend_tests (GoogleTest) reads outputs back
 # with tinygltf, Draco's decoder and stb_image; the CTest checks below run independent checkers
 # from npm (Khronos glTF Validator, draco3d) on the files backend_fixture_writer makes.
 # setup_node.sh installs them into the build folder; without node/npm those tests FAIL.
@@ -10,12 +10,13 @@ add_library(backend_test_meshes STATIC test_meshes.cpp)
 target_link_libraries(backend_test_meshes PUBLIC bspcsg_runtime)
 target_include_directories(backend_test_meshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_executable(backend_tests backend_test.cpp)
+find_package(ZLIB REQUIRED)
+add_executable(backend_tests backend_test.cpp mesh3mf_test.cpp)
 # tinygltf comes compiled into bspcsg_backend (tinygltf_impl.cpp), Draco and stb as static
 # archives, as bspcsg links them.
 target_link_libraries(backend_tests PRIVATE bspcsg_backend backend_test_meshes
                       ${BSPCSG_STB_STATIC} draco::draco_static nlohmann_json::nlohmann_json
-                      GTest::gtest_main)
+                      ZLIB::ZLIB GTest::gtest_main)
 target_include_directories(backend_tests SYSTEM PRIVATE /usr/include/stb)
 target_compile_definitions(backend_tests PRIVATE BSPCSG_BACKEND_DATA="${BSPCSG_TEST_DATA}/backend")
 gtest_discover_tests(backend_tests DISCOVERY_TIMEOUT 60)

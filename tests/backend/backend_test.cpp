@@ -80,7 +80,7 @@ TEST(BackendFormat, FromPathWithoutExtension) {
   EXPECT_EQ(FormatFromPath("dir.glb/model"), std::nullopt);
   EXPECT_EQ(FormatFromPath(".glb"), std::nullopt);
   EXPECT_EQ(FormatFromPath("x.draco"), std::nullopt);  // a name, not an extension
-  EXPECT_EQ(FormatFromPath("x.3mf"), std::nullopt);
+  EXPECT_EQ(FormatFromPath("x.3ds"), std::nullopt);
 }
 
 TEST(BackendFormat, FromName) {

@@ -39,6 +39,13 @@ if(BSPCSG_REAL_MESH_TESTS)
         set_tests_properties(${_name} PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "1 passed, 0 failed")
       endforeach()
     endforeach()
+    # 3MF read back by lib3mf (strict): the colored sample, 5 colors (OpenSCAD's default first).
+    add_test(NAME Cli3mf.assembly_reads_in_lib3mf
+             COMMAND ${_venv}/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/validate_3mf.py
+                     --bspcsg $<TARGET_FILE:bspcsg> --model ${CMAKE_SOURCE_DIR}/samples/assembly.bspcsg
+                     --materials 5 --workdir ${CMAKE_CURRENT_BINARY_DIR}/lib3mf_assembly)
+    set_tests_properties(Cli3mf.assembly_reads_in_lib3mf PROPERTIES TIMEOUT 120
+                         PASS_REGULAR_EXPRESSION "1 passed, 0 failed")
   else()
     message(WARNING "BSPCSG_REAL_MESH_TESTS: python venv with manifold3d unavailable; "
                     "real-mesh tests not registered. ${_venv_err}")

@@ -91,15 +91,15 @@ TEST_F(Cli2Outputs, ExportFormatWithOneOutputOverridesTheExtension) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   ASSERT_EQ(RunBspcsg(dir_, {dir_ / "m.scad", "-o", dir_ / "mesh.off"}).exitCode, 0);
   EXPECT_EQ(ReadText(dir_ / "mesh.bin"), ReadText(dir_ / "mesh.off"));
-  RunResult bad = RunBspcsg(dir_, {dir_ / "m.scad", "-o", dir_ / "x.off", "--export-format=3mf"});
+  RunResult bad = RunBspcsg(dir_, {dir_ / "m.scad", "-o", dir_ / "x.off", "--export-format=3ds"});
   EXPECT_EQ(bad.exitCode, 2);
-  EXPECT_NE(bad.err.find("bspcsg: error: unknown export format '3mf'"), std::string::npos);
+  EXPECT_NE(bad.err.find("bspcsg: error: unknown export format '3ds'"), std::string::npos);
 }
 
 TEST_F(Cli2Outputs, UnknownExtensionAmongSeveralIsAUsageError) {
-  RunResult r = RunBspcsg(dir_, {dir_ / "m.scad", "-o", dir_ / "a.stl", "-o", dir_ / "a.3mf"});
+  RunResult r = RunBspcsg(dir_, {dir_ / "m.scad", "-o", dir_ / "a.stl", "-o", dir_ / "a.3ds"});
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.err.find("bspcsg: error: unknown output format for '" + (dir_ / "a.3mf") + "'"),
+  EXPECT_NE(r.err.find("bspcsg: error: unknown output format for '" + (dir_ / "a.3ds") + "'"),
             std::string::npos);
   EXPECT_FALSE(Exists("a.stl"));
 }
