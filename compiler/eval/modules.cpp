@@ -701,9 +701,10 @@ const Node* Interpreter::BuiltinModule(
       opt.fp = {np.frag.fn, np.frag.fs, np.frag.fa};
       return dxfNode("import", written, opt, NodeText(shown));
     }
-    if (ext != ".stl" && ext != ".off" && ext != ".obj" && ext != ".ply")
+    if (ext != ".stl" && ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".3mf" &&
+        ext != ".amf")
       Fail(loc, "import(\"" + written + "\"): unsupported file format '" + ext +
-                    "' (bspcsg imports STL, OFF, OBJ, PLY and DXF)");
+                    "' (bspcsg imports STL, OFF, OBJ, PLY, 3MF, AMF and DXF)");
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
       Fail(loc, "import(\"" + written + "\"): cannot open file '" + path.string() + "'");

@@ -1,5 +1,6 @@
 // io/mesh_io.h — reading and writing mesh files: STL (ASCII and binary), OFF, OBJ, PLY (ASCII
-// and binary). The format comes from the extension (case-insensitive).
+// and binary); reading also 3MF and AMF (written by the back end). The format comes from the
+// extension (case-insensitive).
 //
 // Precision: text formats are read with correctly rounded parsing and written with the shortest
 // decimal that reads back to the same double (std::to_chars, at most 17 significant digits), so
@@ -20,7 +21,7 @@ namespace bspcsg::io {
 // (they have no area). No closedness check here: see mesh_check.h.
 // On failure returns false and sets *error to one line naming the file, e.g.
 //   "tray.stl: error: cannot open file"
-//   "x.foo: error: unknown mesh format '.foo' (expected .stl .off .obj .ply)"
+//   "x.foo: error: unknown mesh format '.foo' (expected .stl .off .obj .ply .3mf .amf)"
 //   "empty.stl: error: file contains no triangles"
 //   "nan.off: error: non-finite vertex coordinate (vertex 3)"   (0-based, in file order)
 //   "bad.off:7: error: face index 12 out of range (4 vertices)"  (with a line for text syntax)

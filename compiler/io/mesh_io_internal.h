@@ -1,14 +1,32 @@
-// io/mesh_io_internal.h — what the mesh reader and writer share: format from the extension.
+// io/mesh_io_internal.h — what the mesh readers and the writer share: format from the
+// extension, the parse error, the 3MF/AMF readers (mesh_read_xml.cpp).
 #pragma once
+#include <cstddef>
 #include <string>
+#include <string_view>
+
+#include "bspcsg/mesh.h"
 
 namespace bspcsg::io {
 
-enum class MeshFormat { kStl, kOff, kObj, kPly, kUnknown };
+enum class MeshFormat { kStl, kOff, kObj, kPly, k3mf, kAmf, kUnknown };
 
 // Format from the extension, case-insensitive; *ext gets the extension as written (".STL").
 MeshFormat FormatOfPath(const std::string& path, std::string* ext);
-// "unknown mesh format '.foo' (expected .stl .off .obj .ply)"
-std::string UnknownFormatProblem(const std::string& ext);
+// "unknown mesh format '.foo' (expected .stl .off .obj .ply .3mf .amf)"; for writing, the
+// formats io writes (.stl .off .obj .ply).
+std::string UnknownFormatProblem(const std::string& ext, bool reading = true);
+
+// Thrown by the parsers; ReadMesh turns it into the one error line.
+struct ParseError {
+  size_t line;  // 0: no line
+  std::string message;
+};
+
+// .3mf: the ZIP package's model part, every <object>'s <mesh> (vertices, triangles) in file
+// order, components and build transforms ignored (as OpenSCAD 2021.01's import). .amf: XML, or a
+// ZIP holding it; every <object>'s <mesh>, all of its <volume>s. Both throw ParseError.
+void Parse3mf(std::string_view data, PolyMesh* mesh);
+void ParseAmf(std::string_view data, PolyMesh* mesh);
 
 }  // namespace bspcsg::io

@@ -23,12 +23,6 @@ constexpr uint64_t kMaxFileBytes = uint64_t(4) << 30;
 
 // --- errors -------------------------------------------------------------------------------------
 
-// Thrown by the parsers; ReadMesh turns it into the one error line.
-struct ParseError {
-  size_t line;  // 0: no line
-  std::string message;
-};
-
 [[noreturn]] void Fail(size_t line, std::string message) {
   throw ParseError{line, std::move(message)};
 }
@@ -642,12 +636,15 @@ MeshFormat FormatOfPath(const std::string& path, std::string* ext) {
   if (lower == ".off") return MeshFormat::kOff;
   if (lower == ".obj") return MeshFormat::kObj;
   if (lower == ".ply") return MeshFormat::kPly;
+  if (lower == ".3mf") return MeshFormat::k3mf;
+  if (lower == ".amf") return MeshFormat::kAmf;
   return MeshFormat::kUnknown;
 }
 
-std::string UnknownFormatProblem(const std::string& ext) {
-  if (ext.empty()) return "unknown mesh format (no extension; expected .stl .off .obj .ply)";
-  return "unknown mesh format '" + ext + "' (expected .stl .off .obj .ply)";
+std::string UnknownFormatProblem(const std::string& ext, bool reading) {
+  const std::string known = reading ? ".stl .off .obj .ply .3mf .amf" : ".stl .off .obj .ply";
+  if (ext.empty()) return "unknown mesh format (no extension; expected " + known + ")";
+  return "unknown mesh format '" + ext + "' (expected " + known + ")";
 }
 
 bool ReadMesh(const std::string& path, PolyMesh* out, std::string* error) {
@@ -678,6 +675,12 @@ bool ReadMesh(const std::string& path, PolyMesh* out, std::string* error) {
         break;
       case MeshFormat::kPly:
         ParsePly(text, &mesh);
+        break;
+      case MeshFormat::k3mf:
+        Parse3mf(data, &mesh);
+        break;
+      case MeshFormat::kAmf:
+        ParseAmf(text, &mesh);
         break;
       case MeshFormat::kUnknown:
         break;

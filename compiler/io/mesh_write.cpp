@@ -170,8 +170,9 @@ void EncodePly(const TriMesh& m, bool ascii, std::string* s) {
 
 bool CheckMeshExtension(const std::string& path, std::string* error) {
   std::string ext;
-  if (FormatOfPath(path, &ext) != MeshFormat::kUnknown) return true;
-  *error = path + ": error: " + UnknownFormatProblem(ext);
+  MeshFormat f = FormatOfPath(path, &ext);
+  if (f != MeshFormat::kUnknown && f != MeshFormat::k3mf && f != MeshFormat::kAmf) return true;
+  *error = path + ": error: " + UnknownFormatProblem(ext, false);
   return false;
 }
 
@@ -207,10 +208,12 @@ bool EncodeMesh(const std::string& path, const TriMesh& mesh, std::string* bytes
     case MeshFormat::kPly:
       EncodePly(mesh, options.asciiPly, bytes);
       return true;
+    case MeshFormat::k3mf:  // written by the back end (backend.h), not here
+    case MeshFormat::kAmf:
     case MeshFormat::kUnknown:
       break;
   }
-  *error = path + ": error: " + UnknownFormatProblem(ext);
+  *error = path + ": error: " + UnknownFormatProblem(ext, false);
   return false;
 }
 

@@ -93,7 +93,8 @@ class CliBadInput : public ::testing::Test {
 TEST_F(CliBadInput, MissingFile) { Expect("tray.stl", "", ": error: cannot open file"); }
 
 TEST_F(CliBadInput, UnknownExtension) {
-  Expect("x.foo", "OFF\n", ": error: unknown mesh format '.foo' (expected .stl .off .obj .ply)");
+  Expect("x.foo", "OFF\n",
+         ": error: unknown mesh format '.foo' (expected .stl .off .obj .ply .3mf .amf)");
 }
 
 TEST_F(CliBadInput, EmptyFile) { Expect("empty.stl", "", ": error: file contains no triangles"); }

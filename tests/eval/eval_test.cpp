@@ -185,7 +185,7 @@ TEST(Files, ImportNeedsSupportedFormat) {
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.diagnostics,
             "t.scad:1:1: error: import(\"model.svg\"): unsupported file format '.svg' (bspcsg "
-            "imports STL, OFF, OBJ, PLY and DXF)\n");
+            "imports STL, OFF, OBJ, PLY, 3MF, AMF and DXF)\n");
 }
 
 TEST(Files, SurfaceNeedsItsFile) {  // text() and surface() are tested in tests/text2

@@ -280,9 +280,11 @@ TEST(MeshIoError, UnknownExtension) {
   TempDir dir;
   WriteText(dir / "x.foo", "OFF\n");
   EXPECT_EQ(ReadError(dir / "x.foo"),
-            dir / "x.foo: error: unknown mesh format '.foo' (expected .stl .off .obj .ply)");
+            dir / "x.foo: error: unknown mesh format '.foo' (expected .stl .off .obj .ply .3mf "
+                  ".amf)");
   EXPECT_EQ(ReadError(dir / "noext"),
-            dir / "noext: error: unknown mesh format (no extension; expected .stl .off .obj .ply)");
+            dir / "noext: error: unknown mesh format (no extension; expected .stl .off .obj .ply "
+                  ".3mf .amf)");
 }
 
 TEST(MeshIoError, EmptyFiles) {

@@ -1,0 +1,359 @@
+// io/mesh_read_xml.cpp — the 3MF and AMF readers: a ZIP reader (central directory, stored or
+// deflated entries through zlib, sizes bounded) and a small pull XML scanner (elements,
+// attributes, text; comments, processing instructions, DOCTYPE and CDATA skipped; namespace
+// prefixes dropped), enough for the mesh parts of both formats. Hostile files end in ParseError:
+// truncated or overlapping ZIP records, zip bombs (inflated size beyond kMaxInflatedBytes or the
+// declared size), unterminated markup, bad numbers, indices out of range.
+#include <zlib.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "mesh_io_internal.h"
+
+namespace bspcsg::io {
+namespace {
+
+constexpr uint64_t kMaxInflatedBytes = uint64_t(4) << 30;  // as kMaxFileBytes for plain files
+
+[[noreturn]] void Fail(std::string message) { throw ParseError{0, std::move(message)}; }
+
+// ---- ZIP ---------------------------------------------------------------------------------------
+
+uint32_t Le(std::string_view d, size_t at, int bytes) {
+  if (at + bytes > d.size()) Fail("corrupt ZIP archive (truncated record)");
+  uint32_t v = 0;
+  for (int i = bytes - 1; i >= 0; --i) v = (v << 8) | uint8_t(d[at + i]);
+  return v;
+}
+
+bool IsZip(std::string_view d) { return d.size() >= 4 && d.substr(0, 4) == "PK\x03\x04"; }
+
+uint64_t Le64(std::string_view d, size_t at) {
+  return uint64_t(Le(d, at, 4)) | (uint64_t(Le(d, at + 4, 4)) << 32);
+}
+
+// name -> contents of every file entry (directories skipped). ZIP64 records and extra fields
+// are read where the 32-bit fields say 0xffff / 0xffffffff (lib3mf writes them).
+std::map<std::string, std::string> Unzip(std::string_view d) {
+  // End of central directory: the last "PK\5\6" within 64 KiB + 22 bytes of the end.
+  size_t eocd = std::string_view::npos;
+  for (size_t back = 22; back <= d.size() && back <= 22 + 0xffff; ++back)
+    if (d.substr(d.size() - back, 4) == "PK\x05\x06") {
+      eocd = d.size() - back;
+      break;
+    }
+  if (eocd == std::string_view::npos) Fail("corrupt ZIP archive (no end of central directory)");
+  uint64_t count = Le(d, eocd + 10, 2), at = Le(d, eocd + 16, 4);
+  if ((count == 0xffff || at == 0xffffffff) && eocd >= 20 && Le(d, eocd - 20, 4) == 0x07064b50) {
+    const uint64_t record = Le64(d, eocd - 20 + 8);  // the ZIP64 end of central directory
+    if (record > d.size() || Le(d, size_t(record), 4) != 0x06064b50)
+      Fail("corrupt ZIP archive (bad ZIP64 end record)");
+    count = Le64(d, size_t(record) + 32);
+    at = Le64(d, size_t(record) + 48);
+  }
+  if (at > d.size() || count > d.size() / 46) Fail("corrupt ZIP archive (bad central directory)");
+  std::map<std::string, std::string> files;
+  for (uint64_t i = 0; i < count; ++i) {
+    if (Le(d, at, 4) != 0x02014b50) Fail("corrupt ZIP archive (bad central directory)");
+    const uint32_t method = Le(d, at + 10, 2);
+    uint64_t packed = Le(d, at + 20, 4), size = Le(d, at + 24, 4);
+    const uint32_t nameLength = Le(d, at + 28, 2), extra = Le(d, at + 30, 2),
+                   comment = Le(d, at + 32, 2);
+    uint64_t local = Le(d, at + 42, 4);
+    if (at + 46 + nameLength + extra > d.size()) Fail("corrupt ZIP archive (truncated name)");
+    std::string name(d.substr(at + 46, nameLength));
+    // ZIP64 extended information (id 1): the 64-bit values of the fields that are all ones, in
+    // the order size, packed size, local header offset.
+    for (size_t x = at + 46 + nameLength, end = x + extra; x + 4 <= end;) {
+      const uint32_t id = Le(d, x, 2), length = Le(d, x + 2, 2);
+      if (id == 1) {
+        size_t y = x + 4;
+        if (size == 0xffffffff && y + 8 <= x + 4 + length) size = Le64(d, y), y += 8;
+        if (packed == 0xffffffff && y + 8 <= x + 4 + length) packed = Le64(d, y), y += 8;
+        if (local == 0xffffffff && y + 8 <= x + 4 + length) local = Le64(d, y), y += 8;
+      }
+      x += 4 + length;
+    }
+    at += 46 + nameLength + extra + comment;
+    if (!name.empty() && name.back() == '/') continue;
+    if (local > d.size() || Le(d, size_t(local), 4) != 0x04034b50)
+      Fail("corrupt ZIP archive (bad local header of '" + name + "')");
+    const uint64_t data = local + 30 + Le(d, size_t(local) + 26, 2) + Le(d, size_t(local) + 28, 2);
+    if (data + packed > d.size()) Fail("corrupt ZIP archive (truncated '" + name + "')");
+    std::string_view in = d.substr(size_t(data), size_t(packed));
+    std::string out;
+    if (method == 0) {
+      out.assign(in);
+    } else if (method == 8) {
+      if (size > kMaxInflatedBytes || packed > 0xffffffffu)
+        Fail("ZIP entry '" + name + "' is larger than 4 GiB");
+      out.resize(size_t(size));
+      z_stream z{};
+      if (inflateInit2(&z, -15) != Z_OK) Fail("zlib inflate failed");
+      z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
+      z.avail_in = uInt(in.size());
+      z.next_out = reinterpret_cast<Bytef*>(out.data());
+      z.avail_out = uInt(out.size());
+      int rc = inflate(&z, Z_FINISH);  // stops at the declared size: no bomb grows past it
+      const size_t got = z.total_out;
+      inflateEnd(&z);
+      if (rc != Z_STREAM_END || got != size) Fail("corrupt ZIP entry '" + name + "'");
+    } else {
+      Fail("ZIP entry '" + name + "' uses compression method " + std::to_string(method) +
+           " (only stored and deflate are supported)");
+    }
+    files[name] = std::move(out);
+  }
+  return files;
+}
+
+// ---- XML ---------------------------------------------------------------------------------------
+
+struct XmlEvent {
+  enum Kind { kStart, kEnd, kText, kDone } kind = kDone;
+  std::string_view name;                                         // local name (prefix dropped)
+  std::vector<std::pair<std::string_view, std::string_view>> attrs;  // local names, raw values
+  std::string_view text;
+  bool selfClosing = false;
+};
+
+class XmlScanner {
+ public:
+  explicit XmlScanner(std::string_view s) : s_(s) {}
+  size_t Line() const {
+    size_t n = 1;
+    for (size_t i = 0; i < pos_ && i < s_.size(); ++i) n += s_[i] == '\n';
+    return n;
+  }
+  // The next event; a self-closing element gives kStart (selfClosing) and then kEnd.
+  XmlEvent Next() {
+    XmlEvent e;
+    if (pendingEnd_) {
+      pendingEnd_ = false;
+      e.kind = XmlEvent::kEnd;
+      e.name = pendingName_;
+      return e;
+    }
+    while (pos_ < s_.size()) {
+      if (s_[pos_] != '<') {
+        size_t lt = s_.find('<', pos_);
+        if (lt == std::string_view::npos) lt = s_.size();
+        e.kind = XmlEvent::kText;
+        e.text = s_.substr(pos_, lt - pos_);
+        pos_ = lt;
+        return e;
+      }
+      if (Skip("<?", "?>") || Skip("<!--", "-->") || Skip("<![CDATA[", "]]>") ||
+          Skip("<!", ">"))
+        continue;
+      bool end = s_.substr(pos_, 2) == "</";
+      pos_ += end ? 2 : 1;
+      e.kind = end ? XmlEvent::kEnd : XmlEvent::kStart;
+      e.name = Local(Name());
+      if (e.name.empty()) Fail("malformed XML (line " + std::to_string(Line()) + ")");
+      for (;;) {
+        Blank();
+        if (pos_ >= s_.size()) Fail("malformed XML: unterminated tag <" + std::string(e.name) + ">");
+        if (s_[pos_] == '>') {
+          ++pos_;
+          break;
+        }
+        if (s_.substr(pos_, 2) == "/>") {
+          pos_ += 2;
+          e.selfClosing = pendingEnd_ = true;
+          pendingName_ = e.name;
+          break;
+        }
+        std::string_view an = Local(Name());
+        Blank();
+        if (an.empty() || pos_ >= s_.size() || s_[pos_] != '=')
+          Fail("malformed XML attribute in <" + std::string(e.name) + ">");
+        ++pos_;
+        Blank();
+        if (pos_ >= s_.size() || (s_[pos_] != '"' && s_[pos_] != '\''))
+          Fail("malformed XML attribute in <" + std::string(e.name) + ">");
+        char q = s_[pos_++];
+        size_t close = s_.find(q, pos_);
+        if (close == std::string_view::npos) Fail("malformed XML: unterminated attribute value");
+        e.attrs.push_back({an, s_.substr(pos_, close - pos_)});
+        pos_ = close + 1;
+      }
+      return e;
+    }
+    return e;  // kDone
+  }
+
+ private:
+  bool Skip(std::string_view open, std::string_view close) {
+    if (s_.substr(pos_, open.size()) != open) return false;
+    size_t at = s_.find(close, pos_ + open.size());
+    if (at == std::string_view::npos) Fail("malformed XML: unterminated '" + std::string(open) + "'");
+    pos_ = at + close.size();
+    return true;
+  }
+  void Blank() {
+    while (pos_ < s_.size() && (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\n' ||
+                                s_[pos_] == '\r'))
+      ++pos_;
+  }
+  std::string_view Name() {
+    size_t start = pos_;
+    while (pos_ < s_.size()) {
+      char c = s_[pos_];
+      if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '>' || c == '/' || c == '=')
+        break;
+      ++pos_;
+    }
+    return s_.substr(start, pos_ - start);
+  }
+  static std::string_view Local(std::string_view n) {
+    size_t colon = n.find(':');
+    return colon == std::string_view::npos ? n : n.substr(colon + 1);
+  }
+  std::string_view s_;
+  size_t pos_ = 0;
+  bool pendingEnd_ = false;
+  std::string_view pendingName_;
+};
+
+std::string_view Trim(std::string_view t) {
+  while (!t.empty() && std::strchr(" \t\r\n", t.front())) t.remove_prefix(1);
+  while (!t.empty() && std::strchr(" \t\r\n", t.back())) t.remove_suffix(1);
+  return t;
+}
+
+double Number(std::string_view t, const char* what) {
+  t = Trim(t);
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  double v = 0;
+  auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
+    Fail(std::string("bad number '") + std::string(t.substr(0, 40)) + "' in " + what);
+  if (!std::isfinite(v)) Fail(std::string("non-finite coordinate in ") + what);
+  return v;
+}
+
+uint32_t Index(std::string_view t, size_t base, size_t count, const char* what) {
+  t = Trim(t);
+  uint64_t v = 0;
+  auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
+    Fail(std::string("bad vertex index '") + std::string(t.substr(0, 40)) + "' in " + what);
+  if (v >= count)
+    Fail(std::string(what) + " index " + std::to_string(v) + " out of range (" +
+         std::to_string(count) + " vertices)");
+  return uint32_t(base + v);
+}
+
+std::string_view Attr(const XmlEvent& e, std::string_view name) {
+  for (const auto& [n, v] : e.attrs)
+    if (n == name) return v;
+  return {};
+}
+
+bool Has(const XmlEvent& e, std::string_view name) {
+  for (const auto& a : e.attrs)
+    if (a.first == name) return true;
+  return false;
+}
+
+// 3MF model XML: <object><mesh><vertices><vertex x y z/>...</vertices><triangles><triangle v1
+// v2 v3/>...</triangles></mesh></object>; indices are per object.
+void ParseModel(std::string_view xml, PolyMesh* mesh) {
+  XmlScanner x(xml);
+  bool sawModel = false;
+  size_t base = 0, count = 0;
+  for (XmlEvent e = x.Next(); e.kind != XmlEvent::kDone; e = x.Next()) {
+    if (e.kind != XmlEvent::kStart) continue;
+    if (e.name == "model") sawModel = true;
+    else if (e.name == "mesh") base = mesh->vertices.size(), count = 0;
+    else if (e.name == "vertex") {
+      if (!Has(e, "x") || !Has(e, "y") || !Has(e, "z")) Fail("a <vertex> without x, y, z");
+      mesh->vertices.push_back({Number(Attr(e, "x"), "a <vertex>"), Number(Attr(e, "y"), "a <vertex>"),
+                                Number(Attr(e, "z"), "a <vertex>")});
+      ++count;
+    } else if (e.name == "triangle") {
+      mesh->faces.push_back({Index(Attr(e, "v1"), base, count, "triangle"),
+                             Index(Attr(e, "v2"), base, count, "triangle"),
+                             Index(Attr(e, "v3"), base, count, "triangle")});
+    }
+  }
+  if (!sawModel) Fail("not a 3MF model (no <model> element)");
+}
+
+}  // namespace
+
+void Parse3mf(std::string_view data, PolyMesh* mesh) {
+  if (!IsZip(data)) Fail("not a 3MF file (not a ZIP package)");
+  std::map<std::string, std::string> files = Unzip(data);
+  // The model part named by the root relationship of type 3dmodel, else the usual name.
+  std::string part = "3D/3dmodel.model";
+  if (auto rels = files.find("_rels/.rels"); rels != files.end()) {
+    XmlScanner x(rels->second);
+    for (XmlEvent e = x.Next(); e.kind != XmlEvent::kDone; e = x.Next())
+      if (e.kind == XmlEvent::kStart && e.name == "Relationship" &&
+          Attr(e, "Type").find("/3dmodel") != std::string_view::npos) {
+        std::string_view t = Attr(e, "Target");
+        if (!t.empty() && t.front() == '/') t.remove_prefix(1);
+        if (!t.empty()) part = std::string(t);
+        break;
+      }
+  }
+  auto model = files.find(part);
+  if (model == files.end()) Fail("not a 3MF package (no model part '" + part + "')");
+  ParseModel(model->second, mesh);
+}
+
+void ParseAmf(std::string_view data, PolyMesh* mesh) {
+  std::string unzipped;
+  if (IsZip(data)) {  // a compressed AMF: the archive's one .amf file
+    std::map<std::string, std::string> files = Unzip(data);
+    for (auto& [name, contents] : files)
+      if (unzipped.empty()) unzipped = std::move(contents);
+    if (files.size() != 1) Fail("a zipped AMF must hold exactly one file");
+    data = unzipped;
+  }
+  // <amf><object><mesh><vertices><vertex><coordinates><x/><y/><z/></coordinates></vertex>...
+  // <volume><triangle><v1/><v2/><v3/></triangle>...</volume></mesh></object></amf>
+  XmlScanner x(data);
+  bool sawAmf = false;
+  size_t base = 0, count = 0;
+  std::string_view field;  // the element whose text is being read: x, y, z, v1, v2, v3
+  double c[3] = {0, 0, 0};
+  bool got[3] = {false, false, false};
+  uint32_t v[3] = {0, 0, 0};
+  bool gotV[3] = {false, false, false};
+  for (XmlEvent e = x.Next(); e.kind != XmlEvent::kDone; e = x.Next()) {
+    if (e.kind == XmlEvent::kStart) {
+      if (e.name == "amf") sawAmf = true;
+      else if (e.name == "mesh") base = mesh->vertices.size(), count = 0;
+      else if (e.name == "coordinates") got[0] = got[1] = got[2] = false;
+      else if (e.name == "triangle") gotV[0] = gotV[1] = gotV[2] = false;
+      field = e.name;
+    } else if (e.kind == XmlEvent::kText) {
+      int k = field == "x" ? 0 : field == "y" ? 1 : field == "z" ? 2 : -1;
+      if (k >= 0) c[k] = Number(e.text, "a <vertex>"), got[k] = true;
+      k = field == "v1" ? 0 : field == "v2" ? 1 : field == "v3" ? 2 : -1;
+      if (k >= 0) v[k] = Index(e.text, base, count, "triangle"), gotV[k] = true;
+    } else if (e.kind == XmlEvent::kEnd) {
+      if (e.name == "coordinates") {
+        if (!got[0] || !got[1] || !got[2]) Fail("a <vertex> without x, y, z");
+        mesh->vertices.push_back({c[0], c[1], c[2]});
+        ++count;
+      } else if (e.name == "triangle") {
+        if (!gotV[0] || !gotV[1] || !gotV[2]) Fail("a <triangle> without v1, v2, v3");
+        mesh->faces.push_back({v[0], v[1], v[2]});
+      }
+      field = {};
+    }
+  }
+  if (!sawAmf) Fail("not an AMF file (no <amf> element)");
+}
+
+}  // namespace bspcsg::io
