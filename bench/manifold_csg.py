@@ -581,7 +581,9 @@ class Builder:
                     if len(path) >= 3]
         if not contours:
             return None
-        return (2, self.m.CrossSection(contours, self.m.FillRule.EvenOdd))
+        if hasattr(self.m, "FillRule"):  # manifold3d 3.x
+            return (2, self.m.CrossSection(contours, self.m.FillRule.EvenOdd))
+        return (2, self.m.CrossSection.even_odd(contours))  # 4.x
 
     def N_offset(self, n):
         kid = self.Union(self.Kids(n.children), "offset()")

@@ -2,6 +2,9 @@
 # bench/samples.sh — end-to-end compile of every sample with bspcsg, with OpenSCAD 2021.01
 # (Debian's `openscad`, the same script) and with Manifold (PyPI manifold3d, the same CSG tree
 # through bench/manifold_csg.py), side by side in one run; prints one Markdown table.
+# manifold3d is pinned to 3.5.5: 4.0.0 tessellates offset() differently (snowflake: 1524
+# triangles and +1.1e-4 volume against OpenSCAD's and our 1412), so its numbers would not be
+# the same workload.
 # Usage: bench/samples.sh [BSPCSG] [RUNS]     (default build/compiler/cli/bspcsg, 3 runs)
 # Env:   MANIFOLD_VENV  the venv holding manifold3d + numpy, created and filled here when missing
 #                       (default: <bspcsg's build dir>/peers-cache/venv, as bench/peers/run.sh)
@@ -34,8 +37,8 @@ venv=${MANIFOLD_VENV:-$build/peers-cache/venv}
 if [ ! -x "$venv/bin/python" ]; then
   python3 -m venv "$venv"
 fi
-if ! "$venv/bin/python" -c "import manifold3d, numpy" 2>/dev/null; then
-  "$venv/bin/pip" install -q manifold3d numpy >&2 ||
+if ! "$venv/bin/python" -c "import importlib.metadata as m, numpy; assert m.version('manifold3d') == '3.5.5'" 2>/dev/null; then
+  "$venv/bin/pip" install -q manifold3d==3.5.5 numpy >&2 ||
     echo "samples.sh: warning: could not install manifold3d: the Manifold column is n/a" >&2
 fi
 tmp=$(mktemp -d)

@@ -14,8 +14,8 @@ mkdir -p "$cache"
 if [ ! -x "$cache/venv/bin/python" ]; then
   python3 -m venv "$cache/venv"
 fi
-if ! "$cache/venv/bin/python" -c "import manifold3d, numpy" 2>/dev/null; then
-  "$cache/venv/bin/pip" install -q manifold3d numpy
+if ! "$cache/venv/bin/python" -c "import importlib.metadata as m, numpy; assert m.version('manifold3d') == '3.5.5'" 2>/dev/null; then
+  "$cache/venv/bin/pip" install -q manifold3d==3.5.5 numpy
 fi
 if [ ! -d "$cache/npm/node_modules/csg" ] || [ ! -d "$cache/npm/node_modules/@jscad/modeling" ]; then
   mkdir -p "$cache/npm"
