@@ -165,7 +165,12 @@ Value B_cross(const Args& a, BuiltinHost& h) {
   }
   const ValueList& x = a[0].AsVector();
   const ValueList& y = a[1].AsVector();
-  if (x.size() != y.size() || (x.size() != 3 && x.size() != 2)) {
+  if (x.size() == 2 && y.size() == 2) {
+    // OpenSCAD 2021.01 checks nothing in 2D: a non-number counts as 0, NaN and INF pass.
+    auto d = [](const Value& v) { return v.IsNumber() ? v.AsNumber() : 0.0; };
+    return Value::Number(d(x[0]) * d(y[1]) - d(x[1]) * d(y[0]));
+  }
+  if (x.size() != 3 || y.size() != 3) {
     h.Warn("Invalid vector size of parameter for cross()");
     return Value();
   }
@@ -185,7 +190,6 @@ Value B_cross(const Args& a, BuiltinHost& h) {
       }
     }
   }
-  if (x.size() == 2) return Value::Number(p[0] * q[1] - p[1] * q[0]);
   return Value::Vector(ValueList{Value::Number(p[1] * q[2] - p[2] * q[1]),
                                  Value::Number(p[2] * q[0] - p[0] * q[2]),
                                  Value::Number(p[0] * q[1] - p[1] * q[0])});
@@ -398,7 +402,8 @@ Value B_search(const Args& a, BuiltinHost& h) {
     }
     return Value::Vector(std::move(out));
   }
-  h.Warn("search(): unsupported search term " + find.ToEcho());
+  // Any other search term (undef, a bool, a range, a function): undef, and OpenSCAD 2021.01
+  // says nothing.
   return Value();
 }
 

@@ -188,35 +188,53 @@ Value VecMul(const Value& a, const Value& b, std::string* warning) {
   return Value();
 }
 
-// Ordering of same-type values: 1 less, 0 equal, -1 greater... returned as optional.
-// Result: -1 a<b, 0 a==b, 1 a>b, 2 incomparable.
-int Compare(const Value& a, const Value& b) {
-  if (a.type() != b.type()) return 2;
+// Ordering as OpenSCAD 2021.01's comparison operators. Result: -1 a<b, 0 a==b, 1 a>b,
+// 2 unordered (NaN: every comparison false), 3 undefined (the warning is set): different
+// types, or two undefs or two functions ("operation undefined (undefined < undefined)").
+// Vectors compare element by element, lexicographically; an undefined element comparison
+// makes the whole comparison undefined (also for equal elements: [undef, 1] < [undef, 2]).
+// Ranges compare by (begin, step, end).
+int Compare(BinOp op, const Value& a, const Value& b, std::string* warning) {
+  auto num = [](double x, double y) { return x < y ? -1 : x > y ? 1 : x == y ? 0 : 2; };
+  if (a.type() != b.type()) {
+    Undefined(op, a, b, warning);
+    return 3;
+  }
   switch (a.type()) {
     case Type::kBool:
-    case Type::kNumber: {
-      double x = a.AsNumber(), y = b.AsNumber();
-      if (x < y) return -1;
-      if (x > y) return 1;
-      if (x == y) return 0;
-      return 2;  // NaN
-    }
+    case Type::kNumber:
+      return num(a.AsNumber(), b.AsNumber());
     case Type::kString: {
       int c = a.AsString().compare(b.AsString());
       return c < 0 ? -1 : c > 0 ? 1 : 0;
+    }
+    case Type::kRange: {
+      const Range& x = a.AsRange();
+      const Range& y = b.AsRange();
+      for (int c : {num(x.begin, y.begin), num(x.step, y.step), num(x.end, y.end)})
+        if (c != 0) return c;
+      return 0;
     }
     case Type::kVector: {
       const ValueList& x = a.AsVector();
       const ValueList& y = b.AsVector();
       size_t n = std::min(x.size(), y.size());
+      // Elements compare with '<' only, as OpenSCAD: a > b and a <= b as b < a (so a
+      // warning names the operands swapped), a >= b as a < b.
+      bool swap = op == BinOp::kGt || op == BinOp::kLe;
       for (size_t i = 0; i < n; ++i) {
-        int c = Compare(x[i], y[i]);
-        if (c != 0) return c;
+        int c = swap ? Compare(BinOp::kLt, y[i], x[i], warning)
+                     : Compare(BinOp::kLt, x[i], y[i], warning);
+        if (c == 3) return 3;
+        if (c == -1 || c == 1) return swap ? -c : c;
       }
       return x.size() < y.size() ? -1 : x.size() > y.size() ? 1 : 0;
     }
     default:
-      return 2;
+      if (warning)
+        *warning = std::string("operation undefined (") + TypeName(a.type()) + " " +
+                   BinOpText(op) + " " + TypeName(b.type()) + ")";
+      return 3;
   }
 }
 
@@ -256,26 +274,9 @@ Value Binary(BinOp op, const Value& a, const Value& b, std::string* warning) {
     case BinOp::kLe:
     case BinOp::kGt:
     case BinOp::kGe: {
-      bool ordered =
-          a.type() == b.type() && (a.IsNumber() || a.IsBool() || a.IsString() || a.IsVector());
-      if (!ordered) break;
-      int c = Compare(a, b);
-      if (c == 2) {
-        if (a.IsVector()) {
-          // Lexicographic order met two elements of different types: undef, as OpenSCAD.
-          const ValueList& x = a.AsVector();
-          const ValueList& y = b.AsVector();
-          for (size_t i = 0; i < std::min(x.size(), y.size()); ++i) {
-            if (x[i] == y[i]) continue;
-            if (x[i].type() != y[i].type()) {
-              Undefined(op, x[i], y[i], warning);
-              return Value();
-            }
-            break;
-          }
-        }
-        return Value::Bool(false);
-      }
+      int c = Compare(op, a, b, warning);
+      if (c == 3) return Value();
+      if (c == 2) return Value::Bool(false);
       switch (op) {
         case BinOp::kLt:
           return Value::Bool(c < 0);
