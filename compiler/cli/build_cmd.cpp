@@ -36,8 +36,13 @@ int RunBuild(const std::vector<std::string>& args) {
                    "bspcsg build: error: no -o here: each model is written to "
                    "DIR/NAME.FORMAT (--out-dir, --format)\n");
       return 2;
-    } else if (a == "-D" || a == "-I" || a == "-j" || a == "--draco-bits" || a == "--camera" ||
-               a == "--imgsize") {
+    } else if (a.rfind("-d", 0) == 0 && a.rfind("--", 0) != 0) {
+      std::fprintf(stderr,
+                   "bspcsg build: error: no -d here: one depfile would be overwritten by every "
+                   "model (build each with `bspcsg MODEL -o OUT -d OUT.d`)\n");
+      return 2;
+    } else if (a == "-D" || a == "-I" || a == "-j" || a == "-p" || a == "-P" ||
+               a == "--draco-bits" || a == "--camera" || a == "--imgsize") {
       if (i + 1 >= args.size())
         return std::fprintf(stderr, "bspcsg build: %s needs a value\n", a.c_str()), 2;
       passthrough.push_back(a);

@@ -4,6 +4,7 @@
 // JSON file in the depfile, and the errors (missing set, bad JSON, -p without -P).
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "cli/cli_test_util.h"
@@ -92,6 +93,20 @@ TEST_F(ParamSet, SetWithoutFileIsAUsageError) {
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
             "bspcsg: error: -p FILE.json needs -P NAME (the parameter set to use)");
+}
+
+// `bspcsg build` passes -p/-P to every model (they take a value, like -D), and refuses -d (one
+// depfile for every model would be overwritten).
+TEST_F(ParamSet, BatchBuildTakesTheSetAndRefusesOneDepfile) {
+  RunResult r = RunBspcsg(dir_, {"build", dir_ / "box.scad", "--out-dir", dir_ / "out", "--format",
+                                 "off", "-p", dir_ / "box.json", "-P", "typed", "-q"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err, "bspcsg build: 1 built, 0 failed\n");
+  EXPECT_NE(ReadText(dir_ / "out/box.off").find("\n12.5 8 9\n"), std::string::npos);
+  r = RunBspcsg(dir_, {"build", dir_ / "box.scad", "--out-dir", dir_ / "out2", "-d", dir_ / "x.d"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("bspcsg build: error: no -d here"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "out2"));
 }
 
 }  // namespace
