@@ -1,8 +1,13 @@
 // cli/export.cpp — WriteOutputs: fold the DAG once (fold.h), then write each -o: .csg text, mesh
-// files through io/ and the back ends (backend/), a 2D top-level object as .svg/.dxf. Every write is atomic (io/atomic_file.h).
+// files through io/ and the back ends (backend/), a 2D top-level object as .svg/.dxf, `-o -` to
+// stdout. Every write is atomic (io/atomic_file.h).
 #include "export.h"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <functional>
 
 #include "fold.h"
 #include "io/atomic_file.h"
@@ -84,6 +89,70 @@ bool WriteMeshOutput(const TriMesh& mesh, backend::Format format, const std::str
   return true;
 }
 
+// Writes one output (any format) to `path`.
+bool WriteOne(const std::string& path, backend::Format format, const FoldResult& folded,
+              const std::string& csgText, const backend::ExportOptions& eo, std::string* error) {
+  if (format == backend::Format::kCsg) {
+    std::string problem;
+    if (io::WriteFileAtomically(path, csgText, &problem)) return true;
+    *error = path + ": error: " + problem;
+    return false;
+  }
+  if (backend::Is2dFormat(format) != (folded.dim == 2)) {
+    // OpenSCAD refuses these too ("Current top level object is not a 2D/3D object").
+    *error = folded.dim == 2
+                 ? path + ": error: the top-level object is 2D: write it as .svg or .dxf, or "
+                          "extrude it (linear_extrude, rotate_extrude) to write a mesh"
+                 : path + ": error: the top-level object is 3D: .svg and .dxf take a 2D object "
+                          "(projection() makes one)";
+    return false;
+  }
+  if (folded.dim == 2) {
+    std::vector<backend::Outline2> outlines;
+    for (const geom::Outline2d& o : folded.shape.outlines) {
+      outlines.emplace_back();
+      for (const geom::Vec2& v : o.vertices) outlines.back().push_back({v[0], v[1]});
+    }
+    return format == backend::Format::kSvg ? backend::WriteSvg(outlines, path, error)
+                                           : backend::WriteDxf(outlines, path, error);
+  }
+  return WriteMeshOutput(folded.mesh, format, path, eo, error);
+}
+
+// `-o -` (as OpenSCAD): the output is made in a temporary file and copied to stdout, so a
+// failed write puts nothing there. A .gltf names a separate .bin, so it cannot go to stdout.
+bool WriteToStdout(backend::Format format, std::string* error,
+                   const std::function<bool(const std::string&, std::string*)>& write) {
+  if (format == backend::Format::kGltf) {
+    *error = "-: error: a .gltf names a separate .bin file; write .glb to stdout";
+    return false;
+  }
+  const char* dir = std::getenv("TMPDIR");
+  std::string tmpl = std::string(dir && *dir ? dir : "/tmp") + "/bspcsg-stdout-XXXXXX";
+  int fd = ::mkstemp(tmpl.data());
+  if (fd < 0) {
+    *error = "-: error: cannot create a temporary file in " + tmpl.substr(0, tmpl.rfind('/'));
+    return false;
+  }
+  ::close(fd);
+  bool ok = write(tmpl, error);
+  if (ok) {
+    std::string bytes;
+    std::FILE* f = std::fopen(tmpl.c_str(), "rb");
+    char buf[1 << 16];
+    size_t n;
+    while (f && (n = std::fread(buf, 1, sizeof buf, f)) > 0) bytes.append(buf, n);
+    if (f) std::fclose(f);
+    ok = f && std::fwrite(bytes.data(), 1, bytes.size(), stdout) == bytes.size() &&
+         std::fflush(stdout) == 0;
+    if (!ok) *error = "-: error: cannot write to stdout";
+  } else {
+    for (size_t at; (at = error->find(tmpl)) != std::string::npos;) error->replace(at, tmpl.size(), "-");
+  }
+  std::remove(tmpl.c_str());
+  return ok;
+}
+
 }  // namespace
 
 std::optional<backend::Format> OutputFormat(const std::string& path,
@@ -163,31 +232,12 @@ int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const Mo
       }
   int rc = 0;
   for (size_t i = 0; i < options.outputs.size(); ++i) {
-    const std::string& path = options.outputs[i];
-    std::string error, problem;
-    bool ok;
-    if (formats[i] == backend::Format::kCsg) {
-      ok = io::WriteFileAtomically(path, csgText, &problem);
-      if (!ok) error = path + ": error: " + problem;
-    } else if (backend::Is2dFormat(formats[i]) != (folded.dim == 2)) {
-      // OpenSCAD refuses these too ("Current top level object is not a 2D/3D object").
-      ok = false;
-      error = folded.dim == 2
-                  ? path + ": error: the top-level object is 2D: write it as .svg or .dxf, or "
-                           "extrude it (linear_extrude, rotate_extrude) to write a mesh"
-                  : path + ": error: the top-level object is 3D: .svg and .dxf take a 2D object "
-                           "(projection() makes one)";
-    } else if (folded.dim == 2) {
-      std::vector<backend::Outline2> outlines;
-      for (const geom::Outline2d& o : folded.shape.outlines) {
-        outlines.emplace_back();
-        for (const geom::Vec2& v : o.vertices) outlines.back().push_back({v[0], v[1]});
-      }
-      ok = formats[i] == backend::Format::kSvg ? backend::WriteSvg(outlines, path, &error)
-                                               : backend::WriteDxf(outlines, path, &error);
-    } else {
-      ok = WriteMeshOutput(folded.mesh, formats[i], path, eo, &error);
-    }
+    std::string error;
+    auto write = [&](const std::string& path, std::string* err) {
+      return WriteOne(path, formats[i], folded, csgText, eo, err);
+    };
+    bool ok = options.outputs[i] == "-" ? WriteToStdout(formats[i], &error, write)
+                                         : write(options.outputs[i], &error);
     if (!ok) {
       ReportError(diags, error);
       rc = 1;

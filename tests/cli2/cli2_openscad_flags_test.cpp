@@ -1,7 +1,8 @@
 // tests/cli2/cli2_openscad_flags_test.cpp — OpenSCAD command-line flags that scripts and CI
 // jobs pass: --render/--preview/--csglimit are accepted (every output is the full render),
 // --projection, --view=edges, --viewall/--autocenter change the PNG, --colorscheme other than
-// Cornfield warns, --hardwarnings turns a warning into exit 1 with nothing written.
+// Cornfield warns, --hardwarnings turns a warning into exit 1 with nothing written, `-o -` is
+// stdout.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -80,6 +81,26 @@ TEST_F(OpenscadFlags, HardwarningsFailsOnAWarningAndWritesNothing) {
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_NE(r.err.find("object vanishes"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "t.stl"));
+}
+
+// `-o -` writes to stdout (as OpenSCAD), the format from --export-format; the bytes are the
+// file's. A .gltf (it names a separate .bin) is refused; a failed build prints nothing there.
+TEST_F(OpenscadFlags, DashOutputIsStdout) {
+  RunResult r = RunBspcsg(dir_, {dir_ / "c.scad", "-o", "-", "--export-format", "off"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_EQ(RunBspcsg(dir_, {dir_ / "c.scad", "-o", dir_ / "c.off"}).exitCode, 0);
+  EXPECT_EQ(r.out, ReadText(dir_ / "c.off"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "-"));
+  r = RunBspcsg(dir_, {dir_ / "c.scad", "-o", "-", "--export-format", "gltf"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("-: error: a .gltf names a separate .bin file; write .glb to stdout"),
+            std::string::npos)
+      << r.err;
+  WriteText(dir_ / "bad.scad", "assert(false);\ncube(1);\n");
+  r = RunBspcsg(dir_, {dir_ / "bad.scad", "-o", "-", "--export-format", "stl"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.out, "");
 }
 
 }  // namespace
