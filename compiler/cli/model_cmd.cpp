@@ -2,6 +2,7 @@
 // [-j N] [-d FILE]`: parse the options, evaluate (echo/warnings to stderr), dump the CSG, hand the
 // DAG to WriteOutputs (export.h) and write the depfile.
 #include <algorithm>
+#include <cstdlib>
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
@@ -44,6 +45,7 @@ constexpr const char* kUsage =
     "  --imgsize=W,H  PNG size (default 800,600); --viewall, --autocenter, --projection=o|p,\n"
     "                 --view=edges as OpenSCAD's (--render, --preview, --csglimit: no effect)\n"
     "  --hardwarnings any warning is an error: exit 1, nothing written\n"
+    "  --animate N    N builds with $t = i/N, each -o named with its frame: out00000.png ...\n"
     "  -j N           fold independent subtrees on N threads (default and 0: all cores); the\n"
     "                 output is the same for every N\n"
     "A progress bar is drawn on stderr when it is a terminal and the build takes over 1 s.\n"
@@ -137,6 +139,17 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o, st
       o->draco = true;
     } else if (a == "--hardwarnings") {
       o->hardWarnings = true;
+    } else if (a.rfind("--animate", 0) == 0) {
+      if (a.find('=') != std::string::npos) v = a.substr(a.find('=') + 1);
+      else if (i + 1 < args.size()) v = args[++i];
+      else return *error = "option --animate needs a value", false;
+      char* end = nullptr;
+      long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 1 || n > kMaxAnimateFrames)
+        return *error = "--animate needs a frame count from 1 to " +
+                        std::to_string(kMaxAnimateFrames) + ", not '" + v + "'",
+               false;
+      o->animate = int(n);
     } else if (a == "--render" || a.rfind("--render=", 0) == 0 || a == "--preview" ||
                a.rfind("--preview=", 0) == 0 || a.rfind("--csglimit=", 0) == 0) {
       // OpenSCAD's PNG modes and preview limit: every output here is the full render.
@@ -244,8 +257,27 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o, st
     *error = "-d needs -o (the dependency file names the output)";
     return false;
   }
+  if (o->animate && !o->depfile.empty()) {
+    *error = "--animate with -d is not supported (each frame is a separate build)";
+    return false;
+  }
   return true;
 }
+
+namespace {
+int RunParsed(const ModelOptions& options);
+
+// "out.png" -> "out00007.png" (OpenSCAD's frame names: the number before the extension).
+std::string FramePath(const std::string& path, int frame) {
+  char num[16];
+  std::snprintf(num, sizeof num, "%05d", frame);
+  size_t slash = path.find_last_of('/'), dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash) || dot == 0 ||
+      (slash != std::string::npos && dot == slash + 1))
+    return path + num;
+  return path.substr(0, dot) + num + path.substr(dot);
+}
+}  // namespace
 
 int RunModel(const std::vector<std::string>& args) {
   ModelOptions options;
@@ -258,6 +290,24 @@ int RunModel(const std::vector<std::string>& args) {
     std::fprintf(stderr, "bspcsg: error: %s\n%s", error.c_str(), kUsage);
     return 2;
   }
+  if (options.animate == 0) return RunParsed(options);
+  // --animate N: N runs with $t = i/N, each output named with its frame number; the worst exit
+  // code wins and every frame is attempted.
+  int worst = 0;
+  for (int i = 0; i < options.animate; ++i) {
+    ModelOptions frame = options;
+    char t[40];
+    std::snprintf(t, sizeof t, "$t=%.17g", double(i) / options.animate);
+    frame.defines.insert(frame.defines.begin(), t);
+    for (std::string& out : frame.outputs)
+      if (out != "-") out = FramePath(out, i);
+    worst = std::max(worst, RunParsed(frame));
+  }
+  return worst;
+}
+
+namespace {
+int RunParsed(const ModelOptions& options) {
   front::SourceManager sources;
   for (const std::string& d : options.includeDirs) sources.AddIncludeDir(d);
   front::Diagnostics diags(&sources);
@@ -356,5 +406,7 @@ int RunModel(const std::vector<std::string>& args) {
   }
   return 0;
 }
+
+}  // namespace
 
 }  // namespace bspcsg::cli

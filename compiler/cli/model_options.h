@@ -5,6 +5,9 @@
 
 namespace bspcsg::cli {
 
+// Largest --animate frame count (each frame is a whole build).
+inline constexpr int kMaxAnimateFrames = 100000;
+
 struct ModelOptions {
   std::string input;                     // the script (.scad / .bspcsg)
   std::vector<std::string> outputs;      // -o FILE, repeatable (none: only run the script)
@@ -27,6 +30,7 @@ struct ModelOptions {
   bool edges = false;                    // --view=edges (PNG)
   std::string colorScheme;               // --colorscheme other than Cornfield (not supported)
   bool hardWarnings = false;             // --hardwarnings: a warning fails the build
+  int animate = 0;                       // --animate N: N frames with $t = i/N (0: off)
 };
 
 // Parses the arguments of RunModel. On a usage error returns false with *error set.

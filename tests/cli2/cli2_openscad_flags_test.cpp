@@ -2,7 +2,7 @@
 // jobs pass: --render/--preview/--csglimit are accepted (every output is the full render),
 // --projection, --view=edges, --viewall/--autocenter change the PNG, --colorscheme other than
 // Cornfield warns, --hardwarnings turns a warning into exit 1 with nothing written, `-o -` is
-// stdout.
+// stdout, --animate writes one file per frame.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -101,6 +101,26 @@ TEST_F(OpenscadFlags, DashOutputIsStdout) {
   r = RunBspcsg(dir_, {dir_ / "bad.scad", "-o", "-", "--export-format", "stl"});
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_EQ(r.out, "");
+}
+
+// --animate N: N builds with $t = i/N (echo as OpenSCAD's), files named out00000.off ...
+TEST_F(OpenscadFlags, AnimateWritesOneFilePerFrame) {
+  WriteText(dir_ / "a.scad", "echo($t);\ntranslate([$t * 10, 0, 0]) cube(1);\n");
+  RunResult r = RunBspcsg(dir_, {dir_ / "a.scad", "--animate", "3", "-o", dir_ / "f.off"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err, "ECHO: 0\nECHO: 0.333333\nECHO: 0.666667\n");
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "f.off"));
+  EXPECT_NE(ReadText(dir_ / "f00000.off").find("\n1 1 1\n"), std::string::npos);
+  EXPECT_NE(ReadText(dir_ / "f00001.off").find("\n4.333333333333333 1 1\n"), std::string::npos);
+  EXPECT_NE(ReadText(dir_ / "f00002.off").find("\n7.666666666666666 1 1\n"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "f00003.off"));
+  r = RunBspcsg(dir_, {dir_ / "a.scad", "--animate=0", "-o", dir_ / "g.off"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
+            "bspcsg: error: --animate needs a frame count from 1 to 100000, not '0'");
+  r = RunBspcsg(dir_, {dir_ / "a.scad", "--animate", "2", "-o", dir_ / "g.off", "-d", dir_ / "g.d"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "g00000.off"));
 }
 
 }  // namespace
