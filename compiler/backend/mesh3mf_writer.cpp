@@ -20,7 +20,8 @@ namespace {
 // Colors are worth writing unless the mesh is all OpenSCAD's default (the 2021.01 exports do
 // not write colors at all).
 bool HasColors(const TriMesh& mesh) {
-  return mesh.materials.size() > 1 || (mesh.materials.size() == 1 && !(mesh.materials[0] == Color{}));
+  return mesh.materials.size() > 1 ||
+         (mesh.materials.size() == 1 && !(mesh.materials[0] == Color{}));
 }
 
 uint32_t MaterialOf(const TriMesh& mesh, size_t t) {
@@ -136,9 +137,8 @@ std::string EncodeAmf(const TriMesh& mesh) {
     for (size_t t = 0; t < mesh.triangles.size(); ++t) {
       if (colors && MaterialOf(mesh, t) != m) continue;
       const auto& tri = mesh.triangles[t];
-      tris += "    <triangle><v1>" + std::to_string(tri[0]) + "</v1><v2>" +
-              std::to_string(tri[1]) + "</v2><v3>" + std::to_string(tri[2]) +
-              "</v3></triangle>\n";
+      tris += "    <triangle><v1>" + std::to_string(tri[0]) + "</v1><v2>" + std::to_string(tri[1]) +
+              "</v2><v3>" + std::to_string(tri[2]) + "</v3></triangle>\n";
     }
     if (tris.empty()) continue;
     s += colors ? "   <volume materialid=\"" + std::to_string(m + 1) + "\">\n" : "   <volume>\n";

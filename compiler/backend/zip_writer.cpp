@@ -11,7 +11,7 @@
 namespace bspcsg::backend {
 namespace {
 
-constexpr uint16_t kDosTime = 0;                     // 00:00:00
+constexpr uint16_t kDosTime = 0;                        // 00:00:00
 constexpr uint16_t kDosDate = (0 << 9) | (1 << 5) | 1;  // 1980-01-01
 constexpr uint16_t kMethodDeflate = 8;
 constexpr uint16_t kVersionNeeded = 20;  // 2.0: deflate

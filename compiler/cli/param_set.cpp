@@ -19,9 +19,15 @@ enum class ParamType { kNumber, kString, kBool, kVector };
 bool LiteralType(const front::Expr& e, ParamType* type) {
   using front::ExprKind;
   switch (e.kind) {
-    case ExprKind::kNumber: *type = ParamType::kNumber; return true;
-    case ExprKind::kString: *type = ParamType::kString; return true;
-    case ExprKind::kBool: *type = ParamType::kBool; return true;
+    case ExprKind::kNumber:
+      *type = ParamType::kNumber;
+      return true;
+    case ExprKind::kString:
+      *type = ParamType::kString;
+      return true;
+    case ExprKind::kBool:
+      *type = ParamType::kBool;
+      return true;
     case ExprKind::kUnary: {  // -5
       const auto& u = static_cast<const front::UnaryExpr&>(e);
       ParamType t;
@@ -37,7 +43,8 @@ bool LiteralType(const front::Expr& e, ParamType* type) {
       *type = ParamType::kVector;
       return true;
     }
-    default: return false;
+    default:
+      return false;
   }
 }
 
@@ -45,12 +52,23 @@ std::string Quote(const std::string& s) {
   std::string q = "\"";
   for (char c : s) {
     switch (c) {
-      case '"': q += "\\\""; break;
-      case '\\': q += "\\\\"; break;
-      case '\n': q += "\\n"; break;
-      case '\t': q += "\\t"; break;
-      case '\r': q += "\\r"; break;
-      default: q += c;
+      case '"':
+        q += "\\\"";
+        break;
+      case '\\':
+        q += "\\\\";
+        break;
+      case '\n':
+        q += "\\n";
+        break;
+      case '\t':
+        q += "\\t";
+        break;
+      case '\r':
+        q += "\\r";
+        break;
+      default:
+        q += c;
     }
   }
   return q + "\"";
@@ -58,8 +76,8 @@ std::string Quote(const std::string& s) {
 
 // The expression text of a JSON value; strings quoted when `asString`, else taken as text.
 bool ExprText(const nlohmann::json& v, bool asString, std::string* out) {
-  if (v.is_string()) return *out = asString ? Quote(v.get<std::string>()) : v.get<std::string>(),
-                            true;
+  if (v.is_string())
+    return *out = asString ? Quote(v.get<std::string>()) : v.get<std::string>(), true;
   if (v.is_boolean()) return *out = v.get<bool>() ? "true" : "false", true;
   if (v.is_number()) {
     double d = v.get<double>();
@@ -96,9 +114,8 @@ bool ParameterSetDefines(const std::string& path, const std::string& name,
     *error = path + ": error: not a valid JSON file";
     return false;
   }
-  const nlohmann::json* sets = doc.is_object() && doc.contains("parameterSets")
-                                   ? &doc["parameterSets"]
-                                   : nullptr;
+  const nlohmann::json* sets =
+      doc.is_object() && doc.contains("parameterSets") ? &doc["parameterSets"] : nullptr;
   if (!sets || !sets->is_object() || !sets->contains(name) || !(*sets)[name].is_object()) {
     std::string names;
     if (sets && sets->is_object())

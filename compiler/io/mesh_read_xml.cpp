@@ -117,7 +117,7 @@ std::map<std::string, std::string> Unzip(std::string_view d) {
 
 struct XmlEvent {
   enum Kind { kStart, kEnd, kText, kDone } kind = kDone;
-  std::string_view name;                                         // local name (prefix dropped)
+  std::string_view name;                                             // local name (prefix dropped)
   std::vector<std::pair<std::string_view, std::string_view>> attrs;  // local names, raw values
   std::string_view text;
   bool selfClosing = false;
@@ -149,8 +149,7 @@ class XmlScanner {
         pos_ = lt;
         return e;
       }
-      if (Skip("<?", "?>") || Skip("<!--", "-->") || Skip("<![CDATA[", "]]>") ||
-          Skip("<!", ">"))
+      if (Skip("<?", "?>") || Skip("<!--", "-->") || Skip("<![CDATA[", "]]>") || Skip("<!", ">"))
         continue;
       bool end = s_.substr(pos_, 2) == "</";
       pos_ += end ? 2 : 1;
@@ -159,7 +158,8 @@ class XmlScanner {
       if (e.name.empty()) Fail("malformed XML (line " + std::to_string(Line()) + ")");
       for (;;) {
         Blank();
-        if (pos_ >= s_.size()) Fail("malformed XML: unterminated tag <" + std::string(e.name) + ">");
+        if (pos_ >= s_.size())
+          Fail("malformed XML: unterminated tag <" + std::string(e.name) + ">");
         if (s_[pos_] == '>') {
           ++pos_;
           break;
@@ -193,13 +193,14 @@ class XmlScanner {
   bool Skip(std::string_view open, std::string_view close) {
     if (s_.substr(pos_, open.size()) != open) return false;
     size_t at = s_.find(close, pos_ + open.size());
-    if (at == std::string_view::npos) Fail("malformed XML: unterminated '" + std::string(open) + "'");
+    if (at == std::string_view::npos)
+      Fail("malformed XML: unterminated '" + std::string(open) + "'");
     pos_ = at + close.size();
     return true;
   }
   void Blank() {
-    while (pos_ < s_.size() && (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\n' ||
-                                s_[pos_] == '\r'))
+    while (pos_ < s_.size() &&
+           (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\n' || s_[pos_] == '\r'))
       ++pos_;
   }
   std::string_view Name() {
@@ -271,11 +272,14 @@ void ParseModel(std::string_view xml, PolyMesh* mesh) {
   size_t base = 0, count = 0;
   for (XmlEvent e = x.Next(); e.kind != XmlEvent::kDone; e = x.Next()) {
     if (e.kind != XmlEvent::kStart) continue;
-    if (e.name == "model") sawModel = true;
-    else if (e.name == "mesh") base = mesh->vertices.size(), count = 0;
+    if (e.name == "model")
+      sawModel = true;
+    else if (e.name == "mesh")
+      base = mesh->vertices.size(), count = 0;
     else if (e.name == "vertex") {
       if (!Has(e, "x") || !Has(e, "y") || !Has(e, "z")) Fail("a <vertex> without x, y, z");
-      mesh->vertices.push_back({Number(Attr(e, "x"), "a <vertex>"), Number(Attr(e, "y"), "a <vertex>"),
+      mesh->vertices.push_back({Number(Attr(e, "x"), "a <vertex>"),
+                                Number(Attr(e, "y"), "a <vertex>"),
                                 Number(Attr(e, "z"), "a <vertex>")});
       ++count;
     } else if (e.name == "triangle") {
@@ -331,10 +335,14 @@ void ParseAmf(std::string_view data, PolyMesh* mesh) {
   bool gotV[3] = {false, false, false};
   for (XmlEvent e = x.Next(); e.kind != XmlEvent::kDone; e = x.Next()) {
     if (e.kind == XmlEvent::kStart) {
-      if (e.name == "amf") sawAmf = true;
-      else if (e.name == "mesh") base = mesh->vertices.size(), count = 0;
-      else if (e.name == "coordinates") got[0] = got[1] = got[2] = false;
-      else if (e.name == "triangle") gotV[0] = gotV[1] = gotV[2] = false;
+      if (e.name == "amf")
+        sawAmf = true;
+      else if (e.name == "mesh")
+        base = mesh->vertices.size(), count = 0;
+      else if (e.name == "coordinates")
+        got[0] = got[1] = got[2] = false;
+      else if (e.name == "triangle")
+        gotV[0] = gotV[1] = gotV[2] = false;
       field = e.name;
     } else if (e.kind == XmlEvent::kText) {
       int k = field == "x" ? 0 : field == "y" ? 1 : field == "z" ? 2 : -1;

@@ -43,7 +43,8 @@ std::map<std::string, std::string> Unzip(const std::string& zip) {
     std::string data(size, '\0');
     z_stream z{};
     EXPECT_EQ(inflateInit2(&z, -15), Z_OK);
-    z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(zip.data() + at + 30 + nameLength + extra));
+    z.next_in =
+        reinterpret_cast<Bytef*>(const_cast<char*>(zip.data() + at + 30 + nameLength + extra));
     z.avail_in = packed;
     z.next_out = reinterpret_cast<Bytef*>(data.data());
     z.avail_out = size;
@@ -96,7 +97,8 @@ TEST(Mesh3mf, ColorsBecomeBaseMaterials) {
             std::string::npos)
       << x;
   EXPECT_NE(x.find("<triangle v1=\"0\" v2=\"2\" v3=\"1\"/>\n"), std::string::npos);
-  EXPECT_NE(x.find("<triangle v1=\"0\" v2=\"1\" v3=\"3\" pid=\"1\" p1=\"1\"/>\n"), std::string::npos);
+  EXPECT_NE(x.find("<triangle v1=\"0\" v2=\"1\" v3=\"3\" pid=\"1\" p1=\"1\"/>\n"),
+            std::string::npos);
   std::string amf = EncodeAmf(m);
   EXPECT_NE(amf.find("   <volume materialid=\"2\">\n"
                      "    <triangle><v1>0</v1><v2>1</v2><v3>3</v3></triangle>\n"

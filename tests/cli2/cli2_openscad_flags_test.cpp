@@ -55,8 +55,8 @@ TEST_F(OpenscadFlags, BadProjectionOrViewIsAUsageError) {
 }
 
 TEST_F(OpenscadFlags, OtherColorschemeWarns) {
-  RunResult r = RunBspcsg(dir_, {dir_ / "c.scad", "-o", dir_ / "x.png", "--imgsize=8,8",
-                                 "--colorscheme=Tomorrow"});
+  RunResult r = RunBspcsg(
+      dir_, {dir_ / "c.scad", "-o", dir_ / "x.png", "--imgsize=8,8", "--colorscheme=Tomorrow"});
   EXPECT_EQ(r.exitCode, 0);
   EXPECT_EQ(r.err, (dir_ / "c.scad") +
                        ": warning: --colorscheme=Tomorrow is not supported; Cornfield is used\n");
@@ -118,7 +118,8 @@ TEST_F(OpenscadFlags, AnimateWritesOneFilePerFrame) {
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
             "bspcsg: error: --animate needs a frame count from 1 to 100000, not '0'");
-  r = RunBspcsg(dir_, {dir_ / "a.scad", "--animate", "2", "-o", dir_ / "g.off", "-d", dir_ / "g.d"});
+  r = RunBspcsg(dir_,
+                {dir_ / "a.scad", "--animate", "2", "-o", dir_ / "g.off", "-d", dir_ / "g.d"});
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_FALSE(std::filesystem::exists(dir_ / "g00000.off"));
 }

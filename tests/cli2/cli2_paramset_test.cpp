@@ -43,21 +43,21 @@ TEST_F(ParamSet, StringValuesAreTypedByTheDefault) {
   RunResult r = RunBspcsg(dir_, {dir_ / "box.scad", "-p", dir_ / "box.json", "-P", "big"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const std::string json = dir_ / "box.json";
-  EXPECT_EQ(r.err,
-            json + ": warning: parameter set 'big': 'nope' is not a parameter of the model (a "
-                   "top-level assignment of a literal); ignored\n" +
-                json + ": warning: parameter set 'big': 'other' is not a parameter of the model "
+  EXPECT_EQ(r.err, json +
+                       ": warning: parameter set 'big': 'nope' is not a parameter of the model (a "
+                       "top-level assignment of a literal); ignored\n" +
+                       json +
+                       ": warning: parameter set 'big': 'other' is not a parameter of the model "
                        "(a top-level assignment of a literal); ignored\n"
                        "ECHO: width = 25, label = \"hello \"world\"\", hollow = true, size = "
                        "[4, 5, 6], other = 50\n");
 }
 
 TEST_F(ParamSet, JsonTypedValuesAndDefineWins) {
-  RunResult r = RunBspcsg(dir_, {dir_ / "box.scad", "-p", dir_ / "box.json", "-P", "typed",
-                                 "-D", "width=3", "-o", dir_ / "b.off", "-d", dir_ / "b.d"});
+  RunResult r = RunBspcsg(dir_, {dir_ / "box.scad", "-p", dir_ / "box.json", "-P", "typed", "-D",
+                                 "width=3", "-o", dir_ / "b.off", "-d", dir_ / "b.d"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_EQ(r.err,
-            "ECHO: width = 3, label = \"x\", hollow = false, size = [7, 8, 9], other = 6\n");
+  EXPECT_EQ(r.err, "ECHO: width = 3, label = \"x\", hollow = false, size = [7, 8, 9], other = 6\n");
   // The box is 3 x 8 x 9: its OFF has those extents.
   EXPECT_NE(ReadText(dir_ / "b.off").find("\n3 8 9\n"), std::string::npos);
   std::string d = ReadText(dir_ / "b.d");
@@ -65,11 +65,12 @@ TEST_F(ParamSet, JsonTypedValuesAndDefineWins) {
 }
 
 TEST_F(ParamSet, MissingSetNamesTheSets) {
-  RunResult r = RunBspcsg(dir_, {dir_ / "box.scad", "-p", dir_ / "box.json", "-P", "none",
-                                 "-o", dir_ / "n.stl"});
+  RunResult r = RunBspcsg(
+      dir_, {dir_ / "box.scad", "-p", dir_ / "box.json", "-P", "none", "-o", dir_ / "n.stl"});
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_EQ(r.err, (dir_ / "box.json") + ": error: no parameter set 'none' (it has 'big', "
-                                          "'typed')\n");
+  EXPECT_EQ(r.err, (dir_ / "box.json") +
+                       ": error: no parameter set 'none' (it has 'big', "
+                       "'typed')\n");
   EXPECT_FALSE(std::filesystem::exists(dir_ / "n.stl"));
 }
 

@@ -43,7 +43,8 @@ std::string OneEntryZip(const std::string& name, const std::string& packed, uint
   };
   Put32(&z, 0x04034b50), common(&z), z += name, z += packed;
   Put32(&central, 0x02014b50), Put16(&central, 20), common(&central);
-  Put16(&central, 0), Put16(&central, 0), Put16(&central, 0), Put32(&central, 0), Put32(&central, 0);
+  Put16(&central, 0), Put16(&central, 0), Put16(&central, 0), Put32(&central, 0),
+      Put32(&central, 0);
   central += name;
   uint32_t at = uint32_t(z.size());
   z += central;
