@@ -112,6 +112,11 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o, st
     } else if (a.rfind("-o", 0) == 0) {
       if (!value("-o", &v)) return false;
       o->outputs.push_back(v);
+    } else if (a == "-s" || a == "-x") {  // OpenSCAD's deprecated STL / DXF output options
+      if (!value(a.c_str(), &v)) return false;
+      std::fprintf(stderr, "bspcsg: warning: %s is deprecated (as in OpenSCAD); use -o %s\n",
+                   a.c_str(), v.c_str());
+      o->outputs.push_back(v);
     } else if (a.rfind("-D", 0) == 0) {
       if (!value("-D", &v)) return false;
       o->defines.push_back(v);

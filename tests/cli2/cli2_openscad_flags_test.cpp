@@ -124,5 +124,19 @@ TEST_F(OpenscadFlags, AnimateWritesOneFilePerFrame) {
   EXPECT_FALSE(std::filesystem::exists(dir_ / "g00000.off"));
 }
 
+// OpenSCAD's deprecated -s FILE.stl / -x FILE.dxf still work (with its deprecation warning).
+TEST_F(OpenscadFlags, DeprecatedStlAndDxfOptions) {
+  RunResult r = RunBspcsg(dir_, {dir_ / "c.scad", "-s", dir_ / "old.stl"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(r.err, "bspcsg: warning: -s is deprecated (as in OpenSCAD); use -o " +
+                       (dir_ / "old.stl") + "\n");
+  ASSERT_EQ(RunBspcsg(dir_, {dir_ / "c.scad", "-o", dir_ / "new.stl"}).exitCode, 0);
+  EXPECT_TRUE(ReadText(dir_ / "old.stl") == ReadText(dir_ / "new.stl"));
+  WriteText(dir_ / "sq.scad", "square(2);\n");
+  r = RunBspcsg(dir_, {dir_ / "sq.scad", "-x", dir_ / "old.dxf"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(ReadText(dir_ / "old.dxf").substr(0, 22), "  0\nSECTION\n  2\nBLOCKS");
+}
+
 }  // namespace
 }  // namespace bspcsg::testing
