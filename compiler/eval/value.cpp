@@ -149,8 +149,16 @@ bool Value::operator==(const Value& o) const {
         if (!(a[i] == b[i])) return false;
       return true;
     }
-    case Type::kRange:
-      return AsRange() == o.AsRange();
+    case Type::kRange: {
+      // OpenSCAD 2021.01 (RangeType::operator==): two empty ranges are equal (NaN parts or a
+      // step pointing away, so [0:NAN:INF] == itself), otherwise begin, step and the number
+      // of values must agree ([0:1:3] == [0:1:3.5]).
+      const Range& x = AsRange();
+      const Range& y = o.AsRange();
+      uint32_t n = x.Count(), m = y.Count();
+      if (n == 0 || m == 0) return n == m;
+      return ptr_ == o.ptr_ || (x.begin == y.begin && x.step == y.step && n == m);
+    }
     case Type::kFunction:
       return ptr_ == o.ptr_;
   }
@@ -174,10 +182,13 @@ size_t Value::Hash() const {
       for (const Value& v : AsVector()) mix(v.Hash());
       break;
     case Type::kRange: {
+      // Consistent with operator==: empty ranges alike, else begin, step and count.
       const Range& r = AsRange();
-      mix(std::hash<double>()(r.begin));
-      mix(std::hash<double>()(r.step));
-      mix(std::hash<double>()(r.end));
+      uint32_t n = r.Count();
+      mix(n);
+      if (n == 0) break;
+      mix(std::hash<double>()(r.begin == 0 ? 0.0 : r.begin));
+      mix(std::hash<double>()(r.step == 0 ? 0.0 : r.step));
       break;
     }
     case Type::kFunction:
