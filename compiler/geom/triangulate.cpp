@@ -214,6 +214,23 @@ void ClipEars(Ring& r, int start, std::vector<Tri>* out) {
   } while (n != start);
   // Sorted by x, so an ear test only visits the reflex nodes inside its x-range.
   std::sort(reflex.begin(), reflex.end(), [&](int u, int v) { return r.P(u) < r.P(v); });
+  // Nodes sharing their point with another node (hole bridges' copies, a hole touching its
+  // outer, pinches): the ear test skips points on the ear's corners, so these are checked
+  // apart: the ring must not leave such a node into the ear's interior.
+  std::vector<int> twins;
+  {
+    std::vector<int> all;
+    n = start;
+    do {
+      all.push_back(n);
+      n = r.next[n];
+    } while (n != start);
+    std::sort(all.begin(), all.end(), [&](int u, int v) { return r.P(u) < r.P(v); });
+    for (size_t i = 0; i < all.size(); ++i)
+      if ((i > 0 && Same(r.P(all[i]), r.P(all[i - 1]))) ||
+          (i + 1 < all.size() && Same(r.P(all[i]), r.P(all[i + 1]))))
+        twins.push_back(all[i]);
+  }
   auto isEar = [&](int b) {
     int a = r.prev[b], c = r.next[b];
     const Vec2 &pa = r.P(a), &pb = r.P(b), &pc = r.P(c);
@@ -229,6 +246,23 @@ void ClipEars(Ring& r, int start, std::vector<Tri>* out) {
       if (pp[1] < minY || pp[1] > maxY) continue;
       if (Same(pp, pa) || Same(pp, pb) || Same(pp, pc)) continue;
       if (InTriangle(pa, pb, pc, pp)) return false;
+    }
+    // Strictly inside the ear's angle at corner x (between the edges to y and z, y → x → z
+    // counter-clockwise)?
+    auto intoAngle = [](const Vec2& y, const Vec2& x, const Vec2& z, const Vec2& q) {
+      return pred::Orient2d(y, x, q) > 0 && pred::Orient2d(x, z, q) > 0;
+    };
+    const Vec2* corner[3][3] = {{&pc, &pa, &pb}, {&pa, &pb, &pc}, {&pb, &pc, &pa}};
+    for (auto& k : corner) {
+      // twins is sorted by point: visit only the nodes at this corner.
+      auto lo = std::lower_bound(twins.begin(), twins.end(), *k[1],
+                                 [&](int u, const Vec2& x) { return r.P(u) < x; });
+      for (auto it = lo; it != twins.end() && Same(r.P(*it), *k[1]); ++it) {
+        int p = *it;
+        if (removed[p] || p == a || p == b || p == c) continue;
+        for (int q : {r.prev[p], r.next[p]})
+          if (intoAngle(*k[0], *k[1], *k[2], r.P(q))) return false;
+      }
     }
     return true;
   };
@@ -261,18 +295,83 @@ void ClipEars(Ring& r, int start, std::vector<Tri>* out) {
   if (count == 3) out->push_back({r.vert[r.prev[cur]], r.vert[cur], r.vert[r.next[cur]]});
 }
 
+
+// Splits a ring that touches itself (two of its vertices coincide: a pinch, as Clipper emits
+// for a pentagram's points or shapes meeting at a corner) into simple loops at the pinch
+// points. Ear clipping assumes a simple ring: at a pinch the second copy of the vertex does
+// not block an ear (coincident points are skipped for the hole bridges' copies), so the
+// ring's leftover needles were clipped into a folded pair of triangles over the gap between
+// the points (linear_extrude of a pentagram gained slivers of its bounding box).
+double LoopArea(const std::vector<Vec2>& pts, const std::vector<uint32_t>& ring) {
+  double a = 0;
+  for (size_t i = 0, n = ring.size(); i < n; ++i) {
+    const Vec2& p = pts[ring[i]];
+    const Vec2& q = pts[ring[(i + 1) % n]];
+    a += p[0] * q[1] - q[0] * p[1];
+  }
+  return a / 2;
+}
+
+// Splits a ring that touches itself (two of its vertices coincide: a pinch, as Clipper emits
+// for a pentagram's points or shapes meeting at a corner) into separate loops at the pinch
+// points where both loops keep the ring's orientation (two outers meeting at a corner). Ear
+// clipping assumes a simple ring: at such a pinch the ring's leftover needles were clipped
+// into a folded pair of triangles over the gap between the points (linear_extrude of a
+// pentagram gained slivers of its bounding box). A loop of the other orientation (a hole
+// touching its outer at a corner) stays in the ring, which is then weakly simple, as after a
+// hole bridge.
+void SplitPinches(const std::vector<Vec2>& pts, std::vector<uint32_t> ring,
+                  std::vector<std::vector<uint32_t>>* out) {
+  // Positions in the ring sorted by point: equal points are adjacent (usually there are none).
+  std::vector<size_t> order(ring.size());
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::sort(order.begin(), order.end(), [&](size_t u, size_t v) {
+    return pts[ring[u]] < pts[ring[v]] || (pts[ring[u]] == pts[ring[v]] && u < v);
+  });
+  double whole = 0;
+  for (size_t g = 0; g < order.size();) {
+    size_t e = g + 1;
+    while (e < order.size() && Same(pts[ring[order[g]]], pts[ring[order[e]]])) ++e;
+    for (size_t x = g; x < e; ++x)
+      for (size_t y = x + 1; y < e; ++y) {
+        size_t i = order[x], j = order[y];  // i < j
+        if (whole == 0) whole = LoopArea(pts, ring);
+        std::vector<uint32_t> inner(ring.begin() + i, ring.begin() + j);
+        std::vector<uint32_t> rest(ring.begin(), ring.begin() + i);
+        rest.insert(rest.end(), ring.begin() + j, ring.end());
+        double ai = LoopArea(pts, inner), ar = LoopArea(pts, rest);
+        if ((ai > 0) != (whole > 0) || (ar > 0) != (whole > 0) || ai == 0 || ar == 0) continue;
+        SplitPinches(pts, std::move(inner), out);
+        SplitPinches(pts, std::move(rest), out);
+        return;
+      }
+    g = e;
+  }
+  out->push_back(std::move(ring));
+}
+
 }  // namespace
 
 std::vector<Tri> TriangulateShape(const Polygon2d& shape) {
   std::vector<Vec2> pts;
-  std::vector<std::vector<uint32_t>> ids(shape.outlines.size());
-  std::vector<double> area(shape.outlines.size());
+  std::vector<std::vector<uint32_t>> ids;
+  std::vector<double> area;
+  std::vector<std::vector<Vec2>> loops;  // each loop's points (for the hole containment test)
   for (size_t o = 0; o < shape.outlines.size(); ++o) {
+    std::vector<uint32_t> ring;
     for (const Vec2& v : shape.outlines[o].vertices) {
-      ids[o].push_back(static_cast<uint32_t>(pts.size()));
+      ring.push_back(static_cast<uint32_t>(pts.size()));
       pts.push_back(v);
     }
-    area[o] = SignedArea(shape.outlines[o]);
+    std::vector<std::vector<uint32_t>> parts;
+    SplitPinches(pts, std::move(ring), &parts);
+    for (auto& part : parts) {
+      area.push_back(parts.size() == 1 ? SignedArea(shape.outlines[o]) : LoopArea(pts, part));
+      std::vector<Vec2> lp;
+      for (uint32_t v : part) lp.push_back(pts[v]);
+      loops.push_back(std::move(lp));
+      ids.push_back(std::move(part));
+    }
   }
   std::vector<size_t> outers, holes;
   for (size_t o = 0; o < ids.size(); ++o) {
@@ -285,9 +384,9 @@ std::vector<Tri> TriangulateShape(const Polygon2d& shape) {
     size_t best = SIZE_MAX;
     for (size_t o : outers) {
       if (area[o] < -area[h]) continue;
-      const auto& poly = shape.outlines[o].vertices;
+      const auto& poly = loops[o];
       bool inside = true;
-      for (const Vec2& v : shape.outlines[h].vertices)
+      for (const Vec2& v : loops[h])
         if (PointInOutline(v, poly) < 0) {
           inside = false;
           break;

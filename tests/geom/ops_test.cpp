@@ -305,3 +305,34 @@ TEST(Hull3D, ShuffledGridWithInexactSteps) {
   ExpectClosed(h.value);
   EXPECT_NEAR(Volume(h.value), 1.0, 1e-12);
 }
+
+// Outlines that touch themselves at a vertex (Clipper's even-odd output for a pentagram; a
+// hole meeting its outer at one corner): no folded (negative) or overlapping triangles, the
+// triangles cover exactly the outline's area, and the extrusion's volume is that area.
+TEST(Triangulate, PinchedOutlines) {
+  auto check = [](const std::vector<Vec2>& ring, double want) {
+    Polygon2d s;
+    s.outlines.push_back(Outline2d{ring, true});
+    s.sanitized = true;
+    auto tris = TriangulateShape(s);
+    double area = 0;
+    for (const auto& t : tris) {
+      const Vec2 &a = ring[t[0]], &b = ring[t[1]], &c = ring[t[2]];
+      double ar = ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])) / 2;
+      EXPECT_GE(ar, 0) << a[0] << "," << a[1] << " " << b[0] << "," << b[1] << " " << c[0] << "," << c[1];
+      area += ar;
+    }
+    EXPECT_NEAR(area, want, 1e-9);
+    LinearExtrudeParams p;
+    p.height = 1;
+    auto m = LinearExtrude(s, p);
+    ASSERT_TRUE(m.Ok());
+    EXPECT_NEAR(Volume(m.value), want, 1e-9);
+  };
+  // Two points of a pentagram meeting at (-5.729..., 0).
+  check({{-1.7705078125, -5.449066162109375}, {-5.7294921875, 0}, {-1.7705078125, 5.449066162109375},
+         {-12.13525390625, 8.8167724609375}, {-5.7294921875, 0}, {-12.13525390625, -8.8167724609375}},
+        69.81088383495808);
+  // A square with a triangular hole touching its top edge at (4, 8).
+  check({{8, 8}, {4, 8}, {6, 4}, {2, 4}, {4, 8}, {0, 8}, {0, 0}, {8, 0}}, 64 - 8);
+}
