@@ -729,6 +729,10 @@ Value Interpreter::CallUserBody(const FunctionDefStmt* def, const Closure* closu
   } guard{depth_};
   // Keeps closures alive while their body runs (a tail call may replace the callee).
   ClosurePtr keepClosure;
+  // A tail call replaces the frame, but the callee must still see, dynamically, the special
+  // variables of the frames it replaces (function f($x) = g(); with g() reading $x, or
+  // let($z = 3) g()): they are carried in one scope between the callee and the caller.
+  ScopePtr carrier;
   int tailCalls = 0;
   for (;;) {
     if (unwinding_) return Value();
@@ -736,7 +740,7 @@ Value Interpreter::CallUserBody(const FunctionDefStmt* def, const Closure* closu
     const Expr* body = def ? def->body.get() : closure->lit->body.get();
     auto scope = std::make_shared<Scope>();
     scope->parent = defScope;
-    scope->caller = caller.get();
+    scope->caller = carrier ? carrier.get() : caller.get();
     BindParams(params, args, defScope, *scope, loc);
     ScopePtr cur = scope;
     // Walk the body while it is a tail position form; a final user call loops.
@@ -804,6 +808,25 @@ Value Interpreter::CallUserBody(const FunctionDefStmt* def, const Closure* closu
                          ")");
     }
     args = EvalArgs(call.args, cur);
+    {
+      std::vector<std::pair<Symbol, Value>> dyn;
+      for (const Scope* d = cur.get(); d && d != caller.get(); d = d->Dynamic())
+        for (const auto& [name, v] : d->vars) {
+          if (!name.IsSpecial()) continue;
+          bool shadowed = false;
+          for (const auto& e : dyn) shadowed = shadowed || e.first == name;
+          if (!shadowed) dyn.emplace_back(name, v);
+        }
+      if (dyn.empty()) {
+        carrier.reset();
+      } else {
+        auto next = std::make_shared<Scope>();
+        next->caller = caller.get();
+        next->parent = caller;
+        for (auto& e : dyn) next->Set(e.first, std::move(e.second));
+        carrier = std::move(next);
+      }
+    }
     loc = call.loc;
     def = nextDef;
     if (nextClosure) {
