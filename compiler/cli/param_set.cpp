@@ -75,25 +75,36 @@ std::string Quote(const std::string& s) {
 }
 
 // The expression text of a JSON value; strings quoted when `asString`, else taken as text.
-bool ExprText(const nlohmann::json& v, bool asString, std::string* out) {
-  if (v.is_string())
-    return *out = asString ? Quote(v.get<std::string>()) : v.get<std::string>(), true;
-  if (v.is_boolean()) return *out = v.get<bool>() ? "true" : "false", true;
+// Appends the expression text of a JSON value to *out (one string for the whole value: nested
+// arrays are not copied level by level). Arrays deeper than kMaxValueNesting are refused (the
+// language's own nesting limit is lower still).
+constexpr int kMaxValueNesting = 1000;
+bool ExprText(const nlohmann::json& v, bool asString, std::string* out, int depth = 0) {
+  if (v.is_string()) {
+    *out += asString ? Quote(v.get<std::string>()) : v.get<std::string>();
+    return true;
+  }
+  if (v.is_boolean()) {
+    *out += v.get<bool>() ? "true" : "false";
+    return true;
+  }
   if (v.is_number()) {
     double d = v.get<double>();
     if (!std::isfinite(d)) return false;
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.17g", d);
-    return *out = buf, true;
+    *out += buf;
+    return true;
   }
   if (v.is_array()) {
-    std::string s = "[";
+    if (depth >= kMaxValueNesting) return false;
+    *out += '[';
     for (size_t i = 0; i < v.size(); ++i) {
-      std::string x;
-      if (!ExprText(v[i], v[i].is_string(), &x)) return false;
-      s += (i ? ", " : "") + x;
+      if (i) *out += ", ";
+      if (!ExprText(v[i], v[i].is_string(), out, depth + 1)) return false;
     }
-    return *out = s + "]", true;
+    *out += ']';
+    return true;
   }
   return false;  // null, objects
 }
@@ -150,7 +161,8 @@ bool ParameterSetDefines(const std::string& path, const std::string& name,
     std::string text;
     if (!ExprText(it.value(), p->second == ParamType::kString, &text)) {
       *error = path + ": error: parameter set '" + name + "': the value of '" + it.key() +
-               "' is not a string, number, boolean or array";
+               "' is not a string, number, boolean or array (nested at most " +
+               std::to_string(kMaxValueNesting) + " deep)";
       return false;
     }
     defines->push_back(it.key() + "=" + text);

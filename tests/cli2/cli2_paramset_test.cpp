@@ -110,5 +110,18 @@ TEST_F(ParamSet, BatchBuildTakesTheSetAndRefusesOneDepfile) {
   EXPECT_FALSE(std::filesystem::exists(dir_ / "out2"));
 }
 
+// A JSON array nested a million deep is refused in linear time (its text was once built level by
+// level: quadratic, minutes for 5 million).
+TEST_F(ParamSet, DeeplyNestedArrayIsRefused) {
+  const size_t n = 1000000;
+  WriteText(dir_ / "deep.json", "{\"parameterSets\": {\"s\": {\"size\": " + std::string(n, '[') +
+                                    std::string(n, ']') + "}}}");
+  RunResult r = RunBspcsg(dir_, {dir_ / "box.scad", "-p", dir_ / "deep.json", "-P", "s"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err, (dir_ / "deep.json") +
+                       ": error: parameter set 's': the value of 'size' is not a string, number, "
+                       "boolean or array (nested at most 1000 deep)\n");
+}
+
 }  // namespace
 }  // namespace bspcsg::testing
