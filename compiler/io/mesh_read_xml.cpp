@@ -20,6 +20,7 @@ namespace bspcsg::io {
 namespace {
 
 constexpr uint64_t kMaxInflatedBytes = uint64_t(4) << 30;  // as kMaxFileBytes for plain files
+constexpr uint64_t kMaxDeflateRatio = 1032;  // deflate's largest expansion (258 bytes in 2 bits)
 
 [[noreturn]] void Fail(std::string message) { throw ParseError{0, std::move(message)}; }
 
@@ -93,6 +94,9 @@ std::map<std::string, std::string> Unzip(std::string_view d) {
     } else if (method == 8) {
       if (size > kMaxInflatedBytes || packed > 0xffffffffu)
         Fail("ZIP entry '" + name + "' is larger than 4 GiB");
+      // Deflate expands at most ~1032:1, so a larger declared size is a lie: refused before
+      // anything is allocated (a 100-byte file must not claim 4 GiB of memory).
+      if (size > packed * kMaxDeflateRatio + 1024) Fail("corrupt ZIP entry '" + name + "'");
       out.resize(size_t(size));
       z_stream z{};
       if (inflateInit2(&z, -15) != Z_OK) Fail("zlib inflate failed");

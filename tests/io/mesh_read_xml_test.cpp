@@ -185,6 +185,11 @@ TEST(Read3mf, HostileFilesGiveOneErrorLine) {
   std::string zeros(10 << 20, '\0');
   expect(OneEntryZip("3D/3dmodel.model", Deflated(zeros), 8, 100, Crc(zeros)),
          "corrupt ZIP entry '3D/3dmodel.model'");
+  // A tiny entry that claims 4 GB: refused before any allocation (deflate expands <= 1032:1).
+  expect(OneEntryZip("3D/3dmodel.model", Deflated(model), 8, 0xfffffff0u, Crc(model)),
+         "corrupt ZIP entry '3D/3dmodel.model'");
+  expect(OneEntryZip("3D/3dmodel.model", Deflated(model), 8, 1u << 30, Crc(model)),
+         "corrupt ZIP entry '3D/3dmodel.model'");
   expect(OneEntryZip("3D/3dmodel.model", model, 12, uint32_t(model.size()), Crc(model)),
          "ZIP entry '3D/3dmodel.model' uses compression method 12 (only stored and deflate are "
          "supported)");
