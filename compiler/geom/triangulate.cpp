@@ -380,10 +380,25 @@ std::vector<Tri> TriangulateShape(const Polygon2d& shape) {
   }
   // Each hole belongs to the smallest outer that no hole vertex lies strictly outside of.
   std::vector<std::vector<size_t>> holesOf(ids.size());
+  // Bounding boxes: an outer whose box does not hold the hole's box cannot hold the hole (text
+  // has thousands of outlines; the point tests alone were quadratic in them).
+  std::vector<std::array<double, 4>> box(loops.size());
+  for (size_t o = 0; o < loops.size(); ++o) {
+    box[o] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (const Vec2& v : loops[o]) {
+      box[o][0] = std::min(box[o][0], v[0]);
+      box[o][1] = std::min(box[o][1], v[1]);
+      box[o][2] = std::max(box[o][2], v[0]);
+      box[o][3] = std::max(box[o][3], v[1]);
+    }
+  }
   for (size_t h : holes) {
     size_t best = SIZE_MAX;
     for (size_t o : outers) {
       if (area[o] < -area[h]) continue;
+      if (box[h][0] < box[o][0] || box[h][1] < box[o][1] || box[h][2] > box[o][2] ||
+          box[h][3] > box[o][3])
+        continue;
       const auto& poly = loops[o];
       bool inside = true;
       for (const Vec2& v : loops[h])
