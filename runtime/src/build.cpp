@@ -24,6 +24,8 @@ constexpr size_t kPoolLists = 8;       // spent face lists kept for reuse ...
 constexpr size_t kPoolMaxFaces = 4096; // ... when they hold at most this many faces
 
 struct Builder {
+  Builder(Core& c, Heuristic h, uint64_t seed, double s)
+      : core(c), heuristic(h), rng(seed), splinter(s) {}
   Core& core;
   Heuristic heuristic;
   uint64_t rng;
@@ -259,7 +261,7 @@ struct Builder {
 NodeId BuildBsp(Core& core, std::vector<Poly> polys, Heuristic heuristic, uint64_t seed,
                 double splinter) {
   if (polys.empty()) return kOut;
-  Builder b{core, heuristic, seed | 1, splinter};
+  Builder b(core, heuristic, seed | 1, splinter);
   return b.Build(polys, 0);
 }
 
