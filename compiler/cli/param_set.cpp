@@ -8,6 +8,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "front/ast_dump.h"
 #include "front/parser.h"
 
 namespace bspcsg::cli {
@@ -48,32 +49,6 @@ bool LiteralType(const front::Expr& e, ParamType* type) {
   }
 }
 
-std::string Quote(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"':
-        q += "\\\"";
-        break;
-      case '\\':
-        q += "\\\\";
-        break;
-      case '\n':
-        q += "\\n";
-        break;
-      case '\t':
-        q += "\\t";
-        break;
-      case '\r':
-        q += "\\r";
-        break;
-      default:
-        q += c;
-    }
-  }
-  return q + "\"";
-}
-
 // The expression text of a JSON value; strings quoted when `asString`, else taken as text.
 // Appends the expression text of a JSON value to *out (one string for the whole value: nested
 // arrays are not copied level by level). Arrays deeper than kMaxValueNesting are refused (the
@@ -81,7 +56,7 @@ std::string Quote(const std::string& s) {
 constexpr int kMaxValueNesting = 1000;
 bool ExprText(const nlohmann::json& v, bool asString, std::string* out, int depth = 0) {
   if (v.is_string()) {
-    *out += asString ? Quote(v.get<std::string>()) : v.get<std::string>();
+    *out += asString ? front::QuoteString(v.get<std::string>()) : v.get<std::string>();
     return true;
   }
   if (v.is_boolean()) {
