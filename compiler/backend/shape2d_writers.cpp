@@ -1,9 +1,10 @@
 // shape2d_writers.cpp — a 2D top-level object as SVG or DXF, the files OpenSCAD users export a
 // 2D design to (laser cutters, CNC, drawings). The same structure as OpenSCAD 2021.01's:
-// SVG one <path> of every outline ("M x,-y L ... z", y up as in the model, units mm), DXF an
-// R12 file: empty BLOCKS, one LINE per outline edge on layer 0 (OpenSCAD adds an OBJECTS
-// section, which R12 does not have; ezdxf's audit removes it). Coordinates are written
-// in the shortest form that reads back to the same double (OpenSCAD's 6 digits lose geometry).
+// SVG one <path> of every outline ("M x,-y L ... z", y up as in the model, units mm, the page
+// the bounding box widened to whole mm), DXF an R12 file: empty BLOCKS, one LINE per outline
+// edge on layer 0 (OpenSCAD adds an OBJECTS section, which R12 does not have; ezdxf's audit
+// removes it). Coordinates are written in the shortest form that reads back to the same double
+// (OpenSCAD's 6 digits lose geometry).
 #include <cmath>
 #include <string>
 
@@ -40,6 +41,9 @@ std::string EncodeSvg(const std::vector<Outline2>& outlines) {
         hi[k] = first || p[k] > hi[k] ? p[k] : hi[k];
         if (k == 1) first = false;
       }
+  // The page is the bounding box widened to whole millimetres, as OpenSCAD's: its import()
+  // places a file by the page, so only this reads back where the shape was.
+  for (int k = 0; k < 2; ++k) lo[k] = std::floor(lo[k]), hi[k] = std::ceil(hi[k]);
   std::string s =
       "<?xml version=\"1.0\" standalone=\"no\"?>\n"
       "<!DOCTYPE svg PUBLIC \"-//W3C//DTD SVG 1.1//EN\" "

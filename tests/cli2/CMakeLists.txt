@@ -17,3 +17,14 @@ target_include_directories(cli2_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_
 target_compile_definitions(cli2_tests PRIVATE BSPCSG_EXE="$<TARGET_FILE:bspcsg>")
 add_dependencies(cli2_tests bspcsg)
 gtest_discover_tests(cli2_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
+# OpenSCAD 2021.01 (Debian's openscad, installed by scripts/setup.sh) re-imports our .svg/.dxf
+# where it re-imports its own.
+find_program(OPENSCAD_EXE openscad)
+if(OPENSCAD_EXE)
+  add_test(NAME Export2d.OpenscadReimportsSvgAndDxfLikeItsOwn
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/svg_dxf_openscad_reimport.sh
+                   $<TARGET_FILE:bspcsg> ${CMAKE_CURRENT_BINARY_DIR}/svg_dxf_reimport)
+  set_tests_properties(Export2d.OpenscadReimportsSvgAndDxfLikeItsOwn PROPERTIES TIMEOUT 120
+                       PASS_REGULAR_EXPRESSION "2 passed, 0 failed")
+endif()

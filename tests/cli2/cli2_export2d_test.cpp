@@ -112,7 +112,7 @@ TEST(Export2d, EncodersWriteShortestNumbers) {
   std::vector<backend::Outline2> tri = {{{0.1, 0}, {1.0 / 3, 0}, {0, -0.0}}};
   std::string svg = backend::EncodeSvg(tri);
   EXPECT_NE(svg.find("M 0.1,0 L 0.3333333333333333,0 L 0,0 z\n"), std::string::npos) << svg;
-  EXPECT_NE(svg.find("viewBox=\"0 0 0.3333333333333333 0\""), std::string::npos) << svg;
+  EXPECT_NE(svg.find("viewBox=\"0 0 1 0\""), std::string::npos) << svg;  // whole mm
   std::string dxf = backend::EncodeDxf(tri);
   EXPECT_NE(dxf.find(" 10\n0.3333333333333333\n 20\n0\n 11\n0\n 21\n0\n"), std::string::npos)
       << dxf;
