@@ -14,6 +14,7 @@ add_library(bspcsg_backend
   camera.cpp
   rasterizer.cpp
   render_png.cpp
+  color_schemes.cpp
   shape2d_writers.cpp
   mesh3mf_writer.cpp
   zip_writer.cpp

@@ -87,11 +87,20 @@ struct RenderOptions {
   bool edges = false;         // draw polygon edges (between non-coplanar triangles)
   Color background{1.0f, 1.0f, 229 / 255.0f, 1.0f};  // OpenSCAD "Cornfield" #ffffe5
   Color edgeColor{1.0f, 236 / 255.0f, 94 / 255.0f, 1.0f};  // Cornfield edge #ffec5e
+  // Color of faces left at OpenSCAD's default material (Color{}): nullopt keeps it (Cornfield).
+  std::optional<Color> defaultFace;
   int supersample = 2;  // samples per pixel side (anti-aliasing), 1..4
 };
 
 bool RenderPng(const TriMesh& mesh, const RenderOptions& options, const std::string& path,
                std::string* error);
+
+// OpenSCAD 2021.01's render color schemes (--colorscheme=NAME; its color-schemes/render files:
+// background, cgal-face-front, cgal-edge-front): sets options' background, defaultFace and
+// edgeColor. False for an unknown name ("Cornfield" is the defaults).
+bool ApplyColorScheme(std::string_view name, RenderOptions* options);
+// "Cornfield, Metallic, Sunset, ..." for messages.
+std::string ColorSchemeNames();
 
 // ---- 3MF and AMF ---------------------------------------------------------------------------
 // 3MF: a ZIP package with one mesh object in millimetres; colors (when the mesh has any other

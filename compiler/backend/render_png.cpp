@@ -169,7 +169,9 @@ bool RenderPng(const TriMesh& mesh, const RenderOptions& options, const std::str
     const double diffuse = std::fabs(n[0] * kLight[0] + n[1] * kLight[1] + n[2] * kLight[2]);
     const float shade = static_cast<float>(std::min(1.0, kAmbient + diffuse));
     const uint32_t materialIndex = mesh.triangleMaterial.empty() ? 0 : mesh.triangleMaterial[t];
-    const Color& material = palette[materialIndex];
+    const Color& material = options.defaultFace && palette[materialIndex] == Color{}
+                                ? *options.defaultFace
+                                : palette[materialIndex];
     Drawable d{{view.ToEye(a), view.ToEye(b), view.ToEye(c)},
                {material.r * shade, material.g * shade, material.b * shade},
                std::clamp(material.a, 0.0f, 1.0f),

@@ -69,6 +69,7 @@ backend::ExportOptions BackendOptions(const ModelOptions& options) {
   eo.render.autoCenter = options.autoCenter;
   eo.render.orthographic = options.orthographic;
   eo.render.edges = options.edges;
+  if (!options.colorScheme.empty()) backend::ApplyColorScheme(options.colorScheme, &eo.render);
   return eo;
 }
 
@@ -223,13 +224,6 @@ int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const Mo
   }
   std::string csgText = csgRoot ? eval::DumpCsg(*csgRoot) : std::string();
   backend::ExportOptions eo = BackendOptions(options);
-  if (!options.colorScheme.empty())
-    for (backend::Format f : formats)
-      if (f == backend::Format::kPng) {
-        std::fprintf(stderr, "%s: warning: --colorscheme=%s is not supported; Cornfield is used\n",
-                     options.input.c_str(), options.colorScheme.c_str());
-        break;
-      }
   int rc = 0;
   for (size_t i = 0; i < options.outputs.size(); ++i) {
     std::string error;

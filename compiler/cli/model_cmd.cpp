@@ -43,7 +43,8 @@ constexpr const char* kUsage =
     "  --draco        KHR_draco_mesh_compression in .glb/.gltf; --draco-bits N (default 14)\n"
     "  --camera=...   PNG view, as OpenSCAD (tx,ty,tz,rx,ry,rz,dist or eye,center)\n"
     "  --imgsize=W,H  PNG size (default 800,600); --viewall, --autocenter, --projection=o|p,\n"
-    "                 --view=edges as OpenSCAD's (--render, --preview, --csglimit: no effect)\n"
+    "                 --view=edges, --colorscheme=NAME as OpenSCAD's (--render, --preview,\n"
+    "                 --csglimit: no effect)\n"
     "  --hardwarnings any warning is an error: exit 1, nothing written\n"
     "  --animate N    N builds with $t = i/N, each -o named with its frame: out00000.png ...\n"
     "  -j N           fold independent subtrees on N threads (default and 0: all cores); the\n"
@@ -180,8 +181,13 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o, st
                             item + "'", false;
           at = comma + 1;
         }
-      } else if (val != "Cornfield") {
-        o->colorScheme = val;  // warned about when a PNG is written
+      } else {
+        backend::RenderOptions probe;
+        if (!backend::ApplyColorScheme(val, &probe))
+          return *error = "--colorscheme: unknown scheme '" + val + "' (use " +
+                          backend::ColorSchemeNames() + ")",
+                 false;
+        o->colorScheme = val;
       }
     } else if (a == "-j" ||
                (a.rfind("-j", 0) == 0 && a.size() > 2 && isdigit((unsigned char)a[2]))) {

@@ -28,7 +28,7 @@ struct ModelOptions {
   bool viewAll = false, autoCenter = false;  // --viewall, --autocenter (PNG)
   bool orthographic = false;             // --projection=o (PNG)
   bool edges = false;                    // --view=edges (PNG)
-  std::string colorScheme;               // --colorscheme other than Cornfield (not supported)
+  std::string colorScheme;               // --colorscheme=NAME (checked; empty: Cornfield)
   bool hardWarnings = false;             // --hardwarnings: a warning fails the build
   int animate = 0;                       // --animate N: N frames with $t = i/N (0: off)
 };

@@ -477,6 +477,38 @@ TEST(BackendPng, DefaultViewCube) {
   EXPECT_LT(covered, 600);
 }
 
+// --colorscheme: OpenSCAD's Tomorrow scheme gives the background #f8f8f8 and, for faces at the
+// default material, its face color #3e999f; a colored material keeps its own color.
+TEST(BackendPng, ColorSchemeSetsBackgroundAndDefaultFaces) {
+  RenderOptions options;
+  options.width = 160, options.height = 120;
+  ASSERT_TRUE(ApplyColorScheme("Tomorrow", &options));
+  EXPECT_FALSE(ApplyColorScheme("tomorrow", &options));  // names as OpenSCAD spells them
+  const std::string path = TempPath("scheme.png");
+  std::string error;
+  TriMesh cube = TwoMaterialCube();
+  cube.materials = {Color{}, Color{}};
+  ASSERT_TRUE(RenderPng(cube, options, path, &error)) << error;
+  Image image = Decode(path);
+  EXPECT_EQ(image.At(0, 0), (std::array<int, 3>{0xf8, 0xf8, 0xf8}));
+  {  // shaded #3e999f: the shading factor from the largest channel, the others follow it
+    const std::array<int, 3> p = image.At(80, 60);
+    const double k = p[2] / double(0x9f);
+    EXPECT_GT(k, 0.2);
+    EXPECT_NEAR(p[0], 0x3e * k, 2.0);
+    EXPECT_NEAR(p[1], 0x99 * k, 2.0);
+  }
+  cube.materials = {Color{1, 0, 0, 1}, Color{1, 0, 0, 1}};  // color("red"): kept
+  ASSERT_TRUE(RenderPng(cube, options, path, &error)) << error;
+  image = Decode(path);
+  ExpectShadedColor(image.At(80, 60), Color{1, 0, 0, 1});
+  RenderOptions cornfield;  // Cornfield is the defaults
+  ASSERT_TRUE(ApplyColorScheme("Cornfield", &cornfield));
+  EXPECT_EQ(cornfield.background, RenderOptions{}.background);
+  EXPECT_EQ(cornfield.edgeColor, RenderOptions{}.edgeColor);
+  EXPECT_FALSE(cornfield.defaultFace.has_value());
+}
+
 TEST(BackendPng, CameraInsideMeshClipsNearPlane) {
   // Eye at the cube's center looking at the y = 0 face (from inside): the four faces around the
   // eye cross the near plane and must be clipped, not smeared over the image.

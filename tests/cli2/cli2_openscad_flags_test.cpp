@@ -1,8 +1,8 @@
 // tests/cli2/cli2_openscad_flags_test.cpp — OpenSCAD command-line flags that scripts and CI
 // jobs pass: --render/--preview/--csglimit are accepted (every output is the full render),
-// --projection, --view=edges, --viewall/--autocenter change the PNG, --colorscheme other than
-// Cornfield warns, --hardwarnings turns a warning into exit 1 with nothing written, `-o -` is
-// stdout, --animate writes one file per frame.
+// --projection, --view=edges, --viewall/--autocenter and --colorscheme change the PNG,
+// --hardwarnings turns a warning into exit 1 with nothing written, `-o -` is stdout, --animate
+// writes one file per frame.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -54,12 +54,17 @@ TEST_F(OpenscadFlags, BadProjectionOrViewIsAUsageError) {
   EXPECT_FALSE(std::filesystem::exists(dir_ / "x.png"));
 }
 
-TEST_F(OpenscadFlags, OtherColorschemeWarns) {
-  RunResult r = RunBspcsg(
-      dir_, {dir_ / "c.scad", "-o", dir_ / "x.png", "--imgsize=8,8", "--colorscheme=Tomorrow"});
-  EXPECT_EQ(r.exitCode, 0);
-  EXPECT_EQ(r.err, (dir_ / "c.scad") +
-                       ": warning: --colorscheme=Tomorrow is not supported; Cornfield is used\n");
+TEST_F(OpenscadFlags, ColorschemeChangesThePictureUnknownIsAUsageError) {
+  std::string plain = Png("a.png", {});
+  EXPECT_TRUE(Png("c.png", {"--colorscheme=Cornfield"}) == plain);
+  EXPECT_FALSE(Png("t.png", {"--colorscheme=Tomorrow Night"}) == plain);
+  RunResult r = RunBspcsg(dir_, {dir_ / "c.scad", "-o", dir_ / "x.png", "--colorscheme=Nope"});
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
+            "bspcsg: error: --colorscheme: unknown scheme 'Nope' (use Cornfield, Metallic, Sunset, "
+            "Starnight, BeforeDawn, Nature, DeepOcean, Solarized, Tomorrow, Tomorrow Night, "
+            "Monotone)");
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "x.png"));
 }
 
 TEST_F(OpenscadFlags, HardwarningsFailsOnAWarningAndWritesNothing) {
