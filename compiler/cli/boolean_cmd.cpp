@@ -9,9 +9,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "backend.h"
 #include "bspcsg/kernel.h"
 #include "commands.h"
 #include "mesh_check.h"
@@ -198,7 +200,11 @@ int RunBoolean(const std::vector<std::string>& args) {
     return Usage(kBooleanUsage, "'" + opName + "' needs at least two input files");
   if (outPath.empty()) return Usage(kBooleanUsage, "missing output file (-o OUT)");
   std::string error;
-  if (!io::CheckMeshExtension(outPath, &error)) {
+  // .3mf and .amf are the back end's writers; the other formats are io's.
+  const std::optional<backend::Format> outFormat = backend::FormatFromPath(outPath);
+  const bool viaBackend =
+      outFormat == backend::Format::k3mf || outFormat == backend::Format::kAmf;
+  if (!viaBackend && !io::CheckMeshExtension(outPath, &error)) {
     std::fprintf(stderr, "%s\n%s\n", error.c_str(), kBooleanUsage);
     return 2;
   }
@@ -253,7 +259,11 @@ int RunBoolean(const std::vector<std::string>& args) {
                  opName.c_str(), outPath.c_str());
 
   t0 = std::chrono::steady_clock::now();
-  if (!io::WriteMesh(outPath, mesh, &error, writeOptions)) return InputError(error);
+  const bool written =
+      viaBackend
+          ? backend::WriteBackendFormat(mesh, *outFormat, backend::ExportOptions{}, outPath, &error)
+          : io::WriteMesh(outPath, mesh, &error, writeOptions);
+  if (!written) return InputError(error);
   double tWrite = Seconds(t0);
 
   if (stats) {

@@ -41,10 +41,26 @@ TEST(CliBoolean, UsageErrors) {
               "bspcsg: error: unknown option '--fast'", kBooleanUsage);
   ExpectUsage(dir, {"boolean", "union", a, b, "-o", out, "--heuristic", "random"},
               "bspcsg: error: --heuristic expects fewest, balanced or axis", kBooleanUsage);
-  ExpectUsage(dir, {"boolean", "union", a, b, "-o", dir / "out.3mf"},
-              dir / "out.3mf: error: unknown mesh format '.3mf' (expected .stl .off .obj .ply)",
+  ExpectUsage(dir, {"boolean", "union", a, b, "-o", dir / "out.3ds"},
+              dir / "out.3ds: error: unknown mesh format '.3ds' (expected .stl .off .obj .ply)",
               kBooleanUsage);
   EXPECT_TRUE(dir.List().empty());
+}
+
+// The result can be written as 3MF or AMF (the back end's writers) and read back by the same
+// command: the union of two unit cubes overlapping by half has volume 1.5 either way.
+TEST(CliBoolean, WritesAndReads3mfAndAmf) {
+  TempDir dir;
+  WriteText(dir / "a.off", OffText(Cube()));
+  WriteText(dir / "b.off", OffText(Cube({0.5, 0, 0})));
+  for (const char* ext : {"3mf", "amf"}) {
+    const std::string out = dir / (std::string("u.") + ext);
+    RunResult r = RunBspcsg(dir, {"boolean", "union", dir / "a.off", dir / "b.off", "-o", out});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    r = RunBspcsg(dir, {"diff", out, dir / "a.off"});
+    EXPECT_EQ(r.exitCode, 3);  // differs from the cube: it is the union
+    EXPECT_EQ(r.out.rfind("{\"volume_a\":1.5,\"volume_b\":1,\"a_minus_b\":0.5,", 0), 0u) << r.out;
+  }
 }
 
 TEST(CliBoolean, Help) {
