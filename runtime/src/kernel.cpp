@@ -502,23 +502,14 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
       // nearest the file's own (its float faces, divergence theorem about their first vertex;
       // the snapped faces' volume is no guide: folded slivers count negative), or the first
       // whose faces match it.
-      double fileVolume = 0;
-      const Vec3& o = mesh.vertices[mesh.faces[0][0]];
-      for (const auto& f : mesh.faces)
-        for (size_t k = 1; k + 1 < f.size(); ++k) {
-          const Vec3 &a = mesh.vertices[f[0]], &b = mesh.vertices[f[k]], &c = mesh.vertices[f[k + 1]];
-          double u[3], v[3], w[3];
-          for (int j = 0; j < 3; ++j) u[j] = a[j] - o[j], v[j] = b[j] - o[j], w[j] = c[j] - o[j];
-          fileVolume += u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) +
-                        u[2] * (v[0] * w[1] - v[1] * w[0]);
-        }
-      const double target = fileVolume / 6 / (impl_->step * impl_->step * impl_->step);
+      const double target = SignedVolume(mesh) / (impl_->step * impl_->step * impl_->step);
       auto error = [&](NodeId root) {
         return std::fabs(kernel::CellVolume(core, root, impl_->lo, impl_->hi) - target);
       };
       NodeId best = s.root_;
       double bestError = error(best);
-      for (int k = 1; k <= kRebuildSeeds && !ok && bestError > kRebuildTolerance * std::fabs(target); ++k) {
+      for (int k = 1;
+           k <= kRebuildSeeds && !ok && bestError > kRebuildTolerance * std::fabs(target); ++k) {
         s.root_ = BuildBsp(core, boundary->faces, impl_->options.heuristic,
                            impl_->options.seed + 0x9E3779B97F4A7C15ull * uint64_t(k),
                            kSplinterSteps);

@@ -46,6 +46,21 @@ double SignedVolume(const TriMesh& mesh) {
   return v / 6.0;
 }
 
+double SignedVolume(const PolyMesh& mesh) {
+  if (mesh.faces.empty() || mesh.faces[0].empty()) return 0;
+  const Vec3& o = mesh.vertices[mesh.faces[0][0]];
+  double v = 0;
+  for (const auto& f : mesh.faces)
+    for (size_t k = 1; k + 1 < f.size(); ++k) {
+      const Vec3 &a = mesh.vertices[f[0]], &b = mesh.vertices[f[k]], &c = mesh.vertices[f[k + 1]];
+      double u[3], p[3], q[3];
+      for (int j = 0; j < 3; ++j) u[j] = a[j] - o[j], p[j] = b[j] - o[j], q[j] = c[j] - o[j];
+      v += u[0] * (p[1] * q[2] - p[2] * q[1]) - u[1] * (p[0] * q[2] - p[2] * q[0]) +
+           u[2] * (p[0] * q[1] - p[1] * q[0]);
+    }
+  return v / 6.0;
+}
+
 TriMesh Triangulate(const PolyMesh& mesh) {
   TriMesh t;
   t.vertices = mesh.vertices;

@@ -46,6 +46,9 @@ struct EdgeReport {
 
 EdgeReport CheckEdges(const TriMesh& mesh);
 double SignedVolume(const TriMesh& mesh);
+// The same for polygon faces (fanned), about the first corner of the first face rather than the
+// origin, so that a mesh far from the origin keeps its digits. 0 for no faces.
+double SignedVolume(const PolyMesh& mesh);
 // Fan-triangulates every face (no geometry checks).
 TriMesh Triangulate(const PolyMesh& mesh);
 
