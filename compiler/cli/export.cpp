@@ -92,7 +92,8 @@ bool WriteMeshOutput(const TriMesh& mesh, backend::Format format, const std::str
 
 // Writes one output (any format) to `path`.
 bool WriteOne(const std::string& path, backend::Format format, const FoldResult& folded,
-              const std::string& csgText, const backend::ExportOptions& eo, std::string* error) {
+              const std::vector<backend::Outline2>& outlines, const std::string& csgText,
+              const backend::ExportOptions& eo, std::string* error) {
   if (format == backend::Format::kCsg) {
     std::string problem;
     if (io::WriteFileAtomically(path, csgText, &problem)) return true;
@@ -108,15 +109,9 @@ bool WriteOne(const std::string& path, backend::Format format, const FoldResult&
                           "(projection() makes one)";
     return false;
   }
-  if (folded.dim == 2) {
-    std::vector<backend::Outline2> outlines;
-    for (const geom::Outline2d& o : folded.shape.outlines) {
-      outlines.emplace_back();
-      for (const geom::Vec2& v : o.vertices) outlines.back().push_back({v[0], v[1]});
-    }
+  if (folded.dim == 2)
     return format == backend::Format::kSvg ? backend::WriteSvg(outlines, path, error)
                                            : backend::WriteDxf(outlines, path, error);
-  }
   return WriteMeshOutput(folded.mesh, format, path, eo, error);
 }
 
@@ -148,7 +143,8 @@ bool WriteToStdout(backend::Format format, std::string* error,
          std::fflush(stdout) == 0;
     if (!ok) *error = "-: error: cannot write to stdout";
   } else {
-    for (size_t at; (at = error->find(tmpl)) != std::string::npos;) error->replace(at, tmpl.size(), "-");
+    for (size_t at; (at = error->find(tmpl)) != std::string::npos;)
+      error->replace(at, tmpl.size(), "-");
   }
   std::remove(tmpl.c_str());
   return ok;
@@ -224,11 +220,16 @@ int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const Mo
   }
   std::string csgText = csgRoot ? eval::DumpCsg(*csgRoot) : std::string();
   backend::ExportOptions eo = BackendOptions(options);
+  std::vector<backend::Outline2> outlines;  // a 2D top level, once for every .svg/.dxf
+  for (const geom::Outline2d& o : folded.shape.outlines) {
+    outlines.emplace_back();
+    for (const geom::Vec2& v : o.vertices) outlines.back().push_back({v[0], v[1]});
+  }
   int rc = 0;
   for (size_t i = 0; i < options.outputs.size(); ++i) {
     std::string error;
     auto write = [&](const std::string& path, std::string* err) {
-      return WriteOne(path, formats[i], folded, csgText, eo, err);
+      return WriteOne(path, formats[i], folded, outlines, csgText, eo, err);
     };
     bool ok = options.outputs[i] == "-" ? WriteToStdout(formats[i], &error, write)
                                          : write(options.outputs[i], &error);
