@@ -145,17 +145,6 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o, st
       o->draco = true;
     } else if (a == "--hardwarnings") {
       o->hardWarnings = true;
-    } else if (a.rfind("--animate", 0) == 0) {
-      if (a.find('=') != std::string::npos) v = a.substr(a.find('=') + 1);
-      else if (i + 1 < args.size()) v = args[++i];
-      else return *error = "option --animate needs a value", false;
-      char* end = nullptr;
-      long n = std::strtol(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || n < 1 || n > kMaxAnimateFrames)
-        return *error = "--animate needs a frame count from 1 to " +
-                        std::to_string(kMaxAnimateFrames) + ", not '" + v + "'",
-               false;
-      o->animate = int(n);
     } else if (a == "--render" || a.rfind("--render=", 0) == 0 || a == "--preview" ||
                a.rfind("--preview=", 0) == 0 || a.rfind("--csglimit=", 0) == 0) {
       // OpenSCAD's PNG modes and preview limit: every output here is the full render.
@@ -163,32 +152,6 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o, st
       o->autoCenter = true;
     } else if (a == "--viewall") {
       o->viewAll = true;
-    } else if (a.rfind("--projection=", 0) == 0 || a.rfind("--view=", 0) == 0 ||
-               a.rfind("--colorscheme=", 0) == 0) {
-      std::string flag = a.substr(0, a.find('=')), val = a.substr(a.find('=') + 1);
-      if (flag == "--projection") {
-        if (val == "o" || val == "ortho" || val == "orthogonal") o->orthographic = true;
-        else if (val == "p" || val == "perspective") o->orthographic = false;
-        else return *error = "--projection is o(rtho) or p(erspective), not '" + val + "'", false;
-      } else if (flag == "--view") {  // a list of axes, crosshairs, edges, scales, wireframe
-        for (size_t at = 0; at <= val.size();) {
-          size_t comma = std::min(val.find(',', at), val.size());
-          std::string item = val.substr(at, comma - at);
-          if (item == "edges") o->edges = true;
-          else if (item != "axes" && item != "crosshairs" && item != "scales" &&
-                   item != "wireframe" && !item.empty())
-            return *error = "--view takes axes, crosshairs, edges, scales, wireframe; not '" +
-                            item + "'", false;
-          at = comma + 1;
-        }
-      } else {
-        backend::RenderOptions probe;
-        if (!backend::ApplyColorScheme(val, &probe))
-          return *error = "--colorscheme: unknown scheme '" + val + "' (use " +
-                          backend::ColorSchemeNames() + ")",
-                 false;
-        o->colorScheme = val;
-      }
     } else if (a == "-j" ||
                (a.rfind("-j", 0) == 0 && a.size() > 2 && isdigit((unsigned char)a[2]))) {
       if (!value("-j", &v)) return false;
@@ -197,7 +160,10 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o, st
         return false;
       }
     } else if (a.rfind("--export-format", 0) == 0 || a.rfind("--draco-bits", 0) == 0 ||
-               a.rfind("--camera", 0) == 0 || a.rfind("--imgsize", 0) == 0) {
+               a.rfind("--camera", 0) == 0 || a.rfind("--imgsize", 0) == 0 ||
+               a.rfind("--animate", 0) == 0 || a.rfind("--projection", 0) == 0 ||
+               a.rfind("--view", 0) == 0 || a.rfind("--colorscheme", 0) == 0) {
+      // "--flag=value" or "--flag value", as OpenSCAD's options parser takes them.
       std::string flag = a.substr(0, a.find('='));
       if (a.find('=') != std::string::npos) {
         v = a.substr(a.find('=') + 1);
@@ -213,8 +179,39 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o, st
         o->dracoBits = std::atoi(v.c_str());
       else if (flag == "--camera")
         o->camera = v;
-      else
+      else if (flag == "--imgsize")
         o->imgsize = v;
+      else if (flag == "--animate") {
+        char* end = nullptr;
+        long n = std::strtol(v.c_str(), &end, 10);
+        if (v.empty() || *end != '\0' || n < 1 || n > kMaxAnimateFrames)
+          return *error = "--animate needs a frame count from 1 to " +
+                          std::to_string(kMaxAnimateFrames) + ", not '" + v + "'",
+                 false;
+        o->animate = int(n);
+      } else if (flag == "--projection") {
+        if (v == "o" || v == "ortho" || v == "orthogonal") o->orthographic = true;
+        else if (v == "p" || v == "perspective") o->orthographic = false;
+        else return *error = "--projection is o(rtho) or p(erspective), not '" + v + "'", false;
+      } else if (flag == "--view") {  // a list of axes, crosshairs, edges, scales, wireframe
+        for (size_t at = 0; at <= v.size();) {
+          size_t comma = std::min(v.find(',', at), v.size());
+          std::string item = v.substr(at, comma - at);
+          if (item == "edges") o->edges = true;
+          else if (item != "axes" && item != "crosshairs" && item != "scales" &&
+                   item != "wireframe" && !item.empty())
+            return *error = "--view takes axes, crosshairs, edges, scales, wireframe; not '" +
+                            item + "'", false;
+          at = comma + 1;
+        }
+      } else {  // --colorscheme
+        backend::RenderOptions probe;
+        if (!backend::ApplyColorScheme(v, &probe))
+          return *error = "--colorscheme: unknown scheme '" + v + "' (use " +
+                          backend::ColorSchemeNames() + ")",
+                 false;
+        o->colorScheme = v;
+      }
     } else if (!a.empty() && a[0] == '-' && a != "-") {
       *error = "unknown option '" + a + "'";
       return false;

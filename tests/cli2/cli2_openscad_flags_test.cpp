@@ -38,6 +38,7 @@ TEST_F(OpenscadFlags, ProjectionEdgesAndViewallChangeThePicture) {
   std::string ortho = Png("o.png", {"--projection=o"});
   EXPECT_FALSE(ortho == plain);
   EXPECT_TRUE(Png("p.png", {"--projection=p"}) == plain);
+  EXPECT_TRUE(Png("o2.png", {"--projection", "o"}) == ortho);  // "--flag value" too
   EXPECT_FALSE(Png("e.png", {"--view=axes,edges"}) == plain);
   std::string far = Png("f.png", {"--camera=0,0,0,55,0,25,500"});
   EXPECT_FALSE(far == plain);
