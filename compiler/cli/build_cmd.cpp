@@ -42,7 +42,8 @@ int RunBuild(const std::vector<std::string>& args) {
                    "model (build each with `bspcsg MODEL -o OUT -d OUT.d`)\n");
       return 2;
     } else if (a == "-D" || a == "-I" || a == "-j" || a == "-p" || a == "-P" ||
-               a == "--draco-bits" || a == "--camera" || a == "--imgsize") {
+               a == "--draco-bits" || a == "--camera" || a == "--imgsize" || a == "--animate" ||
+               a == "--projection" || a == "--view" || a == "--colorscheme") {
       if (i + 1 >= args.size())
         return std::fprintf(stderr, "bspcsg build: %s needs a value\n", a.c_str()), 2;
       passthrough.push_back(a);

@@ -100,7 +100,8 @@ TEST_F(ParamSet, SetWithoutFileIsAUsageError) {
 // depfile for every model would be overwritten).
 TEST_F(ParamSet, BatchBuildTakesTheSetAndRefusesOneDepfile) {
   RunResult r = RunBspcsg(dir_, {"build", dir_ / "box.scad", "--out-dir", dir_ / "out", "--format",
-                                 "off", "-p", dir_ / "box.json", "-P", "typed", "-q"});
+                                 "off", "-p", dir_ / "box.json", "-P", "typed", "-q",
+                                 "--projection", "o"});  // a value option, not a model
   ASSERT_EQ(r.exitCode, 0) << r.err;
   EXPECT_EQ(r.err, "bspcsg build: 1 built, 0 failed\n");
   EXPECT_NE(ReadText(dir_ / "out/box.off").find("\n12.5 8 9\n"), std::string::npos);
