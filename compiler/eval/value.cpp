@@ -34,9 +34,15 @@ uint32_t Range::Count() const {
   if ((step < 0 && begin < end) || (step >= 0 && begin > end)) return 0;
   if (begin == end || std::isinf(step)) return 1;
   if (std::isinf(begin) || std::isinf(end) || step == 0) return kMax;
-  double n = std::nextafter((end - begin) / step, INFINITY);
-  if (!(n < static_cast<double>(kMax) - 1)) return kMax;
-  return static_cast<uint32_t>(std::trunc(n)) + 1;
+  // The number of steps is nudged toward 2^32-1 (up below it, down above it) and converted to
+  // 32 bits as OpenSCAD 2021.01's x86-64 build does: through a 64-bit signed truncation,
+  // keeping the low 32 bits (0 from 2^63 up). So a longer range wraps around: [0:1:1e10] has
+  // 1410065408 values, [0:1:4294967297] one, and [0:1:1e10] != [0:1:1e10+1].
+  double n = std::nextafter((end - begin) / step, static_cast<double>(kMax));
+  uint32_t steps = n < 9223372036854775808.0
+                       ? static_cast<uint32_t>(static_cast<uint64_t>(static_cast<int64_t>(n)))
+                       : 0;
+  return steps == kMax ? kMax : steps + 1;
 }
 
 Value Value::Bool(bool b) {

@@ -24,7 +24,7 @@ const char* TypeName(Type t);  // OpenSCAD's names in warnings: "undefined", "bo
 struct Range {
   double begin = 0, step = 1, end = 0;
   // Number of values, OpenSCAD's rule (0 for NaN parts or a step pointing away, 2^32-1 when
-  // unbounded); a step of 0 iterates nothing although it reports 2^32-1.
+  // unbounded, modulo 2^32 past that); a step of 0 iterates nothing although it reports 2^32-1.
   uint32_t Count() const;
   double At(uint32_t k) const { return begin + step * k; }
   bool operator==(const Range&) const = default;
