@@ -69,10 +69,16 @@ std::vector<Poly> FacePolygons(Core& core, const std::vector<std::vector<VertexI
 // such splinters would be split on later and label large empty cells.
 NodeId BuildBsp(Core& core, std::vector<Poly> polys, Heuristic heuristic, uint64_t seed,
                 double splinter = 0);
+// Where one operand is a leaf that does not dominate, the result is the other operand's subtree
+// or its complement: kPrune restricts it to the region R node by node (Alg. 2 as the paper has
+// it: the smallest tree), kShare returns it as it is (the same set on R, no LP tests; nodes
+// whose region misses R stay until a later merge visits them).
+enum class Copies : uint8_t { kPrune, kShare };
 // Merges within the kernel's box, or within `box` (six half-spaces as Core::box, centre
 // strictly inside): the result is then only meaningful inside that box.
 NodeId MergeTrees(Core& core, NodeId a, NodeId b, OpTable op, KernelStats* stats,
-                  const std::array<HalfSpace, 6>* box = nullptr, const double* center = nullptr);
+                  const std::array<HalfSpace, 6>* box = nullptr, const double* center = nullptr,
+                  Copies copies = Copies::kPrune);
 NodeId ComplementTree(Core& core, NodeId a);
 // Uncollapsed tree size, distinct reachable nodes and height of the tree under root.
 SolidSizes TreeSizes(const Core& core, NodeId root);

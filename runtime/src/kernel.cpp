@@ -2,6 +2,7 @@
 // grid choice, mesh validation and import, booleans, point membership, sizes, cell volume.
 #include "bspcsg/kernel.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <unordered_map>
@@ -568,7 +569,8 @@ NodeId MergeInOverlap(Core& core, const int64_t kLo[3], const int64_t kHi[3], Op
   for (int k = 0; k < 3; ++k) {
     lo[k] = std::max(kLo[k], int64_t(std::floor(std::max(loA[k], loB[k]) - kBoxMargin)));
     hi[k] = std::min(kHi[k], int64_t(std::ceil(std::min(hiA[k], hiB[k]) + kBoxMargin)));
-    if (hi[k] - lo[k] < 2) return MergeTrees(core, a, b, t, stats);  // (nearly) apart: plain
+    if (hi[k] - lo[k] < 2)  // (nearly) apart: plain
+      return MergeTrees(core, a, b, t, stats, nullptr, nullptr, Copies::kShare);
   }
   std::array<HalfSpace, 6> box;
   double center[3];
@@ -581,7 +583,7 @@ NodeId MergeInOverlap(Core& core, const int64_t kLo[3], const int64_t kHi[3], Op
     if (r0 == r1) return r0;
     return r1 == kIn ? x : ComplementTree(core, x);
   };
-  NodeId r = MergeTrees(core, a, b, t, stats, &box, center);
+  NodeId r = MergeTrees(core, a, b, t, stats, &box, center, Copies::kShare);
   for (int k = 2; k >= 0; --k) {
     // Innermost first: x_k <= hi_k, then x_k >= lo_k around it.
     // Beyond O's upper face the solid with the lower top is absent; below O, the higher bottom.
@@ -637,7 +639,8 @@ Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b) {
   }
   r.root_ = haveBoxes ? MergeInOverlap(core, impl_->lo, impl_->hi, t, a.root_, b.root_, loA, hiA,
                                        loB, hiB, &impl_->stats)
-                      : MergeTrees(core, a.root_, b.root_, t, &impl_->stats);
+                      : MergeTrees(core, a.root_, b.root_, t, &impl_->stats, nullptr, nullptr,
+                                   Copies::kShare);
   double t1 = Now();
   auto boundary = std::make_shared<Solid::Boundary>();
   // Union, intersection, difference and xor of bounded sets are bounded when A is (and for
@@ -864,21 +867,118 @@ int SideOfDouble(const Core& core, HalfSpace h, const double x[3]) {
   return IsFlipped(h) ? -s : s;
 }
 
-Membership Descend(const Core& core, NodeId n, const double x[3], int depth) {
-  while (!IsLeaf(n)) {
-    const Node& N = core.nodes.Get(n);
-    int s = SideOfDouble(core, N.plane << 1, x);
-    if (s < 0)
-      n = N.below;
-    else if (s > 0)
-      n = N.above;
-    else {
-      Membership a = Descend(core, N.below, x, depth + 1);
-      Membership b = Descend(core, N.above, x, depth + 1);
-      return a == b ? a : Membership::kOnBoundary;
+// Point membership where the point may lie on node planes. Merges share subtrees whose nodes
+// are not pruned to their cells, so a plane through the point can have a side that is empty
+// near it: only sides that meet the point's neighbourhood within the path are followed.
+// Near x the path is the cone of directions d with v·d < 0 for the normals v (oriented to the
+// side kept) of the path's planes through x; a side w of a further plane through x meets it
+// unless 0 is a positive combination of w and at most three of them (Gordan; Carathéodory in
+// R^3). Exact: normals below 2^53 (planes through grid points), so dot products of dot
+// products and 3x3 determinants stay below 2^230.
+using Dir = std::array<int64_t, 3>;
+
+exact::Int256 DotW(const Dir& a, const Dir& b) {
+  return exact::Int256(a[0]) * b[0] + exact::Int256(a[1]) * b[1] + exact::Int256(a[2]) * b[2];
+}
+
+bool OpensCone(const std::vector<Dir>& cone, const Dir& w) {
+  const size_t k = cone.size();
+  auto parallel = [](const Dir& a, const Dir& b) {  // a × b = 0
+    return exact::Int128(a[1]) * b[2] == exact::Int128(a[2]) * b[1] &&
+           exact::Int128(a[2]) * b[0] == exact::Int128(a[0]) * b[2] &&
+           exact::Int128(a[0]) * b[1] == exact::Int128(a[1]) * b[0];
+  };
+  // (a × b)·(c × e) by Binet–Cauchy.
+  auto crossDot = [](const Dir& a, const Dir& b, const Dir& c, const Dir& e) {
+    return DotW(a, c) * DotW(b, e) - DotW(a, e) * DotW(b, c);
+  };
+  auto sameStrictSign = [](int s0, int s1, int s2, int s3 = 0, bool four = false) {
+    if (four) return (s0 > 0 && s1 > 0 && s2 > 0 && s3 > 0) || (s0 < 0 && s1 < 0 && s2 < 0 && s3 < 0);
+    return (s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0);
+  };
+  for (size_t i = 0; i < k; ++i) {
+    const Dir& a = cone[i];
+    if (parallel(w, a) && DotW(w, a).sign() < 0) return false;
+    for (size_t j = i + 1; j < k; ++j) {
+      const Dir& b = cone[j];
+      if (exact::Det3(w.data(), a.data(), b.data()).sign() == 0) {
+        // Coplanar: with m a non-zero one of w × a, a × b, b × w, the coefficients of w, a, b in
+        // the vanishing combination are (a × b)·m, (b × w)·m, (w × a)·m.
+        const Dir* m0 = &w;
+        const Dir* m1 = &a;
+        if (parallel(w, a)) m0 = &a, m1 = &b;
+        if (parallel(*m0, *m1)) m0 = &b, m1 = &w;
+        if (parallel(*m0, *m1)) continue;  // all three parallel: the pair test decides
+        int s0 = crossDot(a, b, *m0, *m1).sign(), s1 = crossDot(b, w, *m0, *m1).sign(),
+            s2 = crossDot(w, a, *m0, *m1).sign();
+        if (sameStrictSign(s0, s1, s2)) return false;
+        continue;
+      }
+      for (size_t l = j + 1; l < k; ++l) {
+        const Dir& c = cone[l];
+        // Σ (-1)^i det(the other three) p_i = 0 for p = (w, a, b, c).
+        int s0 = exact::Det3(a.data(), b.data(), c.data()).sign();
+        int s1 = -exact::Det3(w.data(), b.data(), c.data()).sign();
+        int s2 = exact::Det3(w.data(), a.data(), c.data()).sign();
+        int s3 = -exact::Det3(w.data(), a.data(), b.data()).sign();
+        if (sameStrictSign(s0, s1, s2, s3, true)) return false;
+      }
     }
   }
-  return n == kIn ? Membership::kInside : Membership::kOutside;
+  return true;
+}
+
+struct Descender {
+  const Core& core;
+  const double* x;
+  std::vector<uint32_t> planes;  // the path's planes through x ...
+  std::vector<int8_t> sides;     // ... the side kept (-1 behind, +1 in front) ...
+  std::vector<Dir> dirs;         // ... and its outward normal (the cone's constraints)
+
+  Membership Run(NodeId n) {
+    const size_t mark = planes.size();
+    auto done = [&](Membership m) {
+      planes.resize(mark), sides.resize(mark), dirs.resize(mark);
+      return m;
+    };
+    while (!IsLeaf(n)) {
+      const Node& N = core.nodes.Get(n);
+      const int s = SideOfDouble(core, N.plane << 1, x);
+      if (s != 0) {
+        n = s < 0 ? N.below : N.above;
+        continue;
+      }
+      size_t i = 0;
+      while (i < planes.size() && planes[i] != N.plane) ++i;
+      if (i < planes.size()) {  // the path keeps one side of this plane already
+        n = sides[i] < 0 ? N.below : N.above;
+        continue;
+      }
+      const int64_t* nn = core.planes.Get(N.plane).n;
+      const Dir behind = {nn[0], nn[1], nn[2]}, front = {-nn[0], -nn[1], -nn[2]};
+      const bool openBehind = OpensCone(dirs, behind), openFront = OpensCone(dirs, front);
+      auto enter = [&](int side, const Dir& d) {
+        planes.push_back(N.plane), sides.push_back(int8_t(side)), dirs.push_back(d);
+      };
+      if (openBehind && openFront) {
+        enter(-1, behind);
+        const NodeId below = N.below, above = N.above;
+        Membership a = Run(below);
+        sides.back() = 1, dirs.back() = front;
+        Membership b = Run(above);
+        return done(a == b ? a : Membership::kOnBoundary);
+      }
+      // One side only (the cone is non-empty, so some side meets it).
+      if (openBehind) enter(-1, behind), n = N.below;
+      else enter(1, front), n = N.above;
+    }
+    return done(n == kIn ? Membership::kInside : Membership::kOutside);
+  }
+};
+
+Membership Descend(const Core& core, NodeId n, const double x[3]) {
+  Descender d{core, x, {}, {}, {}};
+  return d.Run(n);
 }
 }  // namespace
 
@@ -886,14 +986,14 @@ Membership Kernel::Classify(const Solid& s, const Vec3& p) const {
   double x[3] = {p[0] / impl_->step, p[1] / impl_->step, p[2] / impl_->step};
   for (int k = 0; k < 3; ++k)
     if (!(x[k] > double(impl_->lo[k]) && x[k] < double(impl_->hi[k]))) return Membership::kOutside;
-  return Descend(impl_->core, s.root_, x, 0);
+  return Descend(impl_->core, s.root_, x);
 }
 
 Membership Kernel::ClassifyGrid(const Solid& s, const std::array<int64_t, 3>& g) const {
   double x[3] = {double(g[0]), double(g[1]), double(g[2])};
   for (int k = 0; k < 3; ++k)
     if (!(g[k] > impl_->lo[k] && g[k] < impl_->hi[k])) return Membership::kOutside;
-  return Descend(impl_->core, s.root_, x, 0);
+  return Descend(impl_->core, s.root_, x);
 }
 
 SolidSizes Kernel::Sizes(const Solid& s) const { return TreeSizes(impl_->core, s.root_); }

@@ -15,6 +15,7 @@ constexpr NodeId kNull = 0xFFFFFFFFu;  // "region empty": no tree
 struct Merger {
   Core& core;
   Region region;
+  Copies copies;
   uint64_t calls = 0;
 
   NodeId Merge(NodeId a, NodeId b, OpTable op) {
@@ -28,6 +29,13 @@ struct Merger {
     if (IsLeaf(b)) {
       NodeId r0 = Apply(op, kOut, b), r1 = Apply(op, kIn, b);
       if (r0 == r1) return r0;  // dominance (Eqn. 9): OUT ∩ X = OUT, IN ∪ X = IN, ...
+      // Otherwise A op b is A or its complement. Alg. 2 goes on splitting A to prune the nodes
+      // whose region misses R; shared, A's subtree is the same set on R without those LP tests
+      // (a third of the solves on mesh pairs), keeping nodes empty in R: a later merge prunes
+      // them where it visits them. Nodes that cheap tests show one-sided in R (a plane on the
+      // stack: coincident faces, A op A) are still pruned, so such results collapse.
+      if (copies == Copies::kShare && !region.OneSidedCheaply(core.nodes.Get(a).plane << 1))
+        return r1 == kIn ? a : ComplementTree(core, a);
     }
     const Node& N = core.nodes.Get(a);
     const HalfSpace h = N.plane << 1;  // behind h = N.below
@@ -49,9 +57,10 @@ struct Merger {
 }  // namespace
 
 NodeId MergeTrees(Core& core, NodeId a, NodeId b, OpTable op, KernelStats* stats,
-                  const std::array<HalfSpace, 6>* box, const double* center) {
+                  const std::array<HalfSpace, 6>* box, const double* center, Copies copies) {
   Merger m{core,
-           Region(&core.planes, box ? *box : core.box, box ? center : core.boxCenter, core.scale)};
+           Region(&core.planes, box ? *box : core.box, box ? center : core.boxCenter, core.scale),
+           copies};
   NodeId r = m.Merge(a, b, op);
   if (r == kNull) r = kOut;  // the whole box is empty: cannot happen for a box with volume
   if (stats) {

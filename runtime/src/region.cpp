@@ -371,8 +371,22 @@ void Region::Record(HalfSpace h, Undo::Kind kind, int slot, HalfSpace oldBox, in
   undo_.push_back({h, kind, slot, oldBox, oldValue});
 }
 
+bool Region::OneSidedCheaply(HalfSpace h) const {
+  const uint32_t p = PlaneOf(h);
+  if (p < planeCount_.size() && (planeCount_[p][0] > 0 || planeCount_[p][1] > 0)) return true;
+  const Plane& P = planes_->Get(p);
+  GridPoint low, high;
+  for (int k = 0; k < 3; ++k) {
+    const bool up = (P.n[k] > 0) != IsFlipped(h);
+    low[k] = up ? lo_[k] : hi_[k];
+    high[k] = up ? hi_[k] : lo_[k];
+  }
+  return planes_->SideOfGrid(h, low) >= 0 || planes_->SideOfGrid(h, high) <= 0;
+}
+
 bool Region::Push(HalfSpace h) {
   ++stats.calls;
+  thin_ = false;
   const uint32_t p = PlaneOf(h);
   const auto& w = witness_.back();
   const bool wOk = witnessOk_.back();
@@ -492,7 +506,7 @@ bool Region::Push(HalfSpace h) {
       if (!boxed) PopCons();
     }
   }
-  if (!ok) ++stats.uncertified;
+  if (!ok) ++stats.uncertified, thin_ = true;
   if (!boxed) {
     Record(h, Undo::kGeneral, 0, 0, 0);
     PushCons(C);

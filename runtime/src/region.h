@@ -30,6 +30,12 @@ class Region {
   // pushes nothing) when R ∩ h is certified empty.
   bool Push(HalfSpace h);
   void Pop();
+  // The last Push kept R ∩ h without a certified witness: the float LP found it empty (no
+  // exact certificate) or thinner than its tolerance. Safe to keep; of no measurable volume.
+  bool Thin() const { return thin_; }
+  // R lies on one side of h's plane by the cheap exact tests of Push (the plane is on the
+  // stack, or the box's corners are all on one side): R ∩ h or R ∩ Flip(h) is empty.
+  bool OneSidedCheaply(HalfSpace h) const;
   RegionStats stats;
 
  private:
@@ -76,6 +82,7 @@ class Region {
   std::vector<uint8_t> witnessOk_;
   std::vector<Constraint> lp_;
   double scale_;
+  bool thin_ = false;
   uint64_t rng_ = 0x9E3779B97F4A7C15ull;
   std::vector<int> order_;
   std::vector<int> work_;          // SolveMin's working set (indices into cons_) ...

@@ -548,3 +548,54 @@ TEST(Overlap, PartlyOverlappingBoxesAllOpsBothOrders) {
     }
   }
 }
+
+// Merges share an operand's subtree where the other operand is a leaf, without pruning its
+// nodes to the cell (Copies::kShare): a node plane through a query point may then have a side
+// that is empty near the point. Membership must follow only the sides that meet the point's
+// neighbourhood: at the corner where eight unit cubes meet, on the planes of all of them.
+TEST(Membership, PointWhereEightCubesMeetIsInsideTheirUnion) {
+  std::vector<PolyMesh> cubes;
+  for (int i = 0; i < 8; ++i)
+    cubes.push_back(BoxMesh({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)},
+                            {double(i & 1) + 1, double((i >> 1) & 1) + 1, double((i >> 2) & 1) + 1}));
+  std::vector<const PolyMesh*> ptrs;
+  for (const auto& c : cubes) ptrs.push_back(&c);
+  Kernel k(BoundsOf(ptrs));
+  std::string msg;
+  auto solid = [&](int i) {
+    Solid s;
+    EXPECT_EQ(k.FromMesh(cubes[size_t(i)], uint32_t(i), &s, &msg), Status::kOk) << msg;
+    return s;
+  };
+  Solid all = solid(0), seven = solid(0);
+  for (int i = 1; i < 8; ++i) {
+    Solid c = solid(i);
+    all = k.Boolean(Op::kUnion, all, c);
+    if (i != 7) seven = k.Boolean(Op::kUnion, seven, c);  // octant [1,2]^3 left out
+  }
+  EXPECT_DOUBLE_EQ(SignedVolume(k.ToMesh(all)), 8.0);
+  EXPECT_NEAR(k.CellVolume(all), 8.0, 1e-9);
+  EXPECT_EQ(k.Classify(all, {1, 1, 1}), Membership::kInside);  // on three planes
+  EXPECT_EQ(k.Classify(all, {1, 1, 0.5}), Membership::kInside);  // on an edge of four cubes
+  EXPECT_EQ(k.Classify(all, {1, 0.5, 0.5}), Membership::kInside);
+  EXPECT_EQ(k.Classify(all, {2, 1, 1}), Membership::kOnBoundary);
+  EXPECT_EQ(k.Classify(all, {2, 2, 2}), Membership::kOnBoundary);
+  EXPECT_EQ(k.Classify(all, {1, 1, 2.5}), Membership::kOutside);
+  EXPECT_DOUBLE_EQ(SignedVolume(k.ToMesh(seven)), 7.0);
+  EXPECT_NEAR(k.CellVolume(seven), 7.0, 1e-9);
+  EXPECT_EQ(k.Classify(seven, {1, 1, 1}), Membership::kOnBoundary);  // the missing octant's corner
+  EXPECT_EQ(k.Classify(seven, {1.5, 1.5, 1}), Membership::kOnBoundary);
+  EXPECT_EQ(k.Classify(seven, {1.5, 1.5, 0.5}), Membership::kInside);
+  EXPECT_EQ(k.Classify(seven, {1.5, 1.5, 1.5}), Membership::kOutside);
+  EXPECT_EQ(k.Classify(seven, {1, 1, 0.5}), Membership::kInside);
+  // A minus itself collapses to the empty tree (its planes are on the region stack: pruned even
+  // where subtrees are shared); the union minus every cube is empty as a set, though shared
+  // subtrees may keep nodes there that no cell reaches.
+  EXPECT_TRUE(k.Boolean(Op::kDifference, all, all).IsEmpty());
+  Solid rest = all;
+  for (int i = 0; i < 8; ++i) rest = k.Boolean(Op::kDifference, rest, solid(i));
+  EXPECT_EQ(k.ToMesh(rest).triangles.size(), 0u);
+  EXPECT_NEAR(k.CellVolume(rest), 0.0, 1e-12);
+  EXPECT_EQ(k.Classify(rest, {0.5, 0.5, 0.5}), Membership::kOutside);
+  EXPECT_EQ(k.Classify(rest, {1, 1, 1}), Membership::kOutside);
+}
