@@ -10,8 +10,9 @@
 # bspcsg's own meshes have the reference's volume to ~1e-7.
 # trochoids_demo: bspcsg's own OFF read back onto the grid is 2.1e-5 smaller than the file
 #   (sub-grid slivers); OpenSCAD's reads since 883b712 (its edges in four faces).
-# lego_options, gears_demo: OpenSCAD's result read onto the grid is 5.7e-5 / 6.4e-4 off its own
-#   volume (sub-grid slivers), more than the 1e-5 tolerance.
+# lego_options, gears_demo: OpenSCAD's result read onto the grid is 5.7e-5 / 1.1e-5 off its own
+#   volume (sub-grid slivers), more than the 1e-5 tolerance (gears_demo: 6.4e-4 before the
+#   read-back's seed retry).
 set(mcad_disabled trochoids_demo lego_options gears_demo)
 # Models whose MCAD file includes others (units, materials, math, curves...): depfile checked.
 set(mcad_depfile bearing multiply screw_auger servos stepper motors bitmap_name_tag utilities)

@@ -339,12 +339,11 @@ TEST(Boolean, ReimportOfCurvedResultWithCapSliversKeepsBoundary) {
   EXPECT_NEAR(re.meshVolume, 19903.5186, 1e-3);  // Manifold's volume of the same model
 }
 
-// Known limit of the test oracle (issue 2): CellVolume clips cells in doubles, and the tree of
-// the re-imported lattice has sliver cells it mangles (its IN + OUT volumes do not even add up
-// to the box's: 63,983 of 64,000), so it reads 3% high although the boundary is right and
-// membership agrees with the original solid at 250,000 sampled points. Kept visible as
-// DISABLED until CellVolume clips exactly.
-TEST(Boolean, DISABLED_ReimportOfCurvedResultCellVolumeMatchesBoundary) {
+// CellVolume clips cells in doubles; the tree of the re-imported lattice has sliver cells that
+// float clipping mangled (IN + OUT added up to 63,983 of the box's 64,000, 3% high). Sides the
+// region test certifies empty are no longer clipped, and a plane already on the path does not
+// cut the cell again: the oracle now reads the boundary's volume.
+TEST(Boolean, ReimportOfCurvedResultCellVolumeMatchesBoundary) {
   Reimported re = ReimportLattice();
   EXPECT_NEAR(re.k->CellVolume(re.r), re.meshVolume, 1e-7 * re.meshVolume);
 }
