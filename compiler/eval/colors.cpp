@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <iterator>
 #include <string>
+#include <string_view>
 
 namespace bspcsg::eval {
 
@@ -71,9 +73,9 @@ constexpr NamedColor kColors[] = {
     {"gold", 0xffd700},
     {"goldenrod", 0xdaa520},
     {"gray", 0x808080},
-    {"grey", 0x808080},
     {"green", 0x008000},
     {"greenyellow", 0xadff2f},
+    {"grey", 0x808080},
     {"honeydew", 0xf0fff0},
     {"hotpink", 0xff69b4},
     {"indianred", 0xcd5c5c},
@@ -165,6 +167,14 @@ constexpr NamedColor kColors[] = {
     {"yellow", 0xffff00},
     {"yellowgreen", 0x9acd32},
 };
+
+// The binary search needs the order ("grey" once sat before "green", so color("green") failed).
+constexpr bool SortedByName() {
+  for (size_t i = 1; i < std::size(kColors); ++i)
+    if (!(std::string_view(kColors[i - 1].name) < std::string_view(kColors[i].name))) return false;
+  return true;
+}
+static_assert(SortedByName(), "kColors must be sorted by name");
 
 int HexDigit(char c) {
   if (c >= '0' && c <= '9') return c - '0';

@@ -170,6 +170,69 @@ ArgValues Interpreter::EvalArgs(const std::vector<Argument>& args, const ScopePt
   return out;
 }
 
+// OpenSCAD 2021.01 resolves a call's arguments before evaluating any: in call order, a named
+// argument binds its own name (with a warning when that is no parameter, unless special, and
+// when the name is bound already), a positional one the next positional parameter (replacing,
+// silently, a named binding of it); a positional argument past the last parameter warns (once
+// per call) and is never evaluated, nor is one whose binding a later argument replaced. The
+// bindings are kept in a std::unordered_map<std::string, ...> and evaluated in its iteration
+// order: the same container (libstdc++'s, as the Debian build of 2021.01) gives the same order
+// here, e.g. f(a, b, c) evaluates c, b, a and the unknown q of g(q = 1, a = 2) after a.
+ArgPlan Interpreter::MakeArgPlan(const std::vector<Argument>& args,
+                                 const std::vector<Symbol>& known, size_t positional,
+                                 SourceLoc loc) const {
+  ArgPlan plan;
+  std::unordered_map<std::string, uint32_t> bound;  // name → argument index
+  size_t next = 0;
+  bool tooMany = false;
+  for (uint32_t i = 0; i < args.size(); ++i) {
+    const Argument& a = args[i];
+    if (a.name.Empty()) {
+      if (next < positional) {
+        bound[known[next++].Str()] = i;
+      } else if (!tooMany) {
+        plan.warnings.emplace_back(loc, "Too many unnamed arguments supplied");
+        tooMany = true;  // once per call
+      }
+      continue;
+    }
+    if (!a.name.IsSpecial() && std::find(known.begin(), known.end(), a.name) == known.end())
+      plan.warnings.emplace_back(a.loc, "variable " + a.name.Str() + " not specified as parameter");
+    if (bound.count(a.name.Str()))
+      plan.warnings.emplace_back(a.loc, "argument " + a.name.Str() + " supplied more than once");
+    bound[a.name.Str()] = i;
+  }
+  for (const auto& [name, i] : bound) plan.binds.push_back({Symbol::Intern(name), i});
+  return plan;
+}
+
+const ArgPlan& Interpreter::PlanArgs(const std::vector<Argument>& args,
+                                     const std::vector<Parameter>& params, SourceLoc loc) {
+  auto key = std::make_pair(static_cast<const void*>(&args), static_cast<const void*>(&params));
+  auto it = argPlans_.find(key);
+  if (it != argPlans_.end()) return it->second;
+  std::vector<Symbol> known;
+  known.reserve(params.size());
+  for (const Parameter& p : params) known.push_back(p.name);
+  return argPlans_.emplace(key, MakeArgPlan(args, known, known.size(), loc)).first->second;
+}
+
+ArgValues Interpreter::EvalBuiltinArgs(const std::vector<Argument>& args,
+                                       const BuiltinSignature& sig, const ScopePtr& scope,
+                                       SourceLoc loc) {
+  auto key = std::make_pair(static_cast<const void*>(&args), static_cast<const void*>(&sig));
+  auto it = argPlans_.find(key);
+  if (it == argPlans_.end())
+    it = argPlans_.emplace(key, MakeArgPlan(args, sig.names, sig.positional, loc)).first;
+  const ArgPlan& plan = it->second;
+  for (const auto& [where, message] : plan.warnings) Warning(where, message);
+  ArgValues out;
+  out.reserve(plan.binds.size());
+  for (const ArgPlan::Bind& b : plan.binds)
+    out.push_back(ArgValue{b.name, Eval(*args[b.arg].value, scope), args[b.arg].loc});
+  return out;
+}
+
 ScopePtr Interpreter::BindLet(const std::vector<Argument>& bindings, const ScopePtr& scope) {
   auto s = std::make_shared<Scope>();
   s->parent = scope;
@@ -586,14 +649,12 @@ Value Interpreter::EvalCall(const CallExpr& e, const ScopePtr& scope) {
     for (const Scope* s = scope.get(); s && !held; s = s->parent.get()) held = s->FindVar(name);
     if (held && held->IsFunction()) {
       ClosurePtr c = held->AsFunction();
-      ArgValues args = EvalArgs(e.args, scope);
-      return CallUser(nullptr, c.get(), c->scope, std::move(args), scope, e.loc, name);
+      return CallUser(nullptr, c.get(), c->scope, e.args, scope, e.loc, name);
     }
     ScopePtr where;
     if (const FunctionDefStmt* def = FindFunction(*scope, name, &where)) {
       if (!where) where = OwnerOf(scope, name, false);
-      ArgValues args = EvalArgs(e.args, scope);
-      return CallUser(def, nullptr, where, std::move(args), scope, e.loc);
+      return CallUser(def, nullptr, where, e.args, scope, e.loc);
     }
     if (BuiltinFunction f = FindBuiltinFunction(name.View())) {
       std::vector<Value> args;
@@ -618,64 +679,76 @@ Value Interpreter::EvalCall(const CallExpr& e, const ScopePtr& scope) {
     return Value();
   }
   ClosurePtr c = callee.AsFunction();
-  ArgValues args = EvalArgs(e.args, scope);
-  return CallUser(nullptr, c.get(), c->scope, std::move(args), scope, e.loc);
+  return CallUser(nullptr, c.get(), c->scope, e.args, scope, e.loc);
 }
 
-void Interpreter::BindParams(const std::vector<Parameter>& params, const ArgValues& args,
-                             const ScopePtr& defScope, Scope& body, SourceLoc loc) {
-  // Positional arguments fill the parameters in order, then named ones override.
-  std::vector<const Value*> bound(params.size(), nullptr);
-  size_t positional = 0;
-  bool tooMany = false;
-  for (const ArgValue& a : args) {
-    if (a.name.Empty()) {
-      if (positional < params.size())
-        bound[positional] = &a.value;
-      else
-        tooMany = true;
-      ++positional;
-    }
-  }
-  if (tooMany) Warning(loc, "Too many unnamed arguments supplied");
-  for (const ArgValue& a : args) {
-    if (a.name.Empty()) continue;
-    bool found = false;
-    for (size_t i = 0; i < params.size(); ++i)
-      if (params[i].name == a.name) {
-        if (bound[i]) Warning(a.loc, "argument " + a.name.Str() + " supplied more than once");
-        bound[i] = &a.value;
-        found = true;
-      }
-    if (!found) {
-      if (a.name.IsSpecial())
-        body.Set(a.name, a.value);
-      else
-        Warning(a.loc, "variable " + a.name.Str() + " not specified as parameter");
-    }
-  }
-  // OpenSCAD evaluates every default (its warnings included), even when overridden, in
-  // order and before the arguments are bound: plain names resolve in the defining scope (an
-  // earlier parameter is not visible), special variables dynamically, through the defaults
-  // of the earlier $-parameters and then the caller's chain (function f(a = $fn) called as
-  // let($fn = 9) f() gets 9; an argument $fn = 4 to the same call is not seen).
+// OpenSCAD evaluates every default (its warnings included), even when overridden, in order
+// and before the arguments: plain names resolve in the defining scope (an earlier parameter is
+// not visible), special variables dynamically, through the defaults of the earlier
+// $-parameters and then the caller's chain (function f(a = $fn) called as let($fn = 9) f()
+// gets 9; an argument $fn = 4 to the same call is not seen).
+template <typename Sel, typename Out>
+void Interpreter::EvalDefaults(const std::vector<Parameter>& params, const ScopePtr& defScope,
+                               Scope* caller, Sel selected, Out out) {
   ScopePtr dflts;
   auto defaultScope = [&]() -> const ScopePtr& {
     if (!dflts) {
       dflts = std::make_shared<Scope>();
       dflts->parent = defScope;
-      dflts->caller = body.caller;
+      dflts->caller = caller;
     }
     return dflts;
   };
   for (size_t i = 0; i < params.size(); ++i) {
+    if (!selected(params[i].name)) continue;
     Value dflt;
     if (const Expr* d = params[i].defaultValue.get()) {
       dflt = Eval(*d, LexicalOnly(*d) ? defScope : defaultScope());
       if (params[i].name.IsSpecial()) defaultScope()->Set(params[i].name, dflt);
     }
-    body.Set(params[i].name, bound[i] ? *bound[i] : std::move(dflt));
+    out(params[i].name, std::move(dflt));
   }
+}
+
+void Interpreter::BindParams(const std::vector<Parameter>& params,
+                             const std::vector<Argument>& args, const ScopePtr& argScope,
+                             const ScopePtr& defScope, Scope& body, SourceLoc loc) {
+  EvalDefaults(
+      params, defScope, body.caller, [](Symbol) { return true; },
+      [&](Symbol name, Value v) { body.Set(name, std::move(v)); });
+  // Then the arguments (MakeArgPlan). Every binding becomes a variable of the body, an
+  // argument no parameter names included (g(q = 5) with function g(a) = q gives 5, warned).
+  const ArgPlan& plan = PlanArgs(args, params, loc);
+  for (const auto& [where, message] : plan.warnings) Warning(where, message);
+  for (const ArgPlan::Bind& b : plan.binds) body.Set(b.name, Eval(*args[b.arg].value, argScope));
+}
+
+// OpenSCAD 2021.01 runs a function's tail call of itself in a loop that resolves that call
+// site's arguments once: its warnings are given the first time only, and the defaults of the
+// parameters the site does not bind are evaluated then (after the warnings) and reused by
+// every later pass through the site, from any call (function a(n, x = $v) = n == 0 ? x :
+// a(n - 1); gives let($v = 2) a(1) the $v of the first a(1) that got there). Defaults of the
+// parameters the site binds are not evaluated.
+void Interpreter::BindSelfTailParams(const std::vector<Parameter>& params,
+                                     const std::vector<Argument>& args, const ScopePtr& argScope,
+                                     const ScopePtr& defScope, Scope& body, SourceLoc loc) {
+  auto key = std::make_pair(static_cast<const void*>(&args), static_cast<const void*>(&params));
+  const ArgPlan& plan = PlanArgs(args, params, loc);
+  auto site = tailDefaults_.find(key);
+  if (site == tailDefaults_.end()) {
+    for (const auto& [where, message] : plan.warnings) Warning(where, message);
+    std::vector<std::pair<Symbol, Value>> defaults;
+    auto unbound = [&](Symbol name) {
+      for (const ArgPlan::Bind& b : plan.binds)
+        if (b.name == name) return false;
+      return true;
+    };
+    EvalDefaults(params, defScope, body.caller, unbound,
+                 [&](Symbol name, Value v) { defaults.emplace_back(name, std::move(v)); });
+    site = tailDefaults_.emplace(key, std::move(defaults)).first;
+  }
+  for (const auto& [name, v] : site->second) body.Set(name, v);
+  for (const ArgPlan::Bind& b : plan.binds) body.Set(b.name, Eval(*args[b.arg].value, argScope));
 }
 
 // A default whose value cannot depend on special variables (a literal, a plain name, or a
@@ -701,18 +774,17 @@ bool Interpreter::LexicalOnly(const Expr& e) {
 }
 
 Value Interpreter::CallUser(const FunctionDefStmt* def, const Closure* closure, ScopePtr defScope,
-                            ArgValues args, const ScopePtr& caller, SourceLoc loc,
-                            Symbol calleeName) {
+                            const std::vector<Argument>& args, const ScopePtr& caller,
+                            SourceLoc loc, Symbol calleeName) {
   if (unwinding_) return Value();
-  Value v =
-      CallUserBody(def, closure, std::move(defScope), std::move(args), caller, loc, calleeName);
+  Value v = CallUserBody(def, closure, std::move(defScope), &args, caller, loc, calleeName);
   CheckUnwind();
   return v;
 }
 
 Value Interpreter::CallUserBody(const FunctionDefStmt* def, const Closure* closure,
-                                ScopePtr defScope, ArgValues args, const ScopePtr& caller,
-                                SourceLoc loc, Symbol calleeName) {
+                                ScopePtr defScope, const std::vector<Argument>* args,
+                                const ScopePtr& caller, SourceLoc loc, Symbol calleeName) {
   if (++depth_ > kMaxCallDepth) {
     --depth_;
     std::string name = def                  ? def->name.Str()
@@ -733,6 +805,9 @@ Value Interpreter::CallUserBody(const FunctionDefStmt* def, const Closure* closu
   // variables of the frames it replaces (function f($x) = g(); with g() reading $x, or
   // let($z = 3) g()): they are carried in one scope between the callee and the caller.
   ScopePtr carrier;
+  // Where the pending arguments are evaluated: the caller, then the frame a tail call leaves.
+  ScopePtr argScope = caller;
+  bool selfTail = false;  // the pending call is a tail call of the function itself
   int tailCalls = 0;
   for (;;) {
     if (unwinding_) return Value();
@@ -741,7 +816,10 @@ Value Interpreter::CallUserBody(const FunctionDefStmt* def, const Closure* closu
     auto scope = std::make_shared<Scope>();
     scope->parent = defScope;
     scope->caller = carrier ? carrier.get() : caller.get();
-    BindParams(params, args, defScope, *scope, loc);
+    if (selfTail)
+      BindSelfTailParams(params, *args, argScope, defScope, *scope, loc);
+    else
+      BindParams(params, *args, argScope, defScope, *scope, loc);
     ScopePtr cur = scope;
     // Walk the body while it is a tail position form; a final user call loops.
     for (;;) {
@@ -807,7 +885,9 @@ Value Interpreter::CallUserBody(const FunctionDefStmt* def, const Closure* closu
                          "' (tail calls exceed kMaxTailCalls = " + std::to_string(kMaxTailCalls) +
                          ")");
     }
-    args = EvalArgs(call.args, cur);
+    args = &call.args;
+    argScope = cur;
+    selfTail = nextDef ? nextDef == def : closure && nextClosure->lit == closure->lit;
     {
       std::vector<std::pair<Symbol, Value>> dyn;
       for (const Scope* d = cur.get(); d && d != caller.get(); d = d->Dynamic())
@@ -1008,14 +1088,15 @@ const Node* Interpreter::ModuleCall(const ModuleCallStmt& call, const ScopePtr& 
   ScopePtr where;
   if (const ModuleDefStmt* def = FindModule(*scope, call.name, &where)) {
     if (!where) where = OwnerOf(scope, call.name, true);
-    ArgValues args = EvalArgs(call.args, scope);
-    return UserModule(*def, where, call, args, scope);
+    return UserModule(*def, where, call, scope);
   }
   if (!IsBuiltinModule(call.name.Str())) {
     Warning(call.loc, "Ignoring unknown module '" + call.name.Str() + "'");
     return nullptr;
   }
-  ArgValues args = EvalArgs(call.args, scope);
+  ArgValues args;
+  if (const BuiltinSignature* sig = FindBuiltinSignature(call.name.View()))
+    args = EvalBuiltinArgs(call.args, *sig, scope, call.loc);
   // The child block sees the call's $-arguments ($fn = 8 on the call applies to children).
   auto child = std::make_shared<Scope>();
   child->parent = scope;
@@ -1039,8 +1120,7 @@ const Node* Interpreter::ModuleCall(const ModuleCallStmt& call, const ScopePtr& 
 }
 
 const Node* Interpreter::UserModule(const ModuleDefStmt& def, const ScopePtr& defScope,
-                                    const ModuleCallStmt& call, const ArgValues& args,
-                                    const ScopePtr& scope) {
+                                    const ModuleCallStmt& call, const ScopePtr& scope) {
   if (unwinding_) return nullptr;
   if (depth_ + 1 > kMaxCallDepth) {
     StartUnwinding(call.loc, "Recursion detected calling module '" + def.name.Str() +
@@ -1068,7 +1148,7 @@ const Node* Interpreter::UserModule(const ModuleDefStmt& def, const ScopePtr& de
   body->frame = &frame;
   body->Set(sChildren_, Value::Number(static_cast<double>(frame.childCount)));
   body->Set(sParentModules_, Value::Number(static_cast<double>(moduleStack_.size())));
-  BindParams(def.params, args, defScope, *body, call.loc);
+  BindParams(def.params, call.args, scope, defScope, *body, call.loc);
   const BodyPlan& plan = Plan(def.body);
   for (const BodyPlan::Assign& a : plan.assigns) {
     ExprKind k = a.value->kind;

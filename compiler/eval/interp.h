@@ -113,6 +113,25 @@ struct ArgValue {
 };
 using ArgValues = std::vector<ArgValue>;
 
+// How the arguments of one call site bind to one callee's parameters (OpenSCAD 2021.01's
+// resolution, Interpreter::MakeArgPlan): which arguments are evaluated, in which order, under
+// which name, and the warnings every such call gives. Built once per (call site, callee).
+struct ArgPlan {
+  struct Bind {
+    Symbol name;
+    uint32_t arg;  // index into the call's arguments
+  };
+  std::vector<Bind> binds;  // in evaluation order
+  std::vector<std::pair<front::SourceLoc, std::string>> warnings;
+};
+
+// A builtin module's parameters as OpenSCAD 2021.01 declares them: `names` are the positional
+// ones (the first `positional`) and then the named-only ones.
+struct BuiltinSignature {
+  std::vector<Symbol> names;
+  size_t positional = 0;
+};
+
 // Statement order of one scope: OpenSCAD runs every assignment first (the last expression of a
 // name at its first position), then the instantiations.
 struct BodyPlan {
@@ -135,6 +154,10 @@ inline constexpr int kUnwindThrowDepth = 32;
 // of any other name that no user module defines is unknown: OpenSCAD 2021.01 warns and evaluates
 // neither its arguments nor its children.
 bool IsBuiltinModule(std::string_view name);
+// The parameters of builtin module `name`; nullptr for the ones that never read their
+// arguments (group, union, difference, intersection: the arguments are neither evaluated nor
+// checked).
+const BuiltinSignature* FindBuiltinSignature(std::string_view name);
 
 class Interpreter : public BuiltinHost {
  public:
@@ -185,15 +208,35 @@ class Interpreter : public BuiltinHost {
   void DoAssert(const std::vector<front::Argument>& args, const ScopePtr& scope,
                 front::SourceLoc loc);
   ArgValues EvalArgs(const std::vector<front::Argument>& args, const ScopePtr& scope);
-  // Calls user function (def or closure) with the tail-call loop.
+  // OpenSCAD 2021.01's argument resolution of `args` against `known` (the first `positional`
+  // of them take positional arguments); see evaluator.cpp.
+  ArgPlan MakeArgPlan(const std::vector<front::Argument>& args, const std::vector<Symbol>& known,
+                      size_t positional, front::SourceLoc loc) const;
+  const ArgPlan& PlanArgs(const std::vector<front::Argument>& args,
+                          const std::vector<front::Parameter>& params, front::SourceLoc loc);
+  // A builtin module's arguments, resolved and evaluated: every one named by its parameter.
+  ArgValues EvalBuiltinArgs(const std::vector<front::Argument>& args, const BuiltinSignature& sig,
+                            const ScopePtr& scope, front::SourceLoc loc);
+  // Calls user function (def or closure) with the tail-call loop; `args` are evaluated in
+  // `argScope` once the callee's defaults are.
   Value CallUser(const front::FunctionDefStmt* def, const Closure* closure, ScopePtr defScope,
-                 ArgValues args, const ScopePtr& caller, front::SourceLoc loc,
-                 Symbol calleeName = Symbol());
+                 const std::vector<front::Argument>& args, const ScopePtr& caller,
+                 front::SourceLoc loc, Symbol calleeName = Symbol());
   Value CallUserBody(const front::FunctionDefStmt* def, const Closure* closure, ScopePtr defScope,
-                     ArgValues args, const ScopePtr& caller, front::SourceLoc loc,
-                     Symbol calleeName);
-  void BindParams(const std::vector<front::Parameter>& params, const ArgValues& args,
+                     const std::vector<front::Argument>* args, const ScopePtr& caller,
+                     front::SourceLoc loc, Symbol calleeName);
+  void BindParams(const std::vector<front::Parameter>& params,
+                  const std::vector<front::Argument>& args, const ScopePtr& argScope,
                   const ScopePtr& defScope, Scope& body, front::SourceLoc loc);
+  // A function's tail call of itself (see evaluator.cpp): the site's warnings and the defaults
+  // of the parameters it does not bind come once per call site.
+  void BindSelfTailParams(const std::vector<front::Parameter>& params,
+                          const std::vector<front::Argument>& args, const ScopePtr& argScope,
+                          const ScopePtr& defScope, Scope& body, front::SourceLoc loc);
+  // The defaults of the parameters given by BindParams, in order; only those selected.
+  template <typename Sel, typename Out>
+  void EvalDefaults(const std::vector<front::Parameter>& params, const ScopePtr& defScope,
+                    Scope* caller, Sel selected, Out out);
   static bool LexicalOnly(const front::Expr& e);
   const front::FunctionDefStmt* FindFunction(const Scope& scope, Symbol name, ScopePtr* where);
   const front::ModuleDefStmt* FindModule(const Scope& scope, Symbol name, ScopePtr* where);
@@ -216,8 +259,7 @@ class Interpreter : public BuiltinHost {
                    std::vector<front::SourceLoc>* locs = nullptr);
   const Node* ModuleCall(const front::ModuleCallStmt& call, const ScopePtr& scope);
   const Node* UserModule(const front::ModuleDefStmt& def, const ScopePtr& defScope,
-                         const front::ModuleCallStmt& call, const ArgValues& args,
-                         const ScopePtr& scope);
+                         const front::ModuleCallStmt& call, const ScopePtr& scope);
   const Node* ControlModule(const front::ModuleCallStmt& call, const ScopePtr& scope, bool* known);
   std::vector<const Node*> Children(const front::StmtList& children, const ScopePtr& scope,
                                     std::vector<front::SourceLoc>* locs = nullptr);
@@ -241,6 +283,17 @@ class Interpreter : public BuiltinHost {
   std::vector<std::string> moduleStack_;
   std::mt19937 rng_{kDefaultRandomSeed};
   std::unordered_map<const front::StmtList*, BodyPlan> plans_;
+  struct PtrPairHash {
+    size_t operator()(const std::pair<const void*, const void*>& p) const {
+      return std::hash<const void*>()(p.first) * 31 + std::hash<const void*>()(p.second);
+    }
+  };
+  // By (call site's argument list, callee's parameter list or builtin signature).
+  std::unordered_map<std::pair<const void*, const void*>, ArgPlan, PtrPairHash> argPlans_;
+  // Self tail call sites (argument list, parameter list): the defaults bound there.
+  std::unordered_map<std::pair<const void*, const void*>, std::vector<std::pair<Symbol, Value>>,
+                     PtrPairHash>
+      tailDefaults_;
   std::map<uint32_t, std::unique_ptr<Library>> libraries_;
   std::vector<front::ExprPtr> defineExprs_;
   const Node* rootModifierNode_ = nullptr;

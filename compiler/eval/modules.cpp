@@ -24,37 +24,16 @@ namespace {
 // fragment counts).
 constexpr double kMinFragmentSetting = 0.01;
 
-// Arguments matched to a builtin's parameters: positional ones fill `positional` in order,
-// named ones match any listed name. Unknown names warn (except $-names).
+// A builtin's arguments by parameter name: already resolved against its signature
+// (FindBuiltinSignature; the warnings were given then) and evaluated. An argument that is
+// undef is no argument (2021.01 reads parameters as variables: cylinder(d = undef, r = 2)
+// is r = 2, without the "Ignoring radius" warning).
 class Params {
  public:
-  Params(Interpreter& in, SourceLoc loc, const ArgValues& args,
-         std::initializer_list<const char*> positional,
-         std::initializer_list<const char*> namedOnly = {}) {
-    std::vector<const char*> pos(positional);
-    size_t k = 0;
-    for (const ArgValue& a : args) {
-      if (a.name.Empty()) {
-        if (k < pos.size()) values_.emplace_back(pos[k], a.value);
-        ++k;
-      }
-    }
-    if (k > pos.size()) in.Warning(loc, "Too many unnamed arguments supplied");
-    for (const ArgValue& a : args) {
-      if (a.name.Empty() || a.name.IsSpecial()) continue;
-      bool known = false;
-      for (const char* p : positional) known = known || a.name.Str() == p;
-      for (const char* p : namedOnly) known = known || a.name.Str() == p;
-      if (!known) {
-        in.Warning(a.loc, "variable " + a.name.Str() + " not specified as parameter");
-        continue;
-      }
-      Set(a.name.Str(), a.value);
-    }
-  }
+  explicit Params(const ArgValues& args) : args_(args) {}
   const Value* Get(const char* name) const {
-    for (const auto& p : values_)
-      if (p.first == name) return &p.second;
+    for (const ArgValue& a : args_)
+      if (a.name.Str() == name) return a.value.IsUndef() ? nullptr : &a.value;
     return nullptr;
   }
   Value Or(const char* name) const {
@@ -62,17 +41,9 @@ class Params {
     return v ? *v : Value();
   }
   bool Has(const char* name) const { return Get(name) != nullptr; }
-  // Index of the positional argument (for linear_extrude's "first number is the height").
+
  private:
-  void Set(const std::string& name, const Value& v) {
-    for (auto& p : values_)
-      if (p.first == name) {
-        p.second = v;
-        return;
-      }
-    values_.emplace_back(name, v);
-  }
-  std::vector<std::pair<std::string, Value>> values_;
+  const ArgValues& args_;
 };
 
 bool Num(const Value* v, double* out) {
@@ -89,6 +60,37 @@ bool VecN(const Value& v, size_t n, double* out) {
     out[i] = v.AsVector()[i].AsNumber();
   }
   return true;
+}
+
+// OpenSCAD 2021.01's Value::getVec3, which its transforms and cube() read vectors with: a
+// 3-vector's elements are stored in order up to the first one that is not a number (which
+// fails the conversion, the earlier ones stay stored). With `zForTwo` (the transforms'), a
+// 2-vector converts too, z = *zForTwo, its numbers stored only when both are numbers:
+// translate([1, undef]) is silently no translation, rotate(a, v = [1, undef]) no rotation.
+bool GetVec3(const Value& v, double* out, const double* zForTwo) {
+  if (!v.IsVector()) return false;
+  const ValueList& e = v.AsVector();
+  if (e.size() == 2 && zForTwo) {
+    if (e[0].IsNumber() && e[1].IsNumber()) out[0] = e[0].AsNumber(), out[1] = e[1].AsNumber();
+    out[2] = *zForTwo;
+    return true;
+  }
+  return e.size() == 3 && VecN(v, 3, out);
+}
+
+// x86-64's cvttsd2si: a double truncated to int64; NaN and values out of range give -2^63.
+int64_t TruncToInt64(double d) {
+  constexpr double k63 = 9223372036854775808.0;
+  if (!(d > -k63 && d < k63)) return INT64_MIN;
+  return static_cast<int64_t>(d);
+}
+
+// A double converted to size_t as GCC compiles it for x86-64: below 2^63 through
+// TruncToInt64 (-1 wraps to 2^64-1, NaN is 2^63), from 2^63 up offset by 2^63.
+uint64_t DoubleToSize(double d) {
+  constexpr double k63 = 9223372036854775808.0;
+  if (d >= k63) return static_cast<uint64_t>(TruncToInt64(d - k63)) ^ (uint64_t(1) << 63);
+  return static_cast<uint64_t>(TruncToInt64(d));
 }
 
 bool Finite(const double* v, size_t n) {
@@ -139,6 +141,59 @@ bool IsBuiltinModule(std::string_view name) {
       // Removed in bspcsg, rejected by name with an error (not "unknown module").
       "import_stl", "import_off", "import_dxf", "dxf_linear_extrude", "dxf_rotate_extrude"};
   return std::find(std::begin(kNames), std::end(kNames), name) != std::end(kNames);
+}
+
+const BuiltinSignature* FindBuiltinSignature(std::string_view name) {
+  struct Entry {
+    std::string_view name;
+    std::vector<const char*> positional, namedOnly;
+  };
+  static const std::vector<Entry> kEntries = {
+      {"hull", {}, {}},
+      {"render", {"convexity"}, {}},
+      {"minkowski", {"convexity"}, {}},
+      {"cube", {"size", "center"}, {}},
+      {"sphere", {"r"}, {"d"}},
+      {"circle", {"r"}, {"d"}},
+      {"cylinder", {"h", "r1", "r2", "center"}, {"r", "d", "d1", "d2"}},
+      {"square", {"size", "center"}, {}},
+      {"polygon", {"points", "paths", "convexity"}, {}},
+      {"polyhedron", {"points", "faces", "convexity"}, {"triangles"}},
+      {"translate", {"v"}, {}},
+      {"scale", {"v"}, {}},
+      {"mirror", {"v"}, {}},
+      {"rotate", {"a", "v"}, {}},
+      {"multmatrix", {"m"}, {}},
+      {"color", {"c", "alpha"}, {}},
+      {"resize", {"newsize", "auto", "convexity"}, {}},
+      {"linear_extrude",
+       {"file", "layer", "height", "origin", "scale", "center", "twist", "slices"},
+       {"convexity"}},
+      {"rotate_extrude", {"file", "layer", "origin", "scale"}, {"convexity", "angle"}},
+      {"offset", {"r"}, {"delta", "chamfer"}},
+      {"projection", {"cut"}, {"convexity"}},
+      {"import",
+       {"file", "layer", "convexity", "origin", "scale"},
+       {"width", "height", "filename", "layername", "center", "dpi", "id"}},
+      {"text",
+       {"text", "size", "font"},
+       {"direction", "language", "script", "halign", "valign", "spacing"}},
+      {"surface", {"file", "center", "convexity"}, {"invert"}},
+  };
+  static const std::vector<std::pair<std::string_view, BuiltinSignature>> kSignatures = [] {
+    std::vector<std::pair<std::string_view, BuiltinSignature>> out;
+    for (const Entry& e : kEntries) {
+      BuiltinSignature sig;
+      for (const char* n : e.positional) sig.names.push_back(Symbol::Intern(n));
+      sig.positional = sig.names.size();
+      for (const char* n : e.namedOnly) sig.names.push_back(Symbol::Intern(n));
+      out.emplace_back(e.name, std::move(sig));
+    }
+    return out;
+  }();
+  for (const auto& [n, sig] : kSignatures)
+    if (n == name) return &sig;
+  return nullptr;
 }
 
 const Node* Interpreter::BuiltinModule(
@@ -289,20 +344,20 @@ const Node* Interpreter::BuiltinModule(
   if (name == "intersection") return make(NodeKind::kIntersection);
   if (name == "hull") return make(NodeKind::kHull);
   if (name == "render" || name == "minkowski") {
-    Params p(*this, loc, args, {"convexity"});
+    Params p(args);
     np.convexity = Convexity(p, name == "render" ? 1 : 0);
     return make(name == "render" ? NodeKind::kRender : NodeKind::kMinkowski);
   }
 
   if (name == "cube") {
-    Params p(*this, loc, args, {"size", "center"});
+    Params p(args);
     const Value* size = p.Get("size");
     double s[3] = {1, 1, 1};
-    if (size) {
+    // An undefined size is the default, silently; [2, undef, 3] keeps the 2 (GetVec3).
+    if (size && !size->IsUndef()) {
       if (size->IsNumber()) {
         s[0] = s[1] = s[2] = size->AsNumber();
-      } else if (!VecN(*size, 3, s)) {
-        s[0] = s[1] = s[2] = 1;
+      } else if (!GetVec3(*size, s, nullptr)) {
         Warning(loc, "Unable to convert cube(size=" + size->ToEcho() +
                          ", ...) parameter to a number or a vec3 of numbers");
       }
@@ -313,7 +368,7 @@ const Node* Interpreter::BuiltinModule(
     return leaf(NodeKind::kCube);
   }
   if (name == "sphere" || name == "circle") {
-    Params p(*this, loc, args, {"r"}, {"d"});
+    Params p(args);
     np.frag = FragmentsAt(scope);
     double r = 1, d;
     Num(p.Get("r"), &r);
@@ -325,7 +380,7 @@ const Node* Interpreter::BuiltinModule(
     return leaf(name == "sphere" ? NodeKind::kSphere : NodeKind::kCircle);
   }
   if (name == "cylinder") {
-    Params p(*this, loc, args, {"h", "r1", "r2", "center"}, {"r", "d", "d1", "d2"});
+    Params p(args);
     np.frag = FragmentsAt(scope);
     double h = 1, r1 = 1, r2 = 1, v;
     Num(p.Get("h"), &h);
@@ -349,10 +404,10 @@ const Node* Interpreter::BuiltinModule(
     return leaf(NodeKind::kCylinder);
   }
   if (name == "square") {
-    Params p(*this, loc, args, {"size", "center"});
+    Params p(args);
     const Value* size = p.Get("size");
     double s[2] = {1, 1};
-    if (size) {
+    if (size && !size->IsUndef()) {
       if (size->IsNumber()) {
         s[0] = s[1] = size->AsNumber();
       } else if (!VecN(*size, 2, s)) {
@@ -368,8 +423,7 @@ const Node* Interpreter::BuiltinModule(
   }
   if (name == "polygon" || name == "polyhedron") {
     bool is3 = name == "polyhedron";
-    Params p = is3 ? Params(*this, loc, args, {"points", "faces", "convexity"}, {"triangles"})
-                   : Params(*this, loc, args, {"points", "paths", "convexity"});
+    Params p(args);
     const Value pts = p.Or("points");
     if (pts.IsUndef() && !is3 && p.Or("paths").IsUndef()) {
       // OpenSCAD 2021.01 makes an empty polygon of it, silently (its .csg keeps the undef).
@@ -379,10 +433,7 @@ const Node* Interpreter::BuiltinModule(
                    std::to_string(np.convexity) + ")";
       return dag.Make(NodeKind::kGroup, std::move(np), {}, kFlagNone, 0, loc);
     }
-    if (!pts.IsVector()) {
-      Fail(loc, std::string(is3 ? "Unable to convert points = " : "Unable to convert points = ") +
-                    pts.ToEcho() + " to a vector of coordinates");
-    }
+    // Points that are no list are none, silently (2021.01); so are faces or paths.
     for (const Value& pt : pts.AsVector()) {
       double c[3] = {0, 0, 0};
       bool ok = pt.IsVector() && (pt.AsVector().size() == 2 || (is3 && pt.AsVector().size() == 3));
@@ -394,8 +445,8 @@ const Node* Interpreter::BuiltinModule(
             c[i] = pt.AsVector()[i].AsNumber();
         }
       if (!ok || !Finite(c, 3))
-        Fail(loc, std::string(name) + "(): unable to convert point " + pt.ToEcho() +
-                      (is3 ? " to a vec3 of numbers" : " to a vec2 of finite numbers"));
+        Fail(loc, "Unable to convert points[" + std::to_string(np.points.size()) + "] = " +
+                      pt.ToEcho() + (is3 ? " to a vec3 of numbers" : " to a vec2 of numbers"));
       np.points.push_back({c[0], c[1], c[2]});
     }
     Value faces = is3 ? (p.Has("faces") ? p.Or("faces") : p.Or("triangles")) : p.Or("paths");
@@ -403,21 +454,25 @@ const Node* Interpreter::BuiltinModule(
       Warning(SourceLoc{},
               "DEPRECATED: polyhedron(triangles=[]) will be removed in future releases. "
               "Use polyhedron(faces=[]) instead.");
-    np.hasPaths = faces.IsVector();
+    // A polygon's paths = [] is no paths (2021.01): one outline through all points.
+    np.hasPaths = faces.IsVector() && (is3 || !faces.AsVector().empty());
     for (const Value& f : faces.AsVector()) {
       std::vector<int64_t> idx;
       size_t col = 0;
       for (const Value& i : f.AsVector()) {
         size_t c = col++;
-        if (!i.IsNumber()) continue;
-        double d = i.AsNumber();
-        if (d < 0 || d >= static_cast<double>(np.points.size()) || std::isnan(d)) {
-          Warning(loc, std::string(is3 ? "Point index " : "Polygon path index ") + FormatNumber(d) +
-                           " is out of bounds (from " + (is3 ? "faces[" : "paths[") +
-                           std::to_string(np.faces.size()) + "][" + std::to_string(c) + "])");
+        // 2021.01 reads an index as a number (0 if it is none) converted to size_t for
+        // polyhedron, to unsigned int for polygon, as its x86-64 build does: -1 is index
+        // 2^64-1 or 2^32-1, NaN 2^63 or 0, a polygon's 2^32+2 is index 2.
+        double d = i.IsNumber() ? i.AsNumber() : 0;
+        uint64_t index = is3 ? DoubleToSize(d) : static_cast<uint32_t>(TruncToInt64(d));
+        if (index >= np.points.size()) {
+          Warning(loc, "Point index " + std::to_string(index) + " is out of bounds (from " +
+                           (is3 ? "faces[" : "paths[") + std::to_string(np.faces.size()) + "][" +
+                           std::to_string(c) + "])");
           continue;
         }
-        idx.push_back(static_cast<int64_t>(d));
+        idx.push_back(static_cast<int64_t>(index));
       }
       np.faces.push_back(std::move(idx));
     }
@@ -425,46 +480,42 @@ const Node* Interpreter::BuiltinModule(
     return leaf(is3 ? NodeKind::kPolyhedron : NodeKind::kPolygon);
   }
   if (name == "translate") {
-    Params p(*this, loc, args, {"v"});
+    Params p(args);
     double v[3] = {0, 0, 0};
+    const double zero = 0;
     Value val = p.Or("v");
-    if (!(VecN(val, 3, v) || VecN(val, 2, v)) || !Finite(v, 3)) {
+    if (!GetVec3(val, v, &zero) || !Finite(v, 3)) {
       v[0] = v[1] = v[2] = 0;
-      if (p.Has("v"))
-        Warning(loc, "Unable to convert translate(" + val.ToEcho() +
-                         ") parameter to a vec3 or vec2 of numbers");
+      Warning(loc, "Unable to convert translate(" + val.ToEcho() +
+                       ") parameter to a vec3 or vec2 of numbers");
     }
     for (int i = 0; i < 3; ++i) np.matrix[i][3] = v[i];
     return transform();
   }
   if (name == "scale") {
-    Params p(*this, loc, args, {"v"});
+    Params p(args);
     double v[3] = {1, 1, 1};
+    const double one = 1;
     Value val = p.Or("v");
     if (val.IsNumber()) {
       v[0] = v[1] = v[2] = val.AsNumber();
-    } else if (!(VecN(val, 3, v) || VecN(val, 2, v))) {
-      v[0] = v[1] = v[2] = 1;
-      if (p.Has("v"))
-        Warning(loc, "Unable to convert scale(" + val.ToEcho() +
-                         ") parameter to a number, a vec3 or vec2 of numbers or a number");
+    } else if (!GetVec3(val, v, &one)) {
+      // What was stored stays: scale([2, 3, undef]) scales by [2, 3, 1].
+      Warning(loc, "Unable to convert scale(" + val.ToEcho() +
+                       ") parameter to a number, a vec3 or vec2 of numbers or a number");
     }
     for (int i = 0; i < 3; ++i) np.matrix[i][i] = v[i];
     return transform();
   }
   if (name == "mirror") {
-    Params p(*this, loc, args, {"v"});
+    Params p(args);
     double v[3] = {1, 0, 0};
+    const double zero = 0;
     Value val = p.Or("v");
-    if (p.Has("v") && !(VecN(val, 3, v) || VecN(val, 2, v))) {
-      v[0] = 1;
-      v[1] = v[2] = 0;
+    // What was stored stays: mirror([0, 1, undef]) mirrors y.
+    if (!GetVec3(val, v, &zero))
       Warning(loc, "Unable to convert mirror(" + val.ToEcho() +
                        ") parameter to a vec3 or vec2 of numbers");
-    } else if (!p.Has("v")) {
-      Warning(loc, "Unable to convert mirror(undef) parameter to a vec3 or vec2 of numbers");
-    }
-    if (VecN(val, 2, v)) v[2] = 0;
     double a = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
     if (a != 0 && std::isfinite(a)) {
       for (int i = 0; i < 3; ++i)
@@ -473,20 +524,31 @@ const Node* Interpreter::BuiltinModule(
     return transform();
   }
   if (name == "rotate") {
-    Params p(*this, loc, args, {"a", "v"});
+    Params p(args);
     Value a = p.Or("a");
     Mat4& m = np.matrix;
     if (a.IsVector()) {
+      // 2021.01 reads the angles z, y, x (the ones given) through one variable: an element
+      // that is not a number fails the conversion and takes the angle read before it
+      // ([undef, 1, 2] rotates by [1, 1, 2]); a longer vector fails and uses its first three.
       double ang[3] = {0, 0, 0};
       const ValueList& av = a.AsVector();
-      bool bad = av.size() > 3;
-      for (const Value& x : av) bad = bad || (x.IsNumber() && !std::isfinite(x.AsNumber()));
-      if (bad) Warning(loc, "Problem converting rotate(a=" + a.ToEcho() + ") parameter");
-      for (size_t i = 0; i < av.size() && i < 3; ++i)
-        if (av[i].IsNumber()) ang[i] = av[i].AsNumber();
-      if (p.Has("v"))
+      bool ok = av.size() <= 3;
+      double last = 0;
+      for (size_t i = std::min<size_t>(av.size(), 3); i-- > 0;) {
+        if (av[i].IsNumber())
+          last = av[i].AsNumber();
+        else
+          ok = false;
+        ok = ok && std::isfinite(last);
+        ang[i] = last;
+      }
+      if (!ok) {
+        Warning(loc, "Problem converting rotate(a=" + a.ToEcho() + ") parameter");
+      } else if (!p.Or("v").IsUndef()) {
         Warning(loc, "When parameter a is supplied as vector, v is ignored rotate(a=" + a.ToEcho() +
                          ", v=" + p.Or("v").ToEcho() + ")");
+      }
       double sx = SinDeg(ang[0]), cx = CosDeg(ang[0]);
       double sy = SinDeg(ang[1]), cy = CosDeg(ang[1]);
       double sz = SinDeg(ang[2]), cz = CosDeg(ang[2]);
@@ -495,18 +557,21 @@ const Node* Interpreter::BuiltinModule(
       m[2] = {-sy, cy * sx, cx * cy, 0};
     } else {
       double deg = 0;
-      if (a.IsNumber() && std::isfinite(a.AsNumber())) {
-        deg = a.AsNumber();
-      } else if (p.Has("a")) {
+      bool aOk = a.IsNumber() && std::isfinite(a.AsNumber());
+      if (aOk) deg = a.AsNumber();
+      // The axis as read by GetVec3 (partly stored when it fails: v = [1, 1, undef] is the
+      // axis [1, 1, 1]; a 2-vector of anything converts, [1, "x"] to [0, 0, 0]).
+      double v[3] = {0, 0, 1};
+      const double zero = 0;
+      Value vv = p.Or("v");
+      bool vOk = GetVec3(vv, v, &zero);
+      if (!vv.IsUndef() && !vOk) {
+        Warning(loc, aOk ? "Problem converting rotate(..., v=" + vv.ToEcho() + ") parameter"
+                         : "Problem converting rotate(a=" + a.ToEcho() + ", v=" + vv.ToEcho() +
+                               ") parameter");
+      } else if (!aOk) {
         Warning(loc, "Problem converting rotate(a=" + a.ToEcho() + ") parameter");
       }
-      double v[3] = {0, 0, 1};
-      Value vv = p.Or("v");
-      if (p.Has("v") && !(VecN(vv, 3, v) || VecN(vv, 2, v))) {
-        v[0] = v[1] = 0;
-        v[2] = 1;
-      }
-      if (VecN(vv, 2, v)) v[2] = 0;
       double s = SinDeg(deg), c = CosDeg(deg);
       double mm = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
       if (mm != 0 && std::isfinite(mm)) {
@@ -524,7 +589,7 @@ const Node* Interpreter::BuiltinModule(
     return transform();
   }
   if (name == "multmatrix") {
-    Params p(*this, loc, args, {"m"});
+    Params p(args);
     Value mv = p.Or("m");
     const ValueList& rows = mv.AsVector();
     for (size_t i = 0; i < rows.size() && i < 4; ++i) {
@@ -540,7 +605,7 @@ const Node* Interpreter::BuiltinModule(
     return transform();
   }
   if (name == "color") {
-    Params p(*this, loc, args, {"c", "alpha"});
+    Params p(args);
     Value c = p.Or("c");
     np.rgba = {-1, -1, -1, 1};
     if (c.IsVector()) {
@@ -565,10 +630,12 @@ const Node* Interpreter::BuiltinModule(
     }
     double alpha;
     if (Num(p.Get("alpha"), &alpha)) np.rgba[3] = alpha;
+    // 2021.01 keeps a colour in floats: "coral" is 80/255 = 0.313726 in its .csg, not 0.313725.
+    for (double& x : np.rgba) x = static_cast<float>(x);
     return make(NodeKind::kColor);
   }
   if (name == "resize") {
-    Params p(*this, loc, args, {"newsize", "auto", "convexity"});
+    Params p(args);
     Value ns = p.Or("newsize");  // only a vector (a number leaves [0, 0, 0], as OpenSCAD)
     const ValueList& nv = ns.AsVector();
     for (size_t i = 0; i < nv.size() && i < 3; ++i)
@@ -579,28 +646,21 @@ const Node* Interpreter::BuiltinModule(
     } else {
       const ValueList& v = au.AsVector();
       for (size_t i = 0; i < v.size() && i < 3; ++i)
-        np.autosize[i] = v[i].IsBool() && v[i].AsBool();
+        np.autosize[i] = v[i].Truthy();  // 2021.01: auto = [1, 0, 1] is [true, false, true]
     }
     np.convexity = Convexity(p, 0);
     return make(NodeKind::kResize);
   }
   if (name == "linear_extrude") {
-    Params p(*this, loc, args,
-             {"file", "layer", "height", "origin", "scale", "center", "twist", "slices"},
-             {"convexity", "v", "segments", "h"});
+    Params p(args);
     np.frag = FragmentsAt(scope);
-    // 2021.01: a numeric first positional argument (the `file` slot) is the height.
+    // 2021.01: without a height, a numeric first argument, when positional (the `file` slot),
+    // is the height; it reads that argument again, so it is evaluated twice.
     double h = 100;
-    const Value* hv = p.Get("height");
-    if (hv && hv->IsNumber()) {
-      h = hv->AsNumber();
-    } else if (!args.empty() && args[0].name.Empty() && args[0].value.IsNumber()) {
-      h = args[0].value.AsNumber();
-    }
-    for (const char* n : {"v", "segments", "h"})
-      if (p.Has(n))
-        Warning(loc, std::string("linear_extrude(): parameter '") + n +
-                         "' is not supported by OpenSCAD 2021.01, ignored");
+    Value hv = p.Or("height");
+    if (hv.IsUndef() && !call.args.empty() && call.args[0].name.Empty() && scope.parent)
+      hv = Eval(*call.args[0].value, scope.parent);
+    if (hv.IsNumber()) h = hv.AsNumber();
     np.height = h > 0 ? h : 0;  // printed (and built) as 0: empty
     const Value* c = p.Get("center");
     np.center = c && c->IsBool() && c->AsBool();
@@ -630,7 +690,7 @@ const Node* Interpreter::BuiltinModule(
     return make(NodeKind::kLinearExtrude);
   }
   if (name == "rotate_extrude") {
-    Params p(*this, loc, args, {"file", "layer", "origin", "scale"}, {"convexity", "angle"});
+    Params p(args);
     np.frag = FragmentsAt(scope);
     double a = 360;
     if (Num(p.Get("angle"), &a) && std::isfinite(a)) {
@@ -646,7 +706,7 @@ const Node* Interpreter::BuiltinModule(
     return make(NodeKind::kRotateExtrude);
   }
   if (name == "offset") {
-    Params p(*this, loc, args, {"r"}, {"delta", "chamfer"});
+    Params p(args);
     np.frag = FragmentsAt(scope);
     double r, d;
     if (Num(p.Get("r"), &r)) {
@@ -662,15 +722,14 @@ const Node* Interpreter::BuiltinModule(
     return make(NodeKind::kOffset);
   }
   if (name == "projection") {
-    Params p(*this, loc, args, {"cut"}, {"convexity"});
+    Params p(args);
     const Value* c = p.Get("cut");
     np.cut = c && c->IsBool() && c->AsBool();
     np.convexity = Convexity(p, 0);
     return make(NodeKind::kProjection);
   }
   if (name == "import") {
-    Params p(*this, loc, args, {"file", "layer", "convexity", "origin", "scale"},
-             {"width", "height", "filename", "layername", "center", "dpi", "id"});
+    Params p(args);
     np.frag = FragmentsAt(scope);
     Value f = p.Has("file") ? p.Or("file") : p.Or("filename");
     if (!f.IsString() || f.AsString().empty()) Fail(loc, "import() needs a file name");
@@ -717,8 +776,7 @@ const Node* Interpreter::BuiltinModule(
   if (name == "text") {
     // OpenSCAD 2021.01 TextModule: string parameters that are not strings take their default;
     // the shape is computed here and becomes a polygon node printed as text(...).
-    Params p(*this, loc, args, {"text", "size", "font"},
-             {"direction", "language", "script", "halign", "valign", "spacing"});
+    Params p(args);
     auto str = [&](const char* key, const char* dflt) {
       const Value* v = p.Get(key);
       return v && v->IsString() ? v->AsString() : std::string(dflt);
@@ -749,7 +807,7 @@ const Node* Interpreter::BuiltinModule(
   if (name == "surface") {
     // OpenSCAD 2021.01 SurfaceModule: center/invert only when boolean, convexity when a
     // number; the solid is built here and becomes a polyhedron node printed as surface(...).
-    Params p(*this, loc, args, {"file", "center", "convexity"}, {"invert"});
+    Params p(args);
     Value f = p.Or("file");
     if (!f.IsString() || f.AsString().empty()) Fail(loc, "surface() needs a file name");
     std::string written = f.AsString();

@@ -196,7 +196,9 @@ Result<Polygon2d> Polygon(const std::vector<Vec2>& points,
       return Bad<Polygon2d>("point " + std::to_string(i) + " is not finite");
   Polygon2d raw;
   if (!paths) {
-    if (points.size() < 3) return Bad<Polygon2d>("needs at least 3 points");
+    // Fewer than 3 points (none: points = [] or a list comprehension that made nothing) are
+    // an empty shape, silently, as in OpenSCAD 2021.01; so are no paths.
+    if (points.size() < 3) return Success(Polygon2d{});
     raw.outlines.push_back({points, true});
   } else {
     for (size_t pi = 0; pi < paths->size(); ++pi) {
@@ -210,7 +212,7 @@ Result<Polygon2d> Polygon(const std::vector<Vec2>& points,
       }
       raw.outlines.push_back(std::move(o));
     }
-    if (raw.outlines.empty()) return Bad<Polygon2d>("no paths");
+    if (raw.outlines.empty()) return Success(Polygon2d{});
   }
   ClipperLib::Paths cp;
   if (!clip::ToPaths(raw, &cp))

@@ -104,7 +104,7 @@ TEST_P(CsgDump, ByteIdenticalToOpenScad) {
 
 INSTANTIATE_TEST_SUITE_P(OpenScad2021, CsgDump,
                          ::testing::Values("primitives", "degenerate", "root_modifier", "arguments",
-                                           "modules", "children"));
+                                           "modules", "children", "transform_conversions", "colors"));
 
 }  // namespace
 }  // namespace bspcsg::eval
