@@ -2,7 +2,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 set(BSPCSG_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
-set(areas runtime front eval geom io backend cli cli2 lang samples compare bench fold2 text2 robust3 mcad)
+set(areas runtime front eval geom io backend cli cli2 lang samples compare bench fold2 text2 robust3 hostile4 mcad)
 if(NOT BSPCSG_COMPILER)
   set(areas runtime)
 endif()

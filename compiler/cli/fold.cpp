@@ -7,6 +7,7 @@
 #include <climits>
 #include <cmath>
 #include <condition_variable>
+#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <map>
@@ -91,6 +92,11 @@ struct GridMap {
 // Offsets beyond this many steps cannot be inside any grid (coordinates have kGridBits bits);
 // the bound keeps the conversion to int64 exact.
 constexpr double kMaxGridOffset = 0x1p40;
+
+// A model whose every coordinate is smaller than this in magnitude (cube(1e-318)) would need a
+// grid step below the smallest double (the kernel's grid has kGridBits bits): refused with an
+// error instead of being handed to the kernel.
+constexpr double kMinModelExtent = 0x1p-1000;
 
 // a - b, or false when the difference is not exactly representable (TwoSum's error term).
 bool ExactDifference(double a, double b, double* out) {
@@ -1024,6 +1030,17 @@ class Folder {
           if (!std::isfinite(x)) return Fail("geometry error: non-finite vertex coordinate");
         box.Extend(v);
       }
+    double extent = 0;
+    for (int k = 0; k < 3; ++k)
+      extent = std::max({extent, std::fabs(box.min[k]), std::fabs(box.max[k])});
+    if (extent > 0 && extent < kMinModelExtent) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "geometry error: the model is too small: every coordinate is below %g in "
+                    "magnitude (limit kMinModelExtent = 2^-1000)",
+                    kMinModelExtent);
+      return Fail(text);
+    }
     double step = Kernel(box).GridStep();  // every task's kernel has this grid
     PlanReuse(step);
     PlanCosts();

@@ -11,6 +11,7 @@
 #include "expr_text.h"
 #include "interp.h"
 #include "render_warnings.h"
+#include "stack_guard.h"
 
 namespace bspcsg::eval {
 
@@ -62,14 +63,25 @@ void Interpreter::Fail(SourceLoc loc, const std::string& message) {
 }
 
 // The recursion limit is reported at the innermost call, then every pending call returns
-// undef at once (no output, no warnings) down to kUnwindThrowDepth, where an exception ends
-// the run: exceptions are not thrown across thousands of frames (sanitizers mishandle that).
+// undef at once (no output, no warnings) down to kUnwindThrowDepth and kMaxThrowStackBytes,
+// where an exception ends the run: exceptions are not thrown across thousands of frames or
+// hundreds of megabytes of stack (sanitizers mishandle that).
 void Interpreter::StartUnwinding(SourceLoc loc, const std::string& message) {
   diags_.Error(loc, message);
   unwinding_ = true;
 }
+// Which limit a call passed: kMaxCallDepth, or the stack (kEvalStackBytes) when each call nests
+// deep expressions or module instantiations of its own (stack_guard.h).
+static std::string RecursionLimit(int depth) {
+  if (depth >= kMaxCallDepth)
+    return "call depth exceeds kMaxCallDepth = " + std::to_string(kMaxCallDepth);
+  return "call depth " + std::to_string(depth) + " exhausts the evaluation stack of " +
+         "kEvalStackBytes = " + std::to_string(kEvalStackBytes) + " bytes";
+}
+
 void Interpreter::CheckUnwind() const {
-  if (unwinding_ && depth_ < kUnwindThrowDepth) throw EvalAbort{};
+  if (unwinding_ && depth_ < kUnwindThrowDepth && EvalStackUsed() < kMaxThrowStackBytes)
+    throw EvalAbort{};
 }
 
 const std::string* Interpreter::ParentModuleName(size_t n) const {
@@ -785,14 +797,13 @@ Value Interpreter::CallUser(const FunctionDefStmt* def, const Closure* closure, 
 Value Interpreter::CallUserBody(const FunctionDefStmt* def, const Closure* closure,
                                 ScopePtr defScope, const std::vector<Argument>* args,
                                 const ScopePtr& caller, SourceLoc loc, Symbol calleeName) {
-  if (++depth_ > kMaxCallDepth) {
+  if (++depth_ > kMaxCallDepth || StackExhausted()) {
     --depth_;
     std::string name = def                  ? def->name.Str()
                        : calleeName.Empty() ? "function literal"
                                             : calleeName.Str();
-    StartUnwinding(
-        loc, "Recursion detected calling function '" + name +
-                 "' (call depth exceeds kMaxCallDepth = " + std::to_string(kMaxCallDepth) + ")");
+    StartUnwinding(loc, "Recursion detected calling function '" + name + "' (" +
+                            RecursionLimit(depth_) + ")");
     return Value();
   }
   struct DepthGuard {
@@ -1122,10 +1133,9 @@ const Node* Interpreter::ModuleCall(const ModuleCallStmt& call, const ScopePtr& 
 const Node* Interpreter::UserModule(const ModuleDefStmt& def, const ScopePtr& defScope,
                                     const ModuleCallStmt& call, const ScopePtr& scope) {
   if (unwinding_) return nullptr;
-  if (depth_ + 1 > kMaxCallDepth) {
-    StartUnwinding(call.loc, "Recursion detected calling module '" + def.name.Str() +
-                                 "' (call depth exceeds kMaxCallDepth = " +
-                                 std::to_string(kMaxCallDepth) + ")");
+  if (depth_ + 1 > kMaxCallDepth || StackExhausted()) {
+    StartUnwinding(call.loc, "Recursion detected calling module '" + def.name.Str() + "' (" +
+                                 RecursionLimit(depth_) + ")");
     return nullptr;
   }
   ++depth_;
@@ -1421,10 +1431,12 @@ struct RunArgs {
   Interpreter* in;
   uint32_t file;
   bool ok = false;
+  size_t stackBytes = 0;  // of the thread RunThread runs on; 0: unknown (no stack check)
 };
 
 void* RunThread(void* p) {
   auto* a = static_cast<RunArgs*>(p);
+  SetEvalStack(a->stackBytes);
   try {
     a->in->Run(a->file);
     a->ok = true;
@@ -1448,9 +1460,11 @@ EvalResult Evaluate(SourceManager& sources, Diagnostics& diags, uint32_t mainFil
   pthread_attr_init(&attr);
   pthread_attr_setstacksize(&attr, kEvalStackBytes);
   pthread_t thread;
+  args.stackBytes = kEvalStackBytes;
   if (pthread_create(&thread, &attr, RunThread, &args) == 0) {
     pthread_join(thread, nullptr);
   } else {
+    args.stackBytes = 0;  // on the caller's stack, of unknown size: kMaxCallDepth only
     RunThread(&args);
   }
   pthread_attr_destroy(&attr);

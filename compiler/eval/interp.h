@@ -60,7 +60,11 @@ struct NameIndex {
   }
 };
 
+// What a scope is charged against kMaxValueBytes: about its size with its shared block.
+inline constexpr size_t kScopeChargeBytes = 512;
+
 struct Scope {
+  ValueBytesCharge charge{kScopeChargeBytes};  // throws ValueTooLarge past kMaxValueBytes
   ScopePtr parent;
   Scope* caller = nullptr;
   std::vector<std::pair<Symbol, Value>> vars;

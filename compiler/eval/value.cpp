@@ -1,6 +1,8 @@
 // eval/value.cpp — construction, comparison, hashing and OpenSCAD-exact printing of values.
 #include "value.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -57,23 +59,85 @@ Value Value::Number(double d) {
   v.num_ = d;
   return v;
 }
+namespace {
+
+// Accounting of kMaxValueBytes: every string and vector payload is charged when it is made and
+// released by its destructor (values may be freed on another thread than the evaluator's).
+std::atomic<size_t> liveValueBytes{0};
+constexpr size_t kPayloadOverhead = 64;  // the shared block and the allocator's header
+
+void Charge(size_t bytes) {
+  size_t now = liveValueBytes.fetch_add(bytes, std::memory_order_relaxed) + bytes;
+  if (now > kMaxValueBytes) {
+    liveValueBytes.fetch_sub(bytes, std::memory_order_relaxed);
+    throw ValueTooLarge{"evaluation uses too much memory (limit kMaxValueBytes = " +
+                        std::to_string(kMaxValueBytes) + " bytes of values and scopes)"};
+  }
+}
+void Release(size_t bytes) { liveValueBytes.fetch_sub(bytes, std::memory_order_relaxed); }
+
+size_t StringCharge(const std::string& s) { return s.capacity() + kPayloadOverhead; }
+size_t ListCharge(const ValueList& l) { return l.capacity() * sizeof(Value) + kPayloadOverhead; }
+
+struct ChargedString final : std::string {
+  explicit ChargedString(std::string s) : std::string(std::move(s)) {}
+  ~ChargedString() { Release(StringCharge(*this)); }
+};
+struct ChargedList final : ValueList {
+  explicit ChargedList(ValueList l) : ValueList(std::move(l)) {}
+  ~ChargedList() { Release(ListCharge(*this)); }
+};
+
+}  // namespace
+
+size_t LiveValueBytes() { return liveValueBytes.load(std::memory_order_relaxed); }
+ValueBytesCharge::ValueBytesCharge(size_t bytes) : bytes_(bytes) { Charge(bytes); }
+ValueBytesCharge::~ValueBytesCharge() { Release(bytes_); }
+
 Value Value::String(std::string s) {
   Value v;
   v.type_ = Type::kString;
-  v.ptr_ = std::make_shared<const std::string>(std::move(s));
+  Charge(StringCharge(s));
+  std::shared_ptr<const std::string> p = std::make_shared<const ChargedString>(std::move(s));
+  v.ptr_ = std::move(p);
   return v;
+}
+// A vector's nesting and nested element count (kMaxVectorNesting, kMaxNestedElements), checked
+// before the list is kept.
+void Value::Measure(const ValueList& items) {
+  uint32_t depth = 0;
+  double elements = double(items.size());
+  for (const Value& item : items)
+    if (item.type_ == Type::kVector) {
+      depth = std::max(depth, item.depth_);
+      elements += item.num_;
+    }
+  if (depth >= kMaxVectorNesting)
+    throw ValueTooLarge{"vector nested too deep (limit kMaxVectorNesting = " +
+                        std::to_string(kMaxVectorNesting) + " levels)"};
+  if (elements > kMaxNestedElements)
+    throw ValueTooLarge{"vector too large: " + FormatNumber(elements) +
+                        " elements in all, counting each occurrence of a shared sub-vector" +
+                        " (limit kMaxNestedElements = " +
+                        std::to_string(uint64_t(kMaxNestedElements)) + ")"};
+  depth_ = depth + 1;
+  num_ = elements;
 }
 Value Value::Vector(ValueList items) {
   Value v;
   v.type_ = Type::kVector;
-  v.ptr_ = std::make_shared<const ValueList>(std::move(items));
+  v.Measure(items);
+  Charge(ListCharge(items));
+  std::shared_ptr<const ValueList> p = std::make_shared<const ChargedList>(std::move(items));
+  v.ptr_ = std::move(p);
   return v;
 }
 Value Value::Vector(VectorPtr items) {
+  if (!items) return Vector(ValueList{});
   Value v;
   v.type_ = Type::kVector;
-  v.ptr_ =
-      items ? std::shared_ptr<const void>(std::move(items)) : std::make_shared<const ValueList>();
+  v.Measure(*items);
+  v.ptr_ = std::move(items);
   return v;
 }
 Value Value::RangeOf(const Range& r) {

@@ -73,10 +73,19 @@ class Value {
   // Hash consistent with ==, for CSG parameter hashing.
   size_t Hash() const;
 
+  // Vectors: levels of nesting ([] and [1] are 1, [[1]] 2) and elements in all, nested ones
+  // included and a shared sub-vector counted each time it occurs; 0 for other values.
+  uint32_t Nesting() const { return depth_; }
+  double NestedElements() const { return type_ == Type::kVector ? num_ : 0; }
+
  private:
-  // 32 bytes: the tag, the number/bool, and one shared payload (string, vector, range or
-  // closure) whose type the tag names. Large lists stay compact.
+  void Measure(const ValueList& items);  // sets depth_ and num_ of a vector, or throws
+
+  // 32 bytes: the tag, a vector's nesting, the number/bool (a vector's nested element count),
+  // and one shared payload (string, vector, range or closure) whose type the tag names. Large
+  // lists stay compact.
   Type type_ = Type::kUndef;
+  uint32_t depth_ = 0;
   double num_ = 0;
   std::shared_ptr<const void> ptr_;
 };
@@ -92,12 +101,37 @@ void AppendValue(std::string& out, const Value& v, bool quoteStrings);
 // of exhausting memory. OpenSCAD has none (it runs out of memory).
 inline constexpr size_t kMaxStringBytes = size_t{1} << 26;      // 64 MiB of text
 inline constexpr size_t kMaxVectorElements = size_t{1} << 24;   // 16 Mi elements (512 MiB)
+// Nesting of vectors ([[[...]]] built by a tail-recursive x = [x]): printing, comparing,
+// hashing and freeing a value recurse once per level, on the evaluation stack.
+inline constexpr uint32_t kMaxVectorNesting = 100000;
+// Elements of a vector in all, counting a shared sub-vector each time (y = [x, x] repeated 60
+// times is 2^60 elements in a few bytes): bounds the time of anything that walks a whole value
+// (==, <, search, max, printing, arithmetic).
+inline constexpr double kMaxNestedElements = double(size_t{1} << 28);
+// Memory held by all live strings, vectors and variable scopes together, so that many values
+// each within the limits above (a list of a million 32 MiB strings, a billion numbers in lists
+// of a thousand, millions of nested let() scopes) end in an error instead of exhausting memory.
+inline constexpr size_t kMaxValueBytes = size_t{2} << 30;  // 2 GiB
 // Thrown where a value would pass a limit; the evaluator reports it at the expression.
 struct ValueTooLarge {
   std::string message;
 };
 [[noreturn]] void ThrowStringTooLong();
 [[noreturn]] void ThrowVectorTooLong();
+// Bytes held by live strings, vectors and scopes (what kMaxValueBytes bounds).
+size_t LiveValueBytes();
+// A share of kMaxValueBytes held by another object of the evaluator (a variable scope) while it
+// lives: the constructor throws ValueTooLarge past the limit.
+class ValueBytesCharge {
+ public:
+  explicit ValueBytesCharge(size_t bytes);
+  ValueBytesCharge(const ValueBytesCharge& o) : ValueBytesCharge(o.bytes_) {}
+  ValueBytesCharge& operator=(const ValueBytesCharge&) { return *this; }
+  ~ValueBytesCharge();
+
+ private:
+  size_t bytes_;
+};
 // Text of a function value, "function(x) (x * 2)"; implemented by the evaluator.
 std::string ClosureText(const Closure& c);
 

@@ -17,6 +17,10 @@ MeshFormat FormatOfPath(const std::string& path, std::string* ext);
 // formats io writes (.stl .off .obj .ply).
 std::string UnknownFormatProblem(const std::string& ext, bool reading = true);
 
+// Text from a file for a one-line message: at most `max` bytes (then "..."), control bytes and
+// bytes that are not valid UTF-8 shown as '?'.
+std::string Printable(std::string_view s, size_t max);
+
 // Thrown by the parsers; ReadMesh turns it into the one error line.
 struct ParseError {
   size_t line;  // 0: no line

@@ -67,9 +67,7 @@ bool ParseInt(std::string_view tok, int64_t* v) {
 // Appended piecewise: GCC 12 warns falsely (-Wrestrict) on "'" + std::string(...).
 std::string Quote(std::string_view s) {
   std::string q(1, '\'');
-  for (char c : s.substr(0, 40))  // control bytes (binary garbage) would garble the one line
-    q.push_back(static_cast<unsigned char>(c) < 0x20 || c == 0x7f ? '?' : c);
-  if (s.size() > 40) q.append("...");
+  q.append(Printable(s, 40));  // control bytes (binary garbage) would garble the one line
   q.push_back('\'');
   return q;
 }
@@ -621,6 +619,27 @@ bool ReadFile(const std::string& path, std::string* data, std::string* problem) 
 }
 
 }  // namespace
+
+std::string Printable(std::string_view s, size_t max) {
+  std::string out;
+  size_t i = 0;
+  while (i < s.size() && out.size() < max) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    // A UTF-8 sequence of n bytes, whole and with continuation bytes, is kept.
+    size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+    bool ok = n > 0 && i + n <= s.size() && c >= 0x20 && c != 0x7f;
+    for (size_t k = 1; ok && k < n; ++k) ok = (static_cast<unsigned char>(s[i + k]) >> 6) == 2;
+    if (ok) {
+      out.append(s.substr(i, n));
+      i += n;
+    } else {
+      out.push_back('?');
+      ++i;
+    }
+  }
+  if (i < s.size()) out.append("...");
+  return out;
+}
 
 MeshFormat FormatOfPath(const std::string& path, std::string* ext) {
   size_t slash = path.find_last_of('/');

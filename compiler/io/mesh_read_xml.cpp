@@ -1,9 +1,10 @@
 // io/mesh_read_xml.cpp — the 3MF and AMF readers: a ZIP reader (central directory, stored or
 // deflated entries through zlib, sizes bounded) and a small pull XML scanner (elements,
 // attributes, text; comments, processing instructions, DOCTYPE and CDATA skipped; namespace
-// prefixes dropped), enough for the mesh parts of both formats. Hostile files end in ParseError:
-// truncated or overlapping ZIP records, zip bombs (inflated size beyond kMaxInflatedBytes or the
-// declared size), unterminated markup, bad numbers, indices out of range.
+// prefixes dropped), enough for the mesh parts of both formats. Only the entries read are
+// inflated. Hostile files end in ParseError: truncated ZIP records, zip bombs (inflated size
+// beyond kMaxInflatedBytes or the declared size), unterminated markup, bad numbers, indices out
+// of range; names from the file are shown printable and short.
 #include <zlib.h>
 
 #include <charconv>
@@ -19,10 +20,17 @@
 namespace bspcsg::io {
 namespace {
 
-constexpr uint64_t kMaxInflatedBytes = uint64_t(4) << 30;  // as kMaxFileBytes for plain files
+// One ZIP entry is inflated whole into memory: 1 GiB of model XML is millions of triangles,
+// more than any build can use, and keeps a zip bomb (a few MiB that inflate to gigabytes) from
+// exhausting memory.
+constexpr uint64_t kMaxInflatedBytes = uint64_t(1) << 30;
 constexpr uint64_t kMaxDeflateRatio = 1032;  // deflate's largest expansion (258 bytes in 2 bits)
+constexpr size_t kMaxQuotedName = 40;        // of a name from the file, in a message
 
 [[noreturn]] void Fail(std::string message) { throw ParseError{0, std::move(message)}; }
+
+// A name from the file (a ZIP entry, an XML element) for a message (Printable).
+std::string Shown(std::string_view s) { return Printable(s, kMaxQuotedName); }
 
 // ---- ZIP ---------------------------------------------------------------------------------------
 
@@ -39,9 +47,16 @@ uint64_t Le64(std::string_view d, size_t at) {
   return uint64_t(Le(d, at, 4)) | (uint64_t(Le(d, at + 4, 4)) << 32);
 }
 
-// name -> contents of every file entry (directories skipped). ZIP64 records and extra fields
-// are read where the 32-bit fields say 0xffff / 0xffffffff (lib3mf writes them).
-std::map<std::string, std::string> Unzip(std::string_view d) {
+// A file entry of the central directory; its data is inflated only when asked for (Inflate), so
+// entries nobody reads (thumbnails, textures, junk) cost nothing, however large they claim to be.
+struct ZipEntry {
+  uint32_t method = 0;
+  uint64_t packed = 0, size = 0, local = 0;
+};
+
+// name -> entry of every file (directories skipped). ZIP64 records and extra fields are read
+// where the 32-bit fields say 0xffff / 0xffffffff (lib3mf writes them).
+std::map<std::string, ZipEntry> ZipDirectory(std::string_view d) {
   // End of central directory: the last "PK\5\6" within 64 KiB + 22 bytes of the end.
   size_t eocd = std::string_view::npos;
   for (size_t back = 22; back <= d.size() && back <= 22 + 0xffff; ++back)
@@ -59,14 +74,15 @@ std::map<std::string, std::string> Unzip(std::string_view d) {
     at = Le64(d, size_t(record) + 48);
   }
   if (at > d.size() || count > d.size() / 46) Fail("corrupt ZIP archive (bad central directory)");
-  std::map<std::string, std::string> files;
+  std::map<std::string, ZipEntry> files;
   for (uint64_t i = 0; i < count; ++i) {
     if (Le(d, at, 4) != 0x02014b50) Fail("corrupt ZIP archive (bad central directory)");
-    const uint32_t method = Le(d, at + 10, 2);
-    uint64_t packed = Le(d, at + 20, 4), size = Le(d, at + 24, 4);
+    ZipEntry e;
+    e.method = Le(d, at + 10, 2);
+    e.packed = Le(d, at + 20, 4), e.size = Le(d, at + 24, 4);
     const uint32_t nameLength = Le(d, at + 28, 2), extra = Le(d, at + 30, 2),
                    comment = Le(d, at + 32, 2);
-    uint64_t local = Le(d, at + 42, 4);
+    e.local = Le(d, at + 42, 4);
     if (at + 46 + nameLength + extra > d.size()) Fail("corrupt ZIP archive (truncated name)");
     std::string name(d.substr(at + 46, nameLength));
     // ZIP64 extended information (id 1): the 64-bit values of the fields that are all ones, in
@@ -75,46 +91,51 @@ std::map<std::string, std::string> Unzip(std::string_view d) {
       const uint32_t id = Le(d, x, 2), length = Le(d, x + 2, 2);
       if (id == 1) {
         size_t y = x + 4;
-        if (size == 0xffffffff && y + 8 <= x + 4 + length) size = Le64(d, y), y += 8;
-        if (packed == 0xffffffff && y + 8 <= x + 4 + length) packed = Le64(d, y), y += 8;
-        if (local == 0xffffffff && y + 8 <= x + 4 + length) local = Le64(d, y), y += 8;
+        if (e.size == 0xffffffff && y + 8 <= x + 4 + length) e.size = Le64(d, y), y += 8;
+        if (e.packed == 0xffffffff && y + 8 <= x + 4 + length) e.packed = Le64(d, y), y += 8;
+        if (e.local == 0xffffffff && y + 8 <= x + 4 + length) e.local = Le64(d, y), y += 8;
       }
       x += 4 + length;
     }
     at += 46 + nameLength + extra + comment;
     if (!name.empty() && name.back() == '/') continue;
-    if (local > d.size() || Le(d, size_t(local), 4) != 0x04034b50)
-      Fail("corrupt ZIP archive (bad local header of '" + name + "')");
-    const uint64_t data = local + 30 + Le(d, size_t(local) + 26, 2) + Le(d, size_t(local) + 28, 2);
-    if (data + packed > d.size()) Fail("corrupt ZIP archive (truncated '" + name + "')");
-    std::string_view in = d.substr(size_t(data), size_t(packed));
-    std::string out;
-    if (method == 0) {
-      out.assign(in);
-    } else if (method == 8) {
-      if (size > kMaxInflatedBytes || packed > 0xffffffffu)
-        Fail("ZIP entry '" + name + "' is larger than 4 GiB");
-      // Deflate expands at most ~1032:1, so a larger declared size is a lie: refused before
-      // anything is allocated (a 100-byte file must not claim 4 GiB of memory).
-      if (size > packed * kMaxDeflateRatio + 1024) Fail("corrupt ZIP entry '" + name + "'");
-      out.resize(size_t(size));
-      z_stream z{};
-      if (inflateInit2(&z, -15) != Z_OK) Fail("zlib inflate failed");
-      z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
-      z.avail_in = uInt(in.size());
-      z.next_out = reinterpret_cast<Bytef*>(out.data());
-      z.avail_out = uInt(out.size());
-      int rc = inflate(&z, Z_FINISH);  // stops at the declared size: no bomb grows past it
-      const size_t got = z.total_out;
-      inflateEnd(&z);
-      if (rc != Z_STREAM_END || got != size) Fail("corrupt ZIP entry '" + name + "'");
-    } else {
-      Fail("ZIP entry '" + name + "' uses compression method " + std::to_string(method) +
-           " (only stored and deflate are supported)");
-    }
-    files[name] = std::move(out);
+    files[name] = e;
   }
   return files;
+}
+
+// The contents of one entry: stored or deflated, sizes bounded before anything is allocated.
+std::string Inflate(std::string_view d, const std::string& name, const ZipEntry& e) {
+  const std::string shown = "'" + Shown(name) + "'";
+  if (e.local > d.size() || Le(d, size_t(e.local), 4) != 0x04034b50)
+    Fail("corrupt ZIP archive (bad local header of " + shown + ")");
+  const uint64_t data =
+      e.local + 30 + Le(d, size_t(e.local) + 26, 2) + Le(d, size_t(e.local) + 28, 2);
+  if (data > d.size() || e.packed > d.size() - data)
+    Fail("corrupt ZIP archive (truncated " + shown + ")");
+  std::string_view in = d.substr(size_t(data), size_t(e.packed));
+  if (e.method == 0) return std::string(in);
+  if (e.method != 8)
+    Fail("ZIP entry " + shown + " uses compression method " + std::to_string(e.method) +
+         " (only stored and deflate are supported)");
+  // Deflate expands at most ~1032:1, so a larger declared size is a lie: refused before
+  // anything is allocated (a 100-byte file must not claim 1 GiB of memory).
+  if (e.packed <= 0xffffffffu && e.size > e.packed * kMaxDeflateRatio + 1024)
+    Fail("corrupt ZIP entry " + shown);
+  if (e.size > kMaxInflatedBytes || e.packed > 0xffffffffu)
+    Fail("ZIP entry " + shown + " is larger than 1 GiB (limit kMaxInflatedBytes)");
+  std::string out(size_t(e.size), '\0');
+  z_stream z{};
+  if (inflateInit2(&z, -15) != Z_OK) Fail("zlib inflate failed");
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
+  z.avail_in = uInt(in.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = uInt(out.size());
+  int rc = inflate(&z, Z_FINISH);  // stops at the declared size: no bomb grows past it
+  const size_t got = z.total_out;
+  inflateEnd(&z);
+  if (rc != Z_STREAM_END || got != e.size) Fail("corrupt ZIP entry " + shown);
+  return out;
 }
 
 // ---- XML ---------------------------------------------------------------------------------------
@@ -163,7 +184,7 @@ class XmlScanner {
       for (;;) {
         Blank();
         if (pos_ >= s_.size())
-          Fail("malformed XML: unterminated tag <" + std::string(e.name) + ">");
+          Fail("malformed XML: unterminated tag <" + Shown(e.name) + ">");
         if (s_[pos_] == '>') {
           ++pos_;
           break;
@@ -177,11 +198,11 @@ class XmlScanner {
         std::string_view an = Local(Name());
         Blank();
         if (an.empty() || pos_ >= s_.size() || s_[pos_] != '=')
-          Fail("malformed XML attribute in <" + std::string(e.name) + ">");
+          Fail("malformed XML attribute in <" + Shown(e.name) + ">");
         ++pos_;
         Blank();
         if (pos_ >= s_.size() || (s_[pos_] != '"' && s_[pos_] != '\''))
-          Fail("malformed XML attribute in <" + std::string(e.name) + ">");
+          Fail("malformed XML attribute in <" + Shown(e.name) + ">");
         char q = s_[pos_++];
         size_t close = s_.find(q, pos_);
         if (close == std::string_view::npos) Fail("malformed XML: unterminated attribute value");
@@ -239,7 +260,7 @@ double Number(std::string_view t, const char* what) {
   double v = 0;
   auto r = std::from_chars(t.data(), t.data() + t.size(), v);
   if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
-    Fail(std::string("bad number '") + std::string(t.substr(0, 40)) + "' in " + what);
+    Fail(std::string("bad number '") + Shown(t) + "' in " + what);
   if (!std::isfinite(v)) Fail(std::string("non-finite coordinate in ") + what);
   return v;
 }
@@ -249,7 +270,7 @@ uint32_t Index(std::string_view t, size_t base, size_t count, const char* what) 
   uint64_t v = 0;
   auto r = std::from_chars(t.data(), t.data() + t.size(), v);
   if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size())
-    Fail(std::string("bad vertex index '") + std::string(t.substr(0, 40)) + "' in " + what);
+    Fail(std::string("bad vertex index '") + Shown(t) + "' in " + what);
   if (v >= count)
     Fail(std::string(what) + " index " + std::to_string(v) + " out of range (" +
          std::to_string(count) + " vertices)");
@@ -299,11 +320,12 @@ void ParseModel(std::string_view xml, PolyMesh* mesh) {
 
 void Parse3mf(std::string_view data, PolyMesh* mesh) {
   if (!IsZip(data)) Fail("not a 3MF file (not a ZIP package)");
-  std::map<std::string, std::string> files = Unzip(data);
+  std::map<std::string, ZipEntry> files = ZipDirectory(data);
   // The model part named by the root relationship of type 3dmodel, else the usual name.
   std::string part = "3D/3dmodel.model";
   if (auto rels = files.find("_rels/.rels"); rels != files.end()) {
-    XmlScanner x(rels->second);
+    const std::string text = Inflate(data, rels->first, rels->second);
+    XmlScanner x(text);
     for (XmlEvent e = x.Next(); e.kind != XmlEvent::kDone; e = x.Next())
       if (e.kind == XmlEvent::kStart && e.name == "Relationship" &&
           Attr(e, "Type").find("/3dmodel") != std::string_view::npos) {
@@ -314,17 +336,16 @@ void Parse3mf(std::string_view data, PolyMesh* mesh) {
       }
   }
   auto model = files.find(part);
-  if (model == files.end()) Fail("not a 3MF package (no model part '" + part + "')");
-  ParseModel(model->second, mesh);
+  if (model == files.end()) Fail("not a 3MF package (no model part '" + Shown(part) + "')");
+  ParseModel(Inflate(data, model->first, model->second), mesh);
 }
 
 void ParseAmf(std::string_view data, PolyMesh* mesh) {
   std::string unzipped;
   if (IsZip(data)) {  // a compressed AMF: the archive's one .amf file
-    std::map<std::string, std::string> files = Unzip(data);
-    for (auto& [name, contents] : files)
-      if (unzipped.empty()) unzipped = std::move(contents);
+    std::map<std::string, ZipEntry> files = ZipDirectory(data);
     if (files.size() != 1) Fail("a zipped AMF must hold exactly one file");
+    unzipped = Inflate(data, files.begin()->first, files.begin()->second);
     data = unzipped;
   }
   // <amf><object><mesh><vertices><vertex><coordinates><x/><y/><z/></coordinates></vertex>...

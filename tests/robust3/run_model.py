@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """tests/robust3: runs one model of models/ through bspcsg and checks it against expected.json.
 
-Usage: run_model.py BSPCSG NAME [--expected FILE] [--tmp DIR]
+Usage: run_model.py BSPCSG NAME [--expected FILE] [--models DIR] [--tmp DIR]
+(--models: the folder of NAME.scad, default models/ next to this script; tests/hostile4 uses it
+with its own models and expected.json.)
 
 Kinds of entries in expected.json (keyed by model name, the file models/NAME.scad):
   "solid": exit 0; the OFF output is a closed, consistently oriented 2-manifold (meshcheck.py);
@@ -77,11 +79,12 @@ def Main():
     ap.add_argument("bspcsg")
     ap.add_argument("name")
     ap.add_argument("--expected", default=os.path.join(HERE, "expected.json"))
+    ap.add_argument("--models", default=os.path.join(HERE, "models"))
     ap.add_argument("--tmp")
     a = ap.parse_args()
     with open(a.expected) as f:
         exp = json.load(f)[a.name]
-    model = os.path.join(HERE, "models", a.name + ".scad")
+    model = os.path.join(os.path.abspath(a.models), a.name + ".scad")
     tmp = a.tmp or tempfile.mkdtemp(prefix="robust3_")
     if a.tmp:
         shutil.rmtree(tmp, ignore_errors=True)

@@ -1,0 +1,38 @@
+# tests/hostile4: hostile inputs found by a fourth robustness sweep — evaluation that exhausted the
+# stack within kMaxCallDepth, values nested a million deep or sharing 2^60 elements, lists and
+# scopes that grew without bound, a model too small for any grid, zip bombs and binary names in
+# 3MF/AMF files. One CTest test per models/*.scad, run by tests/robust3/run_model.py against
+# expected.json (exit 1, the exact first error line, an existing output file left untouched);
+# hostile4_tests (gtest) for what a script cannot express (mesh files built by the test, passed
+# to import() and to `bspcsg boolean`). Label hostile4.
+find_package(Python3 COMPONENTS Interpreter)
+set(hostile4_dir ${CMAKE_CURRENT_SOURCE_DIR})
+if(Python3_Interpreter_FOUND)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${hostile4_dir}/expected.json)
+  file(READ ${hostile4_dir}/expected.json hostile4_expected)
+  file(GLOB hostile4_models CONFIGURE_DEPENDS ${hostile4_dir}/models/*.scad)
+  foreach(model ${hostile4_models})
+    get_filename_component(name ${model} NAME_WE)
+    string(JSON entry ERROR_VARIABLE missing GET "${hostile4_expected}" ${name})
+    if(missing)
+      message(FATAL_ERROR "tests/hostile4: models/${name}.scad has no entry in expected.json")
+    endif()
+    add_test(NAME hostile4.${name}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/robust3/run_model.py
+              $<TARGET_FILE:bspcsg> ${name} --models ${hostile4_dir}/models
+              --expected ${hostile4_dir}/expected.json
+              --tmp ${CMAKE_CURRENT_BINARY_DIR}/out/${name})
+    # Bounded time and memory are part of the check: each model used to crash, hang or grow.
+    set_tests_properties(hostile4.${name} PROPERTIES TIMEOUT 120 LABELS hostile4)
+  endforeach()
+else()
+  message(WARNING "tests/hostile4: python3 not found, model tests not registered")
+endif()
+
+find_package(ZLIB REQUIRED)
+add_executable(hostile4_tests hostile4_mesh_test.cpp)
+target_link_libraries(hostile4_tests PRIVATE bspcsg_io ZLIB::ZLIB GTest::gtest_main)
+target_include_directories(hostile4_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/tests/cli)
+target_compile_definitions(hostile4_tests PRIVATE BSPCSG_EXE="$<TARGET_FILE:bspcsg>")
+add_dependencies(hostile4_tests bspcsg)
+gtest_discover_tests(hostile4_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS hostile4 TIMEOUT 120)
