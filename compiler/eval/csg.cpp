@@ -190,14 +190,24 @@ const Node* Dag::Make(NodeKind kind, NodeParams params, std::vector<const Node*>
 
 namespace {
 
+// Numbers in the .csg text as OpenSCAD 2021.01 prints them: node parameters through a C++
+// stream (printf's %g: 1e+09, 1e-05, exact ties to even), except the multmatrix entries and
+// polygon/polyhedron points, which it prints as values (echo's form: 1e+9, 0.00001).
 std::string N(double d) { return FormatNumber(d); }
+std::string G(double d) { return CsgNumber(d); }
 const char* B(bool b) { return b ? "true" : "false"; }
 std::string Frag(const Fragments& f) {
-  return "$fn = " + N(f.fn) + ", $fa = " + N(f.fa) + ", $fs = " + N(f.fs);
+  return "$fn = " + G(f.fn) + ", $fa = " + G(f.fa) + ", $fs = " + G(f.fs);
 }
 std::string Quote(const std::string& s) { return "\"" + s + "\""; }
 
 }  // namespace
+
+std::string CsgNumber(double d) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", d);
+  return buf;
+}
 
 std::string NodeText(const Node& n) {
   const NodeParams& p = n.params;
@@ -219,19 +229,19 @@ std::string NodeText(const Node& n) {
       s += "convexity = " + std::to_string(p.convexity);
       break;
     case NodeKind::kCube:
-      s += "size = [" + N(p.size[0]) + ", " + N(p.size[1]) + ", " + N(p.size[2]) +
+      s += "size = [" + G(p.size[0]) + ", " + G(p.size[1]) + ", " + G(p.size[2]) +
            "], center = " + B(p.center);
       break;
     case NodeKind::kSphere:
     case NodeKind::kCircle:
-      s += Frag(p.frag) + ", r = " + N(p.r);
+      s += Frag(p.frag) + ", r = " + G(p.r);
       break;
     case NodeKind::kCylinder:
-      s += Frag(p.frag) + ", h = " + N(p.h) + ", r1 = " + N(p.r1) + ", r2 = " + N(p.r2) +
+      s += Frag(p.frag) + ", h = " + G(p.h) + ", r1 = " + G(p.r1) + ", r2 = " + G(p.r2) +
            ", center = " + B(p.center);
       break;
     case NodeKind::kSquare:
-      s += "size = [" + N(p.size[0]) + ", " + N(p.size[1]) + "], center = " + B(p.center);
+      s += "size = [" + G(p.size[0]) + ", " + G(p.size[1]) + "], center = " + B(p.center);
       break;
     case NodeKind::kPolyhedron:
     case NodeKind::kPolygon: {
@@ -263,16 +273,16 @@ std::string NodeText(const Node& n) {
       break;
     }
     case NodeKind::kLinearExtrude:
-      s += "height = " + N(p.height) + ", center = " + B(p.center) +
+      s += "height = " + G(p.height) + ", center = " + B(p.center) +
            ", convexity = " + std::to_string(p.convexity);
-      if (p.hasTwist) s += ", twist = " + N(p.twist);
+      if (p.hasTwist) s += ", twist = " + G(p.twist);
       if (p.hasSlices) s += ", slices = " + std::to_string(p.slices);
-      s += ", scale = [" + N(p.scale2[0]) + ", " + N(p.scale2[1]) + "]";
+      s += ", scale = [" + G(p.scale2[0]) + ", " + G(p.scale2[1]) + "]";
       // OpenSCAD prints the fragment variables only when they decide the slice count.
       if (!p.hasSlices) s += ", " + Frag(p.frag);
       break;
     case NodeKind::kRotateExtrude:
-      s += "angle = " + N(p.angle) + ", convexity = " + std::to_string(p.convexity) + ", " +
+      s += "angle = " + G(p.angle) + ", convexity = " + std::to_string(p.convexity) + ", " +
            Frag(p.frag);
       break;
     case NodeKind::kMultmatrix:
@@ -289,20 +299,20 @@ std::string NodeText(const Node& n) {
       s += "]";
       break;
     case NodeKind::kColor:
-      s += "[" + N(p.rgba[0]) + ", " + N(p.rgba[1]) + ", " + N(p.rgba[2]) + ", " + N(p.rgba[3]) +
+      s += "[" + G(p.rgba[0]) + ", " + G(p.rgba[1]) + ", " + G(p.rgba[2]) + ", " + G(p.rgba[3]) +
            "]";
       break;
     case NodeKind::kResize:
       // OpenSCAD prints these two vectors without spaces.
-      s += "newsize = [" + N(p.newsize[0]) + "," + N(p.newsize[1]) + "," + N(p.newsize[2]) +
+      s += "newsize = [" + G(p.newsize[0]) + "," + G(p.newsize[1]) + "," + G(p.newsize[2]) +
            "], auto = [" + std::to_string(p.autosize[0]) + "," + std::to_string(p.autosize[1]) +
            "," + std::to_string(p.autosize[2]) + "], convexity = " + std::to_string(p.convexity);
       break;
     case NodeKind::kOffset:
       if (p.offsetDelta)
-        s += "delta = " + N(p.r) + ", chamfer = " + B(p.chamfer) + ", ";
+        s += "delta = " + G(p.r) + ", chamfer = " + B(p.chamfer) + ", ";
       else
-        s += "r = " + N(p.r) + ", ";
+        s += "r = " + G(p.r) + ", ";
       s += Frag(p.frag);
       break;
     case NodeKind::kProjection:
@@ -310,7 +320,7 @@ std::string NodeText(const Node& n) {
       break;
     case NodeKind::kImport:
       s += "file = " + Quote(p.fileAsWritten) + ", layer = " + Quote(p.layer) + ", origin = [" +
-           N(p.origin[0]) + ", " + N(p.origin[1]) + "], scale = " + N(p.importScale) +
+           G(p.origin[0]) + ", " + G(p.origin[1]) + "], scale = " + G(p.importScale) +
            ", convexity = " + std::to_string(p.convexity) + ", " + Frag(p.frag) + ", timestamp = 0";
       break;
   }

@@ -137,6 +137,9 @@ std::string DumpCsg(const Node& root);
 // Each distinct reachable node once, children first: "n3 = multmatrix([...]) {n1, n2}".
 std::string DumpDag(const Node& root);
 // The OpenSCAD text of one node without children: `cube(size = [1, 1, 1], center = false)`.
+// A node parameter's number as OpenSCAD 2021.01's .csg text prints it: through a C++ stream
+// (printf's %g: 1e+09, 1e-05), not in a value's form (FormatNumber: 1e+9, 0.00001).
+std::string CsgNumber(double d);
 std::string NodeText(const Node& n);
 
 }  // namespace bspcsg::eval

@@ -329,8 +329,8 @@ const Node* Interpreter::BuiltinModule(
     shown.params = np;
     std::string text = NodeText(shown);
     std::string prefix = what + "(file = \"" + written + "\", layer = \"" + opt.layer +
-                         "\", origin = [" + FormatNumber(o[0]) + ", " + FormatNumber(o[1]) + "], ";
-    if (withScale) prefix += "scale = " + FormatNumber(opt.scale) + ", ";
+                         "\", origin = [" + CsgNumber(o[0]) + ", " + CsgNumber(o[1]) + "], ";
+    if (withScale) prefix += "scale = " + CsgNumber(opt.scale) + ", ";
     text = prefix + "timestamp = 0, " + text.substr(what.size() + 1);
     kids();  // evaluated (their echoes and warnings), then replaced
     children = {dxfNode(what, written, opt, "")};

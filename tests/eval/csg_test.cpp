@@ -104,7 +104,8 @@ TEST_P(CsgDump, ByteIdenticalToOpenScad) {
 
 INSTANTIATE_TEST_SUITE_P(OpenScad2021, CsgDump,
                          ::testing::Values("primitives", "degenerate", "root_modifier", "arguments",
-                                           "modules", "children", "transform_conversions", "colors"));
+                                           "modules", "children", "transform_conversions", "colors",
+                                           "number_formats"));
 
 }  // namespace
 }  // namespace bspcsg::eval
