@@ -22,6 +22,21 @@ namespace bspcsg::cli {
 
 namespace {
 
+// Identifies the file `path` names, whatever the spelling (./x, a/../x, a symbolic link): its
+// canonical path when it exists, else its folder's canonical path and its name.
+std::string FileKey(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::path p(path);
+  auto status = std::filesystem::status(p, ec);
+  if (!ec && std::filesystem::exists(status)) {
+    auto canonical = std::filesystem::canonical(p, ec);
+    if (!ec) return canonical.string();
+  }
+  std::filesystem::path folder = p.parent_path().empty() ? "." : p.parent_path();
+  auto canonical = std::filesystem::weakly_canonical(folder, ec);
+  return ((ec ? folder : canonical) / p.filename()).lexically_normal().string();
+}
+
 constexpr const char* kUsage =
     "usage: bspcsg MODEL [-o OUT]... [options]\n"
     "  -o FILE        write FILE: .csg (CSG tree), a mesh (.stl .off .obj .ply .3mf .amf .glb "
@@ -268,6 +283,24 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o, st
   if (o->animate && !o->depfile.empty()) {
     *error = "--animate with -d is not supported (each frame is a separate build)";
     return false;
+  }
+  // Every file written must be a file of its own and none of those read by name: -d x.stl next
+  // to -o x.stl replaced the mesh by the depfile, -o on the script or -p file replaced them.
+  std::vector<std::pair<std::string, std::string>> named;  // (file key, what it is)
+  named.push_back({FileKey(o->input), "the input model"});
+  if (!o->paramFile.empty()) named.push_back({FileKey(o->paramFile), "the -p parameter file"});
+  std::vector<std::string> written = o->outputs;
+  if (!o->depfile.empty()) written.push_back(o->depfile);
+  for (size_t i = 0; i < written.size(); ++i) {
+    if (written[i] == "-") continue;  // stdout
+    const std::string what = i < o->outputs.size() ? "-o" : "-d";
+    const std::string key = FileKey(written[i]);
+    for (const auto& [other, name] : named)
+      if (other == key) {
+        *error = what + " '" + written[i] + "' is " + name;
+        return false;
+      }
+    named.push_back({key, "the same file as an earlier -o or -d"});
   }
   return true;
 }

@@ -4,7 +4,7 @@
 # 3MF/AMF files. One CTest test per models/*.scad, run by tests/robust3/run_model.py against
 # expected.json (exit 1, the exact first error line, an existing output file left untouched);
 # hostile4_tests (gtest) for what a script cannot express (mesh files built by the test, passed
-# to import() and to `bspcsg boolean`). Label hostile4.
+# to import() and to `bspcsg boolean`; command lines naming one file twice). Label hostile4.
 find_package(Python3 COMPONENTS Interpreter)
 set(hostile4_dir ${CMAKE_CURRENT_SOURCE_DIR})
 if(Python3_Interpreter_FOUND)
@@ -30,7 +30,7 @@ else()
 endif()
 
 find_package(ZLIB REQUIRED)
-add_executable(hostile4_tests hostile4_mesh_test.cpp)
+add_executable(hostile4_tests hostile4_cli_test.cpp hostile4_mesh_test.cpp)
 target_link_libraries(hostile4_tests PRIVATE bspcsg_io ZLIB::ZLIB GTest::gtest_main)
 target_include_directories(hostile4_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/tests/cli)
 target_compile_definitions(hostile4_tests PRIVATE BSPCSG_EXE="$<TARGET_FILE:bspcsg>")
