@@ -42,6 +42,22 @@ constexpr size_t kMaxShownLineBytes = 160;
 constexpr size_t kShownContextBytes = 70;  // bytes kept on each side of the column
 
 bool IsContinuationByte(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
+
+// The excerpt as shown: control bytes (binary garbage: NUL, ESC sequences that would reach the
+// terminal) and bytes that are not part of valid UTF-8 become '?', one byte for one byte, so
+// columns stay where they were; tabs are kept for the caret line.
+std::string Printable(std::string_view line) {
+  std::string out(line);
+  for (size_t i = 0; i < out.size();) {
+    const auto c = static_cast<unsigned char>(out[i]);
+    size_t n = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : (c >> 3) == 30 ? 4 : 0;
+    bool ok = n > 0 && i + n <= out.size() && (c >= 0x20 || c == '\t') && c != 0x7f;
+    for (size_t k = 1; ok && k < n; ++k) ok = IsContinuationByte(out[i + k]);
+    if (!ok) n = 1, out[i] = '?';
+    i += n;
+  }
+  return out;
+}
 }  // namespace
 
 std::string Diagnostics::Format(const Diagnostic& d) const {
@@ -64,6 +80,8 @@ std::string Diagnostics::Format(const Diagnostic& d) const {
     line = line.substr(begin, end - begin);
     col -= std::min(col, begin);
   }
+  const std::string shown = Printable(line);
+  line = shown;
   s += prefix;
   s += line;
   s += suffix;

@@ -80,5 +80,30 @@ TEST_F(Hostile4Cli, OutputOverTheModelOrTheParameterFileIsAUsageError) {
   EXPECT_EQ(r.exitCode, 0) << r.err;
 }
 
+// The source excerpt under a script error showed the line's bytes raw: an included binary file
+// put NULs and ESC sequences on the terminal, and bytes that are not UTF-8 garbled the line.
+// They are shown as '?', byte for byte, so the caret stays under its column.
+TEST(Hostile4Diagnostics, ExcerptOfBinaryBytesIsPrintable) {
+  TempDir dir;
+  WriteText(dir / "model.scad", std::string("x = 1;\ncube(\x1b[2J\xff\0t\xc3\xa9);\n", 24));
+  RunResult r = RunBspcsg(dir, {dir / "model.scad", "-o", dir / "x.off"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n') + 1),
+            dir / "model.scad:2:6: error: invalid character U+001B\n");
+  EXPECT_NE(r.err.find("\ncube(?[2J??t\xc3\xa9);\n     ^\n"), std::string::npos) << r.err;
+  for (char c : r.err)
+    EXPECT_TRUE(static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t') << int(c);
+  // An included binary file (an executable) is reported the same way.
+  WriteText(dir / "bin.scad", "include <" + dir / "model.bin" + ">\ncube(1);\n");
+  WriteText(dir / "model.bin", std::string("\x7f" "ELF\x02\x01\x01\0\0\0\x1b[31m", 16));
+  r = RunBspcsg(dir, {dir / "bin.scad", "-o", dir / "x.off"});
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
+            dir / "model.bin:1:1: error: invalid character U+007F");
+  for (char c : r.err)
+    EXPECT_TRUE(static_cast<unsigned char>(c) >= 0x20 || c == '\n' || c == '\t') << int(c);
+  EXPECT_EQ(dir.List(), (std::vector<std::string>{"bin.scad", "model.bin", "model.scad"}));
+}
+
 }  // namespace
 }  // namespace bspcsg::testing
