@@ -524,6 +524,7 @@ class Folder {
       }
       case NodeKind::kDifference:
       case NodeKind::kIntersection: {
+        if (EmptyOperand(n)) return true;
         std::vector<geom::Polygon2d> shapes;
         if (!Kids2(n, &shapes)) return false;
         if (shapes.empty()) return true;
@@ -577,6 +578,19 @@ class Folder {
   }
 
   // The 2D children (not background) of n, lowered.
+  // OpenSCAD 2021.01 gives an intersection with an empty operand, and a difference whose
+  // first operand is empty, an empty result. Beside empty shapes, an empty group (a for() over
+  // nothing, union() {}, a module that made nothing) is such an operand, and so is a child of
+  // the other dimension (ignored, with a render warning, as an empty operand).
+  static bool EmptyOperand(const Node& n) {
+    for (const Node* c : n.children) {
+      if (c->Background()) continue;
+      if (n.kind == NodeKind::kDifference) return c->dim == 0;
+      if (c->dim != n.dim) return true;
+    }
+    return false;
+  }
+
   bool Kids2(const Node& n, std::vector<geom::Polygon2d>* shapes) {
     for (const Node* c : n.children) {
       if (c->Background() || c->dim != 2) continue;
@@ -709,6 +723,7 @@ class Folder {
       }
       case NodeKind::kDifference:
       case NodeKind::kIntersection: {
+        if (EmptyOperand(n)) return true;
         std::vector<int> kids;
         if (!Kids3(n, M, material, &kids)) return false;
         if (kids.empty()) return true;

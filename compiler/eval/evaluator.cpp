@@ -1069,7 +1069,9 @@ void Interpreter::InstantiateStmt(const Stmt& s, const ScopePtr& scope,
     bool c = Eval(*i.cond, scope).Truthy();
     std::vector<SourceLoc> childLocs;
     std::vector<const Node*> nodes = Children(c ? i.thenBody : i.elseBody, scope, &childLocs);
-    if (!nodes.empty()) node = Group(std::move(nodes), s.loc, std::move(childLocs));
+    // A branch taken is a group, even without geometry (OpenSCAD 2021.01: an operand that
+    // empties an intersection); if (false) without else is nothing.
+    if (c || i.hasElse) node = Group(std::move(nodes), s.loc, std::move(childLocs));
   } else if (s.kind == StmtKind::kModuleCall) {
     const auto& call = s.As<ModuleCallStmt>();
     mods = call.modifiers;
@@ -1215,7 +1217,7 @@ const Node* Interpreter::ControlModule(const ModuleCallStmt& call, const ScopePt
     std::vector<const Node*> nodes;
     std::vector<SourceLoc> childLocs;
     ExecBody(call.children, s, nodes, nullptr, &childLocs);
-    return nodes.empty() ? nullptr : Group(std::move(nodes), call.loc, std::move(childLocs));
+    return Group(std::move(nodes), call.loc, std::move(childLocs));  // a group, even empty
   }
   if (name == "echo" || name == "assert") {
     if (name == "echo")

@@ -97,8 +97,19 @@ class Reporter {
         empty = !(p.height > 0) || !anyChild(false);
         break;
       case NodeKind::kDifference:
-        empty = !anyChild(true);
+      case NodeKind::kIntersection: {
+        // An empty operand empties an intersection, an empty first operand a difference (a
+        // group without geometry or, for an intersection, an ignored child counts).
+        bool emptyOperand = false;
+        for (const Node* c : n.children) {
+          if (c->Background()) continue;
+          bool first = n.kind == NodeKind::kDifference;
+          if (c->dim == 0 || (!first && (c->dim != n.dim || IsEmpty(*c)))) emptyOperand = true;
+          if (first || emptyOperand) break;
+        }
+        empty = emptyOperand || !anyChild(n.kind == NodeKind::kDifference);
         break;
+      }
       default:
         empty = !anyChild(false);
         break;

@@ -105,7 +105,7 @@ TEST_P(CsgDump, ByteIdenticalToOpenScad) {
 INSTANTIATE_TEST_SUITE_P(OpenScad2021, CsgDump,
                          ::testing::Values("primitives", "degenerate", "root_modifier", "arguments",
                                            "modules", "children", "transform_conversions", "colors",
-                                           "number_formats"));
+                                           "number_formats", "empty_groups"));
 
 }  // namespace
 }  // namespace bspcsg::eval
