@@ -261,8 +261,8 @@ const Node* Interpreter::BuiltinModule(
   auto leaf = [&](NodeKind k) {
     if (k != NodeKind::kImport) {
       Fragments f = FragmentsAt(scope);
-      if (f.fa < kMinFragmentSetting) Warning(loc, "$fa too small - clamping to 0.010000");
       if (f.fs < kMinFragmentSetting) Warning(loc, "$fs too small - clamping to 0.010000");
+      if (f.fa < kMinFragmentSetting) Warning(loc, "$fa too small - clamping to 0.010000");
     }
     if (np.frag.fa < kMinFragmentSetting) np.frag.fa = kMinFragmentSetting;
     if (np.frag.fs < kMinFragmentSetting) np.frag.fs = kMinFragmentSetting;
