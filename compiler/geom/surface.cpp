@@ -16,6 +16,8 @@
 #include <map>
 #include <sstream>
 
+#include "geom/fragments.h"
+
 namespace bspcsg::geom {
 
 namespace {
@@ -111,8 +113,13 @@ Result<HeightMap> ReadHeightMap(const std::string& path, bool invert, std::strin
   std::ifstream f(path, std::ios::binary);
   if (!f) return Result<HeightMap>::Fail("surface(): cannot open file '" + path + "'");
   std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  if (IsPng(bytes)) return FromPng(path, bytes, invert);
-  return FromDat(bytes, path, warning);
+  Result<HeightMap> m = IsPng(bytes) ? FromPng(path, bytes, invert) : FromDat(bytes, path, warning);
+  // The solid has a vertex per value and one per cell centre: bounded as every primitive is
+  // (a 3000 x 3000 matrix, within kMaxCells, took minutes and gigabytes to build).
+  if (m.Ok() && 2.0 * m.value.rows * m.value.columns > kMaxPrimitiveVertices)
+    return Result<HeightMap>::Fail("surface(): " +
+                                   TooManyVertices(2.0 * m.value.rows * m.value.columns));
+  return m;
 }
 
 SurfaceMesh SurfaceSolid(const HeightMap& m, bool center) {
