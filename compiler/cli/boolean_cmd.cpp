@@ -334,6 +334,23 @@ int RunDiff(const std::vector<std::string>& args) {
   double amb = SignedVolume(kernel.ToMesh(kernel.Boolean(Op::kDifference, a, b)));
   double bma = SignedVolume(kernel.ToMesh(kernel.Boolean(Op::kDifference, b, a)));
   double sym = amb + bma;
+  // A volume beyond the double range (coordinates near 1e308 cubed) compares nothing: an
+  // error, not a difference (it read as "null" volumes, exit 3, and a warning about negative
+  // volumes).
+  for (int i = 0; i < 2; ++i)
+    if (!std::isfinite(SignedVolume(Triangulate(inputs[size_t(i)].mesh))) ||
+        !std::isfinite(i == 0 ? va : vb)) {
+      std::fprintf(stderr,
+                   "%s: error: the mesh's volume overflows a double (coordinates too large to "
+                   "compare volumes)\n",
+                   inputs[size_t(i)].path.c_str());
+      return 1;
+    }
+  if (!std::isfinite(amb) || !std::isfinite(bma)) {
+    std::fprintf(stderr, "bspcsg: error: the volume of A-B or B-A overflows a double "
+                         "(coordinates too large to compare volumes)\n");
+    return 1;
+  }
   // Relative to A's volume; with an empty A only an empty difference counts as equal.
   double relative = va != 0 ? sym / std::fabs(va) : (sym == 0 ? 0 : HUGE_VAL);
   // A negative part is not a volume: the booleans failed (inputs that self-intersect after

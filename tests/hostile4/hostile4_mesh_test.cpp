@@ -191,5 +191,31 @@ TEST_F(Hostile4Mesh, BinaryNamesInMessagesArePrintable) {
                                        std::string(40, 'n') + "...>");
 }
 
+// `bspcsg diff` of a cube of side 1e300 with itself: its volume (1e900) is beyond the double
+// range; the comparison printed null volumes, warned about negative volumes and exited 3
+// ("different"). A clear error now.
+TEST_F(Hostile4Mesh, DiffOfVolumesBeyondTheDoubleRangeIsAnError) {
+  std::string huge = "OFF\n8 6 0\n";
+  for (int i = 0; i < 8; ++i)
+    huge += std::string((i & 1) ? "1e300 " : "0 ") + (((i >> 1) & 1) ? "1e300 " : "0 ") +
+            (((i >> 2) & 1) ? "1e300\n" : "0\n");
+  huge += "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
+  WriteText(dir_ / "in.off", huge);
+  RunResult r = RunBspcsg(dir_, {"diff", dir_ / "in.off", dir_ / "in.off"});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_EQ(FirstLine(r.err), dir_ / "in.off" +
+                                  ": error: the mesh's volume overflows a double (coordinates "
+                                  "too large to compare volumes)");
+  EXPECT_EQ(r.out, "");
+  r = RunBspcsg(dir_, {"diff", dir_ / "cube.off", dir_ / "in.off"});
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  // The same cube scaled 1e30 (volume 1e90) still compares.
+  std::string big = huge;
+  for (size_t at; (at = big.find("1e300")) != std::string::npos;) big.replace(at, 5, "1e30");
+  WriteText(dir_ / "in.off", big);
+  r = RunBspcsg(dir_, {"diff", dir_ / "in.off", dir_ / "in.off"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
 }  // namespace
 }  // namespace bspcsg::testing
