@@ -149,15 +149,12 @@ struct Builder {
       double m = std::floor(c[c.size() / 2]);
       if (!(m > lo[k] && m < hi[k])) m = std::floor((lo[k] + hi[k]) / 2);
       if (!(m > lo[k] && m < hi[k])) continue;
+      // lo < m < hi: the faces reaching lo and hi keep pieces on both sides (up to the
+      // rounding of the positions; Build falls back to a face plane if a side is left empty).
       int64_t n[3] = {0, 0, 0};
       n[k] = 1;
-      HalfSpace h = core.planes.Intern(n, -exact::Int128(int64_t(m)));
-      int s, f, b;
-      Score(polys, h, &s, &f, &b);
-      if (f + s > 0 && b + s > 0) {
-        *out = h;
-        return true;
-      }
+      *out = core.planes.Intern(n, -exact::Int128(int64_t(m)));
+      return true;
     }
     return false;
   }
