@@ -223,32 +223,13 @@ const ExactPoint& VertexTable::Exact(VertexId vid) const {
   return exact_.back();
 }
 
-int VertexTable::Side(HalfSpace h, VertexId vid) const {
-  const Vertex& V = verts_[vid];
-  if (V.isGrid) return planes_->SideOfGrid(h, V.grid);
-  const uint32_t p = PlaneOf(h);
-  if (p == V.planes[0] || p == V.planes[1] || p == V.planes[2]) return 0;  // a defining plane
+int VertexTable::SideExact(uint32_t p, VertexId vid) const {
+  ++exactFallbacks;
   const Plane& P = planes_->Get(p);
-  double t0 = P.fn[0] * V.fX[0], t1 = P.fn[1] * V.fX[1], t2 = P.fn[2] * V.fX[2],
-         t3 = P.fd * V.fX[3];
-  double v = (t0 + t1) + (t2 + t3);
-  double bound = std::fabs(P.fn[0]) * V.eX[0] + std::fabs(P.fn[1]) * V.eX[1] +
-                 std::fabs(P.fn[2]) * V.eX[2] + std::fabs(P.fd) * V.eX[3] +
-                 8 * kEps * (std::fabs(t0) + std::fabs(t1) + std::fabs(t2) + std::fabs(t3));
-  bound *= 1.0 + 16 * kEps;
-  int s;
-  if (v > bound && V.fX[3] > V.eX[3]) {
-    s = 1;
-  } else if (v < -bound && V.fX[3] > V.eX[3]) {
-    s = -1;
-  } else {
-    ++exactFallbacks;
-    const ExactPoint& E = Exact(vid);
-    Int256 e = Int256(P.n[0]) * E.X + Int256(P.n[1]) * E.Y + Int256(P.n[2]) * E.Z +
-               exact::Wide(P.d) * E.W;
-    s = e.sign();
-  }
-  return IsFlipped(h) ? -s : s;
+  const ExactPoint& E = Exact(vid);
+  Int256 e = Int256(P.n[0]) * E.X + Int256(P.n[1]) * E.Y + Int256(P.n[2]) * E.Z +
+             exact::Wide(P.d) * E.W;
+  return e.sign();
 }
 
 }  // namespace bspcsg::kernel

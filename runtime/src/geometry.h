@@ -105,8 +105,28 @@ class VertexTable {
   const Vertex& Get(VertexId v) const { return verts_[v]; }
   size_t Size() const { return verts_.size(); }
 
-  // Exact sign of Eval(h, v): -1 behind, 0 on, +1 in front.
-  int Side(HalfSpace h, VertexId v) const;
+  // Exact sign of Eval(h, v): -1 behind, 0 on, +1 in front. The float filter is inline (the
+  // build and the clipping call it millions of times); the exact path is SideExact.
+  int Side(HalfSpace h, VertexId v) const {
+    const Vertex& V = verts_[v];
+    if (V.isGrid) return planes_->SideOfGrid(h, V.grid);
+    const uint32_t p = PlaneOf(h);
+    if (p == V.planes[0] || p == V.planes[1] || p == V.planes[2]) return 0;  // a defining plane
+    const Plane& P = planes_->Get(p);
+    constexpr double kEps = exact::kUnitRoundoff;
+    const double t0 = P.fn[0] * V.fX[0], t1 = P.fn[1] * V.fX[1], t2 = P.fn[2] * V.fX[2],
+                 t3 = P.fd * V.fX[3];
+    const double val = (t0 + t1) + (t2 + t3);
+    double bound = std::fabs(P.fn[0]) * V.eX[0] + std::fabs(P.fn[1]) * V.eX[1] +
+                   std::fabs(P.fn[2]) * V.eX[2] + std::fabs(P.fd) * V.eX[3] +
+                   8 * kEps * (std::fabs(t0) + std::fabs(t1) + std::fabs(t2) + std::fabs(t3));
+    bound *= 1.0 + 16 * kEps;
+    int s;
+    if (val > bound && V.fX[3] > V.eX[3]) s = 1;
+    else if (val < -bound && V.fX[3] > V.eX[3]) s = -1;
+    else s = SideExact(p, v);
+    return IsFlipped(h) ? -s : s;
+  }
   // The exact point (computed on first use) and its correctly rounded coordinates.
   const ExactPoint& Exact(VertexId v) const;
   mutable uint64_t exactFallbacks = 0;
@@ -125,6 +145,7 @@ class VertexTable {
     x *= 0xBF58476D1CE4E5B9ull;
     return size_t(x ^ (x >> 29));
   }
+  int SideExact(uint32_t plane, VertexId v) const;  // sign of n·X + d·W, 256-bit
   VertexId Insert(const Vertex& v, size_t slot);  // appends v, indexes it at slot
   void Grow();
   const PlaneTable* planes_;
