@@ -86,18 +86,20 @@ bool Region::StrictlyInside(const double x[3]) const {
 
 bool Region::CertifyEmpty(const HalfSpace* hsIn, int count) const {
   // Pad with box half-spaces (a zero multiplier is allowed) to exactly four constraints.
-  std::vector<std::array<HalfSpace, 4>> tries;
+  std::array<std::array<HalfSpace, 4>, 12> tries;  // at most 10 (two given, two of the box)
+  int ntries = 0;
   if (count == 4) {
-    tries.push_back({hsIn[0], hsIn[1], hsIn[2], hsIn[3]});
+    tries[ntries++] = {hsIn[0], hsIn[1], hsIn[2], hsIn[3]};
   } else if (count == 3) {
-    for (int b = 0; b < 6; ++b) tries.push_back({hsIn[0], hsIn[1], hsIn[2], box_[b]});
+    for (int b = 0; b < 6; ++b) tries[ntries++] = {hsIn[0], hsIn[1], hsIn[2], box_[b]};
   } else if (count == 2) {
     for (int b = 0; b < 6; ++b)
-      for (int c = b + 2; c < 6; ++c) tries.push_back({hsIn[0], hsIn[1], box_[b], box_[c]});
+      for (int c = b + 2; c < 6; ++c) tries[ntries++] = {hsIn[0], hsIn[1], box_[b], box_[c]};
   } else {
     return false;
   }
-  for (const auto& t : tries) {
+  for (int ti = 0; ti < ntries; ++ti) {
+    const auto& t = tries[size_t(ti)];
     int64_t m[4][3];
     exact::Int128 e[4];
     for (int j = 0; j < 4; ++j) {
