@@ -172,6 +172,14 @@ const Node* Dag::Make(NodeKind kind, NodeParams params, std::vector<const Node*>
   auto it = unique_.find(key);
   if (it != unique_.end()) return it->second;
   auto node = std::make_unique<Node>();
+  // Nodes count against kMaxValueBytes with the values: a for() of a for() makes 10^8 distinct
+  // nodes from one line (7 GB after 30 s).
+  size_t faceBytes = 0;
+  for (const auto& f : params.faces) faceBytes += f.capacity() * sizeof(int64_t) + 32;
+  node->charge.Add(sizeof(Node) + 2 * key.capacity() + 64 +
+                   params.points.capacity() * sizeof(params.points[0]) + faceBytes +
+                   children.capacity() * sizeof(const Node*) +
+                   childLocs.capacity() * sizeof(front::SourceLoc));
   node->id = static_cast<uint32_t>(nodes_.size());
   node->kind = kind;
   node->dim = dim;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "front/source.h"
+#include "value.h"
 
 namespace bspcsg::eval {
 
@@ -91,6 +92,7 @@ struct NodeParams {
 enum NodeFlags : uint8_t { kFlagNone = 0, kFlagHighlight = 1, kFlagBackground = 2 };
 
 struct Node {
+  ValueBytesCharge charge;  // its share of kMaxValueBytes (Dag::Make)
   uint32_t id = 0;
   NodeKind kind = NodeKind::kGroup;
   uint8_t dim = 0;    // 2, 3, or 0 for empty

@@ -1413,12 +1413,16 @@ void Interpreter::Run(uint32_t mainFile) {
   std::vector<SourceLoc> childLocs;
   ExecBody(file.statements, top, nodes, &plan, &childLocs);
   const Node* rootNode;
-  if (rootModifierNode_)
-    rootNode = result_.dag.Make(NodeKind::kRoot, NodeParams{}, {rootModifierNode_}, kFlagNone, 0,
-                                {}, {rootModifierNode_->loc});
-  else
-    rootNode = result_.dag.Make(NodeKind::kRoot, NodeParams{}, std::move(nodes), kFlagNone, 0, {},
-                                std::move(childLocs));
+  try {  // a node is charged against kMaxValueBytes; the root is made outside any statement
+    if (rootModifierNode_)
+      rootNode = result_.dag.Make(NodeKind::kRoot, NodeParams{}, {rootModifierNode_}, kFlagNone,
+                                  0, {}, {rootModifierNode_->loc});
+    else
+      rootNode = result_.dag.Make(NodeKind::kRoot, NodeParams{}, std::move(nodes), kFlagNone, 0,
+                                  {}, std::move(childLocs));
+  } catch (const ValueTooLarge& x) {
+    Fail(SourceLoc{}, x.message);
+  }
   result_.dag.SetRoot(rootNode);
   // OpenSCAD's render-time warnings about children of the wrong dimension, after every
   // evaluation message as in OpenSCAD.

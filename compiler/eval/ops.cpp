@@ -219,6 +219,8 @@ int Compare(BinOp op, const Value& a, const Value& b, std::string* warning) {
       const ValueList& x = a.AsVector();
       const ValueList& y = b.AsVector();
       size_t n = std::min(x.size(), y.size());
+      if (a.NestedElements() > kMaxNestedElements && b.NestedElements() > kMaxNestedElements)
+        ThrowTooLargeToCompare(a, b);
       // Elements compare with '<' only, as OpenSCAD: a > b and a <= b as b < a (so a
       // warning names the operands swapped), a >= b as a < b.
       bool swap = op == BinOp::kGt || op == BinOp::kLe;

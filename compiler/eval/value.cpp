@@ -71,7 +71,8 @@ void Charge(size_t bytes) {
   if (now > kMaxValueBytes) {
     liveValueBytes.fetch_sub(bytes, std::memory_order_relaxed);
     throw ValueTooLarge{"evaluation uses too much memory (limit kMaxValueBytes = " +
-                        std::to_string(kMaxValueBytes) + " bytes of values and scopes)"};
+                        std::to_string(kMaxValueBytes) +
+                        " bytes of values, scopes and CSG nodes)"};
   }
 }
 void Release(size_t bytes) { liveValueBytes.fetch_sub(bytes, std::memory_order_relaxed); }
@@ -93,6 +94,10 @@ struct ChargedList final : ValueList {
 size_t LiveValueBytes() { return liveValueBytes.load(std::memory_order_relaxed); }
 ValueBytesCharge::ValueBytesCharge(size_t bytes) : bytes_(bytes) { Charge(bytes); }
 ValueBytesCharge::~ValueBytesCharge() { Release(bytes_); }
+void ValueBytesCharge::Add(size_t bytes) {
+  Charge(bytes);
+  bytes_ += bytes;
+}
 
 Value Value::String(std::string s) {
   Value v;
@@ -102,8 +107,8 @@ Value Value::String(std::string s) {
   v.ptr_ = std::move(p);
   return v;
 }
-// A vector's nesting and nested element count (kMaxVectorNesting, kMaxNestedElements), checked
-// before the list is kept.
+// A vector's nesting (kMaxVectorNesting, checked before the list is kept) and nested element
+// count (kMaxNestedElements).
 void Value::Measure(const ValueList& items) {
   uint32_t depth = 0;
   double elements = double(items.size());
@@ -115,11 +120,6 @@ void Value::Measure(const ValueList& items) {
   if (depth >= kMaxVectorNesting)
     throw ValueTooLarge{"vector nested too deep (limit kMaxVectorNesting = " +
                         std::to_string(kMaxVectorNesting) + " levels)"};
-  if (elements > kMaxNestedElements)
-    throw ValueTooLarge{"vector too large: " + FormatNumber(elements) +
-                        " elements in all, counting each occurrence of a shared sub-vector" +
-                        " (limit kMaxNestedElements = " +
-                        std::to_string(uint64_t(kMaxNestedElements)) + ")"};
   depth_ = depth + 1;
   num_ = elements;
 }
@@ -215,6 +215,8 @@ bool Value::operator==(const Value& o) const {
       const ValueList& a = AsVector();
       const ValueList& b = o.AsVector();
       if (a.size() != b.size()) return false;
+      if (num_ > kMaxNestedElements && o.num_ > kMaxNestedElements)
+        ThrowTooLargeToCompare(*this, o);
       for (size_t i = 0; i < a.size(); ++i)
         if (!(a[i] == b[i])) return false;
       return true;
@@ -249,6 +251,7 @@ size_t Value::Hash() const {
       mix(std::hash<std::string>()(AsString()));
       break;
     case Type::kVector:
+      if (num_ > kMaxNestedElements) ThrowTooLargeToCompare(*this, *this);
       for (const Value& v : AsVector()) mix(v.Hash());
       break;
     case Type::kRange: {
@@ -341,6 +344,13 @@ void ThrowStringTooLong() {
   throw ValueTooLarge{"string too long (limit kMaxStringBytes = " +
                       std::to_string(kMaxStringBytes) + " bytes)"};
 }
+void ThrowTooLargeToCompare(const Value& a, const Value& b) {
+  throw ValueTooLarge{"vector too large to compare: " +
+                      FormatNumber(std::min(a.NestedElements(), b.NestedElements())) +
+                      " elements in all, counting each occurrence of a shared sub-vector" +
+                      " (limit kMaxNestedElements = " +
+                      std::to_string(uint64_t(kMaxNestedElements)) + ")"};
+}
 void ThrowVectorTooLong() {
   throw ValueTooLarge{"vector too long (limit kMaxVectorElements = " +
                       std::to_string(kMaxVectorElements) + " elements)"};
@@ -364,6 +374,9 @@ void AppendValue(std::string& out, const Value& v, bool quoteStrings) {
       if (quoteStrings) out += '"';
       break;
     case Type::kVector: {
+      // Every element prints at least one byte: a vector sharing more elements than that
+      // (kMaxNestedElements) would only reach the limit after a long walk.
+      if (v.NestedElements() > double(kMaxStringBytes)) ThrowStringTooLong();
       out += '[';
       bool first = true;
       for (const Value& e : v.AsVector()) {

@@ -105,12 +105,14 @@ inline constexpr size_t kMaxVectorElements = size_t{1} << 24;   // 16 Mi element
 // hashing and freeing a value recurse once per level, on the evaluation stack.
 inline constexpr uint32_t kMaxVectorNesting = 100000;
 // Elements of a vector in all, counting a shared sub-vector each time (y = [x, x] repeated 60
-// times is 2^60 elements in a few bytes): bounds the time of anything that walks a whole value
-// (==, <, search, max, printing, arithmetic).
+// times is 2^60 elements in a few bytes: fine to hold): two such vectors are not compared (==,
+// <, and search, max, ... through them), which would walk every element. Printing one stops at
+// once at kMaxStringBytes; arithmetic on one builds real lists, bounded by kMaxValueBytes.
 inline constexpr double kMaxNestedElements = double(size_t{1} << 28);
-// Memory held by all live strings, vectors and variable scopes together, so that many values
-// each within the limits above (a list of a million 32 MiB strings, a billion numbers in lists
-// of a thousand, millions of nested let() scopes) end in an error instead of exhausting memory.
+// Memory held by all live strings, vectors, variable scopes and CSG nodes together, so that
+// many values each within the limits above (a list of a million 32 MiB strings, a billion
+// numbers in lists of a thousand, millions of nested let() scopes, 10^8 nodes of two nested
+// for()s) end in an error instead of exhausting memory.
 inline constexpr size_t kMaxValueBytes = size_t{2} << 30;  // 2 GiB
 // Thrown where a value would pass a limit; the evaluator reports it at the expression.
 struct ValueTooLarge {
@@ -118,19 +120,23 @@ struct ValueTooLarge {
 };
 [[noreturn]] void ThrowStringTooLong();
 [[noreturn]] void ThrowVectorTooLong();
+// For a comparison of a and b, both vectors beyond kMaxNestedElements.
+[[noreturn]] void ThrowTooLargeToCompare(const Value& a, const Value& b);
 // Bytes held by live strings, vectors and scopes (what kMaxValueBytes bounds).
 size_t LiveValueBytes();
-// A share of kMaxValueBytes held by another object of the evaluator (a variable scope) while it
-// lives: the constructor throws ValueTooLarge past the limit.
+// A share of kMaxValueBytes held by another object of the evaluator (a variable scope, a CSG
+// node) while it lives: the constructor and Add throw ValueTooLarge past the limit.
 class ValueBytesCharge {
  public:
+  ValueBytesCharge() = default;
   explicit ValueBytesCharge(size_t bytes);
   ValueBytesCharge(const ValueBytesCharge& o) : ValueBytesCharge(o.bytes_) {}
   ValueBytesCharge& operator=(const ValueBytesCharge&) { return *this; }
   ~ValueBytesCharge();
+  void Add(size_t bytes);  // charges `bytes` more (throws ValueTooLarge past the limit)
 
  private:
-  size_t bytes_;
+  size_t bytes_ = 0;
 };
 // Text of a function value, "function(x) (x * 2)"; implemented by the evaluator.
 std::string ClosureText(const Closure& c);
