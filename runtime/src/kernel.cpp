@@ -57,6 +57,7 @@ constexpr double kSplinterSteps = 1.5;   // snapping moves a vertex by < 0.87 st
 constexpr int kRebuildSeeds = 4;
 constexpr double kRebuildTolerance = 1e-7;
 constexpr int64_t kGridLimit = (int64_t(1) << (Kernel::kGridBits - 1)) - 8;  // box margin
+constexpr int kMinGridExponent = -1020;  // grid step at least 2^-1020: a normal double
 
 // The six half-spaces of the box lo <= x <= hi (integers, grid units) in Region's layout
 // (box[2k]: x_k <= hi_k, box[2k+1]: x_k >= lo_k) and its centre.
@@ -99,8 +100,12 @@ Kernel::Kernel(const Box& bounds, KernelOptions options) : impl_(std::make_uniqu
     for (int i = 0; i < 3; ++i)
       m = std::max({m, std::fabs(bounds.min[i]), std::fabs(bounds.max[i])});
   int e = -30;
-  if (m > 0 && std::isfinite(m)) e = int(std::ceil(std::log2(m / double(kGridLimit - 8))));
-  while (m / std::ldexp(1.0, e) > double(kGridLimit - 8)) ++e;
+  if (m > 0 && std::isfinite(m)) {
+    // A denormal box: m / limit underflows to 0 (log2 would be -inf); the step stays normal.
+    const double r = m / double(kGridLimit - 8);
+    e = r > 0 ? std::max(kMinGridExponent, int(std::ceil(std::log2(r)))) : kMinGridExponent;
+    while (m / std::ldexp(1.0, e) > double(kGridLimit - 8)) ++e;
+  }
   impl_->exponent = e;
   impl_->step = std::ldexp(1.0, e);
   Core& c = impl_->core;

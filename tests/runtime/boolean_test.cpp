@@ -598,3 +598,24 @@ TEST(Membership, PointWhereEightCubesMeetIsInsideTheirUnion) {
   EXPECT_EQ(k.Classify(rest, {0.5, 0.5, 0.5}), Membership::kOutside);
   EXPECT_EQ(k.Classify(rest, {1, 1, 1}), Membership::kOutside);
 }
+
+// A box below 2^-1048 made the grid exponent log2(0) = -inf (then ~2^31 loop steps: a hang);
+// an infinite one looped for ever. The step is clamped to 2^-1020 and only finite boxes scale it.
+TEST(Kernel, DenormalAndInfiniteBoxesGetAGridWithoutHanging) {
+  Box tiny;
+  tiny.Extend(Vec3{0, 0, 0});
+  tiny.Extend(Vec3{1e-318, 1e-318, 1e-318});
+  Kernel k(tiny);
+  EXPECT_EQ(k.GridExponent(), -1020);
+  EXPECT_EQ(k.GridStep(), std::ldexp(1.0, -1020));
+  PolyMesh cube = BoxMesh({0, 0, 0}, {1e-318, 1e-318, 1e-318});
+  Solid s;
+  std::string msg;
+  Status st = k.FromMesh(cube, 0, &s, &msg);
+  EXPECT_TRUE(st != Status::kOk || s.IsEmpty()) << msg;  // snaps to one grid point
+  Box huge;
+  huge.Extend(Vec3{0, 0, 0});
+  huge.Extend(Vec3{INFINITY, 0, 0});
+  Kernel k2(huge);
+  EXPECT_EQ(k2.GridExponent(), -30);
+}
