@@ -373,16 +373,22 @@ void Region::Record(HalfSpace h, Undo::Kind kind, int slot, HalfSpace oldBox, in
   undo_.push_back({h, kind, slot, oldBox, oldValue});
 }
 
+void Region::Corners(HalfSpace h, GridPoint* low, GridPoint* high) const {
+  // An affine function takes its extremes over a box at two corners, chosen per axis by the
+  // sign of its normal.
+  const Plane& P = planes_->Get(PlaneOf(h));
+  for (int k = 0; k < 3; ++k) {
+    const bool up = (P.n[k] > 0) != IsFlipped(h);  // h's value grows with x_k
+    (*low)[k] = up ? lo_[k] : hi_[k];
+    (*high)[k] = up ? hi_[k] : lo_[k];
+  }
+}
+
 bool Region::OneSidedCheaply(HalfSpace h) const {
   const uint32_t p = PlaneOf(h);
   if (p < planeCount_.size() && (planeCount_[p][0] > 0 || planeCount_[p][1] > 0)) return true;
-  const Plane& P = planes_->Get(p);
   GridPoint low, high;
-  for (int k = 0; k < 3; ++k) {
-    const bool up = (P.n[k] > 0) != IsFlipped(h);
-    low[k] = up ? lo_[k] : hi_[k];
-    high[k] = up ? hi_[k] : lo_[k];
-  }
+  Corners(h, &low, &high);
   return planes_->SideOfGrid(h, low) >= 0 || planes_->SideOfGrid(h, high) <= 0;
 }
 
@@ -434,15 +440,10 @@ bool Region::Push(HalfSpace h) {
     (upper ? hi_ : lo_)[axis] = v;
     boxed = true;
   } else {
-    // 3. The corners of the box decide h alone. An affine function takes its extremes over a
-    // box at two corners, chosen per axis by the sign of its normal: h's lowest corner in
-    // front of (or on) h empties R ∩ h, its highest corner behind h makes h redundant.
+    // 3. The corners of the box decide h alone: h's lowest corner in front of (or on) h
+    // empties R ∩ h, its highest corner behind h makes h redundant.
     GridPoint low, high;
-    for (int k = 0; k < 3; ++k) {
-      const bool up = (P.n[k] > 0) != IsFlipped(h);  // h's value grows with x_k
-      low[k] = up ? lo_[k] : hi_[k];
-      high[k] = up ? hi_[k] : lo_[k];
-    }
+    Corners(h, &low, &high);
     if (planes_->SideOfGrid(h, low) >= 0) {  // box ∩ {h < 0} is empty, so is R ∩ h
       ++stats.pruned;
       return false;

@@ -57,6 +57,7 @@ class Region {
   void Record(HalfSpace h, Undo::Kind kind, int slot, HalfSpace oldBox, int64_t oldValue);
   void UndoRecord();                             // reverts the last Record (not the witness stacks)
   bool StrictlyInside(const double x[3]) const;  // box and constraints, filter-certified
+  void Corners(HalfSpace h, GridPoint* low, GridPoint* high) const;  // box corners: min/max of h
   bool CertifyEmpty(const HalfSpace* hs, int count) const;
   // Float LP over lp_ (box first, then the general constraints): minimise obj·x. Returns false
   // if the float solve finds them infeasible (cert: up to 4 lp_ indices, -1 for none).
