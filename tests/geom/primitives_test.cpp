@@ -128,9 +128,16 @@ TEST(Polyhedron, ValidationErrors) {
   EXPECT_DOUBLE_EQ(Volume(good.value), 1.0 / 6);  // clockwise input became outward faces
 }
 
-TEST(Polygon2dPrimitive, EmptyAndBadPolygonsAreErrors) {
-  EXPECT_FALSE(Polygon({}, std::nullopt).Ok());
-  EXPECT_FALSE(Polygon({{0, 0}, {1, 0}}, std::nullopt).Ok());
+// Fewer than 3 points (points = [], or a list comprehension that made nothing) are an empty
+// shape without an error, as in OpenSCAD 2021.01; non-finite points, bad path indices and
+// coordinates beyond Clipper's range are errors.
+TEST(Polygon2dPrimitive, FewerThanThreePointsAreEmptyBadPointsAreErrors) {
+  auto none = Polygon({}, std::nullopt);
+  ASSERT_TRUE(none.Ok());
+  EXPECT_TRUE(none.value.outlines.empty());
+  auto two = Polygon({{0, 0}, {1, 0}}, std::nullopt);
+  ASSERT_TRUE(two.Ok());
+  EXPECT_TRUE(two.value.outlines.empty());
   EXPECT_FALSE(Polygon({{0, 0}, {1, NAN}, {0, 1}}, std::nullopt).Ok());
   EXPECT_FALSE(
       Polygon({{0, 0}, {1, 0}, {0, 1}}, std::vector<std::vector<int64_t>>{{0, 1, 5}}).Ok());
