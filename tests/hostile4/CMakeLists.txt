@@ -6,25 +6,10 @@
 # hostile4_tests (gtest) for what a script cannot express (mesh files built by the test, passed
 # to import() and to `bspcsg boolean`; command lines naming one file twice). Label hostile4.
 find_package(Python3 COMPONENTS Interpreter)
-set(hostile4_dir ${CMAKE_CURRENT_SOURCE_DIR})
 if(Python3_Interpreter_FOUND)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${hostile4_dir}/expected.json)
-  file(READ ${hostile4_dir}/expected.json hostile4_expected)
-  file(GLOB hostile4_models CONFIGURE_DEPENDS ${hostile4_dir}/models/*.scad)
-  foreach(model ${hostile4_models})
-    get_filename_component(name ${model} NAME_WE)
-    string(JSON entry ERROR_VARIABLE missing GET "${hostile4_expected}" ${name})
-    if(missing)
-      message(FATAL_ERROR "tests/hostile4: models/${name}.scad has no entry in expected.json")
-    endif()
-    add_test(NAME hostile4.${name}
-      COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/robust3/run_model.py
-              $<TARGET_FILE:bspcsg> ${name} --models ${hostile4_dir}/models
-              --expected ${hostile4_dir}/expected.json
-              --tmp ${CMAKE_CURRENT_BINARY_DIR}/out/${name})
-    # Bounded time and memory are part of the check: each model used to crash, hang or grow.
-    set_tests_properties(hostile4.${name} PROPERTIES TIMEOUT 120 LABELS hostile4)
-  endforeach()
+  include(${CMAKE_SOURCE_DIR}/tests/robust3/model_tests.cmake)
+  # Bounded time and memory are part of the check: each model used to crash, hang or grow.
+  bspcsg_model_tests(hostile4 ${CMAKE_CURRENT_SOURCE_DIR} 120)
 else()
   message(WARNING "tests/hostile4: python3 not found, model tests not registered")
 endif()
