@@ -88,7 +88,6 @@ Polytope Clip(const Polytope& poly, const double n[3], double d) {
 struct CellWalker {
   const Core& core;
   Region region;  // the path's half-spaces: sides certified empty are not clipped at all
-  std::vector<int8_t> onPath;  // by plane id: -1 / +1 the path keeps the part behind / in front
   double volume = 0;
   void Walk(NodeId n, const Polytope& cell) {
     if (cell.size() < 4) return;
@@ -113,22 +112,17 @@ struct CellWalker {
     double neg[3] = {-P.un[0], -P.un[1], -P.un[2]};
     // A plane already on the path: the cell lies on one side of it, unclipped (clipping in
     // doubles by a plane through one of the cell's faces would cut it along float noise).
-    if (N.plane < onPath.size() && onPath[N.plane] != 0) {
-      Walk(onPath[N.plane] < 0 ? N.below : N.above, cell);
+    if (int side = region.SideOnStack(N.plane)) {
+      Walk(side < 0 ? N.below : N.above, cell);
       return;
     }
-    if (onPath.size() <= N.plane) onPath.resize(size_t(N.plane) + 1 + N.plane / 2, 0);
     const HalfSpace h = N.plane << 1;  // behind h = N.below
     if (region.Push(h)) {
-      onPath[N.plane] = -1;
       if (!region.Thin()) Walk(N.below, Clip(cell, P.un, P.ud));
-      onPath[N.plane] = 0;
       region.Pop();
     }
     if (region.Push(Flip(h))) {
-      onPath[N.plane] = 1;
       if (!region.Thin()) Walk(N.above, Clip(cell, neg, -P.ud));
-      onPath[N.plane] = 0;
       region.Pop();
     }
   }
@@ -144,7 +138,7 @@ double CellVolume(const Core& core, NodeId root, const int64_t lo[3], const int6
   int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                      {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (auto& f : faces) box.push_back({V(f[0]), V(f[1]), V(f[2]), V(f[3])});
-  CellWalker w{core, Region(&core.planes, core.box, core.boxCenter, core.scale), {}};
+  CellWalker w{core, Region(&core.planes, core.box, core.boxCenter, core.scale)};
   w.Walk(root, box);
   return w.volume;
 }

@@ -3,6 +3,7 @@
 #include "bspcsg/kernel.h"
 
 #include <array>
+#include <initializer_list>
 #include <chrono>
 #include <cmath>
 #include <unordered_map>
@@ -897,9 +898,10 @@ bool OpensCone(const std::vector<Dir>& cone, const Dir& w) {
   auto crossDot = [](const Dir& a, const Dir& b, const Dir& c, const Dir& e) {
     return DotW(a, c) * DotW(b, e) - DotW(a, e) * DotW(b, c);
   };
-  auto sameStrictSign = [](int s0, int s1, int s2, int s3 = 0, bool four = false) {
-    if (four) return (s0 > 0 && s1 > 0 && s2 > 0 && s3 > 0) || (s0 < 0 && s1 < 0 && s2 < 0 && s3 < 0);
-    return (s0 > 0 && s1 > 0 && s2 > 0) || (s0 < 0 && s1 < 0 && s2 < 0);
+  auto sameStrictSign = [](std::initializer_list<int> signs) {  // all > 0 or all < 0
+    int pos = 0, neg = 0;
+    for (int x : signs) pos += x > 0, neg += x < 0;
+    return pos == int(signs.size()) || neg == int(signs.size());
   };
   for (size_t i = 0; i < k; ++i) {
     const Dir& a = cone[i];
@@ -916,7 +918,7 @@ bool OpensCone(const std::vector<Dir>& cone, const Dir& w) {
         if (parallel(*m0, *m1)) continue;  // all three parallel: the pair test decides
         int s0 = crossDot(a, b, *m0, *m1).sign(), s1 = crossDot(b, w, *m0, *m1).sign(),
             s2 = crossDot(w, a, *m0, *m1).sign();
-        if (sameStrictSign(s0, s1, s2)) return false;
+        if (sameStrictSign({s0, s1, s2})) return false;
         continue;
       }
       for (size_t l = j + 1; l < k; ++l) {
@@ -926,7 +928,7 @@ bool OpensCone(const std::vector<Dir>& cone, const Dir& w) {
         int s1 = -exact::Det3(w.data(), b.data(), c.data()).sign();
         int s2 = exact::Det3(w.data(), a.data(), c.data()).sign();
         int s3 = -exact::Det3(w.data(), a.data(), b.data()).sign();
-        if (sameStrictSign(s0, s1, s2, s3, true)) return false;
+        if (sameStrictSign({s0, s1, s2, s3})) return false;
       }
     }
   }

@@ -385,8 +385,7 @@ void Region::Corners(HalfSpace h, GridPoint* low, GridPoint* high) const {
 }
 
 bool Region::OneSidedCheaply(HalfSpace h) const {
-  const uint32_t p = PlaneOf(h);
-  if (p < planeCount_.size() && (planeCount_[p][0] > 0 || planeCount_[p][1] > 0)) return true;
+  if (SideOnStack(PlaneOf(h)) != 0) return true;
   GridPoint low, high;
   Corners(h, &low, &high);
   return planes_->SideOfGrid(h, low) >= 0 || planes_->SideOfGrid(h, high) <= 0;

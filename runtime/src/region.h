@@ -36,6 +36,12 @@ class Region {
   // R lies on one side of h's plane by the cheap exact tests of Push (the plane is on the
   // stack, or the box's corners are all on one side): R ∩ h or R ∩ Flip(h) is empty.
   bool OneSidedCheaply(HalfSpace h) const;
+  // The side of `plane` the stack keeps: -1 behind (the plane's unflipped half-space is on it),
+  // +1 in front (the flipped one), 0 when the plane is not on the stack.
+  int SideOnStack(uint32_t plane) const {
+    if (plane >= planeCount_.size()) return 0;
+    return planeCount_[plane][0] > 0 ? -1 : planeCount_[plane][1] > 0 ? 1 : 0;
+  }
   RegionStats stats;
 
  private:
