@@ -3,6 +3,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 # text(): fontconfig + FreeType + HarfBuzz, the libraries OpenSCAD 2021.01 renders text with.
+# Their headers only: the libraries are loaded when text() first needs them (font_api.cpp).
 pkg_check_modules(FONTS REQUIRED IMPORTED_TARGET freetype2 harfbuzz fontconfig)
 find_package(Boost REQUIRED)
 add_library(bspcsg_geom
@@ -18,10 +19,12 @@ add_library(bspcsg_geom
   minkowski.cpp
   resize.cpp
   text.cpp
+  font_api.cpp
   surface.cpp
   dxf.cpp
 )
 target_include_directories(bspcsg_geom
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
-target_link_libraries(bspcsg_geom PUBLIC bspcsg_runtime PRIVATE PkgConfig::POLYCLIPPING PkgConfig::FONTS
-                      Boost::headers)
+target_link_libraries(bspcsg_geom PUBLIC bspcsg_runtime PRIVATE PkgConfig::POLYCLIPPING
+                      Boost::headers ${CMAKE_DL_LIBS})
+target_include_directories(bspcsg_geom PRIVATE ${FONTS_INCLUDE_DIRS})

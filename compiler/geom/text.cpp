@@ -12,14 +12,9 @@
 //   - glyphs are unioned with non-zero fill, the first glyph as subject.
 #include "geom/text.h"
 
-#include <fontconfig/fontconfig.h>
-#include <ft2build.h>
-#include FT_FREETYPE_H
-#include FT_GLYPH_H
-#include FT_OUTLINE_H
+#include "geom/font_api.h"  // FreeType, HarfBuzz, fontconfig: loaded on first use
+
 #include FT_TRUETYPE_IDS_H
-#include <hb-ft.h>
-#include <hb.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -35,6 +30,9 @@
 namespace bspcsg::geom {
 
 namespace {
+
+// The font functions (font_api.h); every caller below runs only once they loaded.
+const FontApi* Api() { return LoadFontApi(nullptr); }
 
 // OpenSCAD's FreetypeRenderer::scale: outline coordinates are divided by it.
 constexpr double kOutlineScale = 1000;
@@ -58,6 +56,7 @@ class FontLibrary {
   }
   std::mutex& Mutex() { return mu_; }
   bool Ok() const { return config_ && ft_; }
+  const std::string& LoadError() const { return why_; }
 
   // FontCache::find_face_fontconfig: trim, default font for "", FcNameParse + outline/scalable,
   // substitute, match: the file and face index.
@@ -68,21 +67,21 @@ class FontLibrary {
     size_t last = trimmed.find_last_not_of(ws);
     trimmed.erase(last == std::string::npos ? 0 : last + 1);
     const std::string lookup = trimmed.empty() ? kDefaultFont : trimmed;
-    FcPattern* pattern = FcNameParse(reinterpret_cast<const FcChar8*>(lookup.c_str()));
+    FcPattern* pattern = Api()->FcNameParse(reinterpret_cast<const FcChar8*>(lookup.c_str()));
     if (!pattern) return false;
-    FcPatternAddBool(pattern, FC_OUTLINE, FcTrue);
-    FcPatternAddBool(pattern, FC_SCALABLE, FcTrue);
-    FcConfigSubstitute(config_, pattern, FcMatchPattern);
-    FcDefaultSubstitute(pattern);
+    Api()->FcPatternAddBool(pattern, FC_OUTLINE, FcTrue);
+    Api()->FcPatternAddBool(pattern, FC_SCALABLE, FcTrue);
+    Api()->FcConfigSubstitute(config_, pattern, FcMatchPattern);
+    Api()->FcDefaultSubstitute(pattern);
     FcResult result;
-    FcPattern* match = FcFontMatch(config_, pattern, &result);
-    FcPatternDestroy(pattern);
+    FcPattern* match = Api()->FcFontMatch(config_, pattern, &result);
+    Api()->FcPatternDestroy(pattern);
     if (!match) return false;
     FcChar8* f = nullptr;
-    bool ok = FcPatternGetString(match, FC_FILE, 0, &f) == FcResultMatch &&
-              FcPatternGetInteger(match, FC_INDEX, 0, index) == FcResultMatch;
+    bool ok = Api()->FcPatternGetString(match, FC_FILE, 0, &f) == FcResultMatch &&
+              Api()->FcPatternGetInteger(match, FC_INDEX, 0, index) == FcResultMatch;
     if (ok) *file = reinterpret_cast<const char*>(f);
-    FcPatternDestroy(match);
+    Api()->FcPatternDestroy(match);
     return ok;
   }
 
@@ -94,8 +93,8 @@ class FontLibrary {
     int index = 0;
     if (!Match(name, &file, &index)) return nullptr;
     FT_Face face = nullptr;
-    if (FT_New_Face(ft_, file.c_str(), index, &face) != 0) return nullptr;
-    if (FT_Select_Charmap(face, FT_ENCODING_UNICODE) != 0) {
+    if (Api()->FT_New_Face(ft_, file.c_str(), index, &face) != 0) return nullptr;
+    if (Api()->FT_Select_Charmap(face, FT_ENCODING_UNICODE) != 0) {
       const int tries[][2] = {{TT_PLATFORM_MICROSOFT, TT_MS_ID_UNICODE_CS},
                               {TT_PLATFORM_ISO, TT_ISO_ID_10646},
                               {TT_PLATFORM_APPLE_UNICODE, -1},
@@ -108,13 +107,13 @@ class FontLibrary {
         for (int i = 0; i < face->num_charmaps && !set; ++i) {
           FT_CharMap cm = face->charmaps[i];
           if (cm->platform_id == t[0] && (t[1] < 0 || cm->encoding_id == t[1]))
-            set = FT_Set_Charmap(face, cm) == 0;
+            set = Api()->FT_Set_Charmap(face, cm) == 0;
         }
         if (set) break;
       }
     }
     if (faces_.size() >= kMaxCachedFaces) {
-      for (auto& f : faces_) FT_Done_Face(f.second);
+      for (auto& f : faces_) Api()->FT_Done_Face(f.second);
       faces_.clear();
     }
     faces_[name] = face;
@@ -123,7 +122,8 @@ class FontLibrary {
 
  private:
   FontLibrary() {
-    config_ = FcInitLoadConfigAndFonts();
+    if (!LoadFontApi(&why_)) return;  // Ok() stays false; the error names the library
+    config_ = Api()->FcInitLoadConfigAndFonts();
     // OpenSCAD also registers the directories of OPENSCAD_FONT_PATH (':'-separated).
     if (config_) {
       if (const char* env = std::getenv("OPENSCAD_FONT_PATH")) {
@@ -135,24 +135,26 @@ class FontLibrary {
           std::string dir = paths.substr(start, end - start);
           std::error_code ec;
           if (!dir.empty() && std::filesystem::is_directory(dir, ec))
-            FcConfigAppFontAddDir(config_, reinterpret_cast<const FcChar8*>(
+            Api()->FcConfigAppFontAddDir(config_, reinterpret_cast<const FcChar8*>(
                                                std::filesystem::absolute(dir).string().c_str()));
           start = end + 1;
         }
       }
     }
-    if (FT_Init_FreeType(&ft_) != 0) ft_ = nullptr;
+    if (Api()->FT_Init_FreeType(&ft_) != 0) ft_ = nullptr;
   }
   // At exit: the faces, FreeType, the configuration and fontconfig's own caches (FcFini), so
   // leak checkers see a clean exit.
   ~FontLibrary() {
+    if (!Api()) return;
     for (auto& [name, face] : faces_)
-      if (face) FT_Done_Face(face);
-    if (ft_) FT_Done_FreeType(ft_);
-    if (config_) FcConfigDestroy(config_);
-    FcFini();
+      if (face) Api()->FT_Done_Face(face);
+    if (ft_) Api()->FT_Done_FreeType(ft_);
+    if (config_) Api()->FcConfigDestroy(config_);
+    Api()->FcFini();
   }
   std::mutex mu_;
+  std::string why_;  // why the font libraries did not load
   FcConfig* config_ = nullptr;
   FT_Library ft_ = nullptr;
   std::map<std::string, FT_Face> faces_;
@@ -169,7 +171,7 @@ bool IsWindowsSymbolFont(FT_Face face) {
       face->charmap->encoding_id != TT_MS_ID_SYMBOL_CS)
     return false;
   FT_UInt gindex;
-  FT_ULong code = FT_Get_First_Char(face, &gindex);
+  FT_ULong code = Api()->FT_Get_First_Char(face, &gindex);
   return gindex != 0 && code >= 0xf000;
 }
 
@@ -274,13 +276,14 @@ std::string ResolvedFontFile(const std::string& font) {
 }
 
 void DetectTextProperties(TextParams* p) {
-  hb_script_t script = hb_script_from_string(p->script.c_str(), -1);
+  if (!Api()) return;  // RenderText reports the missing library
+  hb_script_t script = Api()->hb_script_from_string(p->script.c_str(), -1);
   if (script == HB_SCRIPT_INVALID) {
     std::vector<uint32_t> cps;
     DecodeUtf8(p->text, &cps);
-    hb_unicode_funcs_t* uf = hb_unicode_funcs_get_default();
+    hb_unicode_funcs_t* uf = Api()->hb_unicode_funcs_get_default();
     for (uint32_t cp : cps) {
-      hb_script_t s = hb_unicode_script(uf, cp);
+      hb_script_t s = Api()->hb_unicode_script(uf, cp);
       if (IsIgnoredScript(s)) continue;
       if (script == HB_SCRIPT_INVALID)
         script = s;
@@ -290,12 +293,12 @@ void DetectTextProperties(TextParams* p) {
   }
   if (!IsIgnoredScript(script)) {
     char tag[5] = {0, 0, 0, 0, 0};
-    hb_tag_to_string(hb_script_to_iso15924_tag(script), tag);
+    Api()->hb_tag_to_string(Api()->hb_script_to_iso15924_tag(script), tag);
     p->script = tag;
   }
-  hb_direction_t dir = hb_direction_from_string(p->direction.c_str(), -1);
-  if (dir == HB_DIRECTION_INVALID) dir = hb_script_get_horizontal_direction(script);
-  const char* ds = hb_direction_to_string(dir);
+  hb_direction_t dir = Api()->hb_direction_from_string(p->direction.c_str(), -1);
+  if (dir == HB_DIRECTION_INVALID) dir = Api()->hb_script_get_horizontal_direction(script);
+  const char* ds = Api()->hb_direction_to_string(dir);
   p->direction = ds ? ds : "invalid";
 }
 
@@ -322,39 +325,42 @@ Result<Polygon2d> RenderText(const TextParams& p, std::string* warning) {
   if (!segs.Ok()) return Result<Polygon2d>::Fail("text(): " + segs.error);
   FontLibrary& lib = FontLibrary::Instance();
   std::lock_guard<std::mutex> lock(lib.Mutex());
-  if (!lib.Ok()) return Result<Polygon2d>::Fail("text(): cannot initialise fontconfig/FreeType");
+  if (!lib.Ok())
+    return Result<Polygon2d>::Fail(
+        "text(): " + (lib.LoadError().empty() ? std::string("cannot initialise fontconfig/FreeType")
+                                              : "cannot load the font libraries: " + lib.LoadError()));
   FT_Face face = lib.Face(p.font);
   if (!face) return Result<Polygon2d>::Fail("text(): font '" + p.font + "' not found");
   if (!std::isfinite(p.size) ||
-      FT_Set_Char_Size(face, 0, static_cast<FT_F26Dot6>(kBaseSize * kOutlineScale), 100, 100) !=
+      Api()->FT_Set_Char_Size(face, 0, static_cast<FT_F26Dot6>(kBaseSize * kOutlineScale), 100, 100) !=
           0) {
     *warning = "Can't set font size for font " + p.font;
     return Success(Polygon2d{});
   }
-  hb_font_t* hbFont = hb_ft_font_create(face, nullptr);
-  hb_buffer_t* buf = hb_buffer_create();
-  hb_buffer_set_direction(buf, hb_direction_from_string(p.direction.c_str(), -1));
-  hb_buffer_set_script(buf, hb_script_from_string(p.script.c_str(), -1));
-  hb_buffer_set_language(buf, hb_language_from_string(p.language.c_str(), -1));
+  hb_font_t* hbFont = Api()->hb_ft_font_create(face, nullptr);
+  hb_buffer_t* buf = Api()->hb_buffer_create();
+  Api()->hb_buffer_set_direction(buf, Api()->hb_direction_from_string(p.direction.c_str(), -1));
+  Api()->hb_buffer_set_script(buf, Api()->hb_script_from_string(p.script.c_str(), -1));
+  Api()->hb_buffer_set_language(buf, Api()->hb_language_from_string(p.language.c_str(), -1));
   if (IsWindowsSymbolFont(face)) {
     std::vector<uint32_t> cps;
     if (DecodeUtf8(p.text, &cps)) {
       for (uint32_t& c : cps)
         if (c < 0x100) c += 0xf000;
-      hb_buffer_add_utf32(buf, cps.data(), static_cast<int>(cps.size()), 0,
+      Api()->hb_buffer_add_utf32(buf, cps.data(), static_cast<int>(cps.size()), 0,
                           static_cast<int>(cps.size()));
     } else {
       *warning = "Warning: Ignoring text with invalid UTF-8 encoding: \"" + p.text + "\"";
     }
   } else {
-    hb_buffer_add_utf8(buf, p.text.c_str(), static_cast<int>(p.text.size()), 0,
+    Api()->hb_buffer_add_utf8(buf, p.text.c_str(), static_cast<int>(p.text.size()), 0,
                        static_cast<int>(p.text.size()));
   }
-  hb_shape(hbFont, buf, nullptr, 0);
+  Api()->hb_shape(hbFont, buf, nullptr, 0);
   unsigned int count = 0;
-  hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buf, &count);
-  hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf, &count);
-  const bool horizontal = HB_DIRECTION_IS_HORIZONTAL(hb_buffer_get_direction(buf));
+  hb_glyph_info_t* info = Api()->hb_buffer_get_glyph_infos(buf, &count);
+  hb_glyph_position_t* pos = Api()->hb_buffer_get_glyph_positions(buf, &count);
+  const bool horizontal = HB_DIRECTION_IS_HORIZONTAL(Api()->hb_buffer_get_direction(buf));
 
   struct Glyph {
     FT_Glyph glyph;
@@ -362,15 +368,15 @@ Result<Polygon2d> RenderText(const TextParams& p, std::string* warning) {
   };
   std::vector<Glyph> glyphs;
   for (unsigned int i = 0; i < count; ++i) {
-    if (FT_Load_Glyph(face, info[i].codepoint, FT_LOAD_DEFAULT) != 0) continue;
+    if (Api()->FT_Load_Glyph(face, info[i].codepoint, FT_LOAD_DEFAULT) != 0) continue;
     FT_Glyph g;
-    if (FT_Get_Glyph(face->glyph, &g) != 0) continue;
+    if (Api()->FT_Get_Glyph(face->glyph, &g) != 0) continue;
     glyphs.push_back({g, pos[i]});
   }
   double width = 0, ascend = 0, descend = 0;
   for (const Glyph& g : glyphs) {
     FT_BBox box;
-    FT_Glyph_Get_CBox(g.glyph, FT_GLYPH_BBOX_GRIDFIT, &box);
+    Api()->FT_Glyph_Get_CBox(g.glyph, FT_GLYPH_BBOX_GRIDFIT, &box);
     if (horizontal) {
       width += g.pos.x_advance / kMetricScale * p.spacing;
       ascend = std::max(ascend, std::max(0.0, box.yMax / kMetricScale));
@@ -418,7 +424,7 @@ Result<Polygon2d> RenderText(const TextParams& p, std::string* warning) {
     o.oy = yOff + g.pos.y_offset / kMetricScale;
     if (g.glyph->format == FT_GLYPH_FORMAT_OUTLINE) {
       FT_Outline outline = reinterpret_cast<FT_OutlineGlyph>(g.glyph)->outline;
-      FT_Outline_Decompose(&outline, &funcs, &o);
+      Api()->FT_Outline_Decompose(&outline, &funcs, &o);
     }
     o.ax += g.pos.x_advance / kMetricScale * p.spacing;
     o.ay += g.pos.y_advance / kMetricScale * p.spacing;
@@ -427,10 +433,10 @@ Result<Polygon2d> RenderText(const TextParams& p, std::string* warning) {
       o.glyph.sanitized = true;  // DrawingCallback marks glyphs sanitised: orientation kept
       shapes.push_back(std::move(o.glyph));
     }
-    FT_Done_Glyph(g.glyph);
+    Api()->FT_Done_Glyph(g.glyph);
   }
-  hb_buffer_destroy(buf);
-  hb_font_destroy(hbFont);
+  Api()->hb_buffer_destroy(buf);
+  Api()->hb_font_destroy(hbFont);
 
   if (shapes.empty()) return Success(Polygon2d{});
   std::vector<ClipperLib::Paths> paths(shapes.size());
