@@ -223,10 +223,14 @@ int RunBoolean(const std::vector<std::string>& args) {
   t0 = std::chrono::steady_clock::now();
   // Balanced: pairwise rounds keep both operands of each merge about the same size. Union,
   // intersection and xor are associative and commutative; difference is A − (B ∪ C ∪ …).
-  auto balanced = [&](Op o, std::vector<Solid> v) {
+  // The result is only meshed: its tree is merged only for --stats' sizes (or ToMesh's fallback).
+  const ResultTree last = stats ? ResultTree::kMerged : ResultTree::kOnDemand;
+  auto balanced = [&](Op o, std::vector<Solid> v, ResultTree lastTree) {
     while (v.size() > 1) {
       std::vector<Solid> next;
-      for (size_t i = 0; i + 1 < v.size(); i += 2) next.push_back(kernel.Boolean(o, v[i], v[i + 1]));
+      for (size_t i = 0; i + 1 < v.size(); i += 2)
+        next.push_back(kernel.Boolean(o, v[i], v[i + 1],
+                                      v.size() == 2 ? lastTree : ResultTree::kMerged));
       if (v.size() % 2) next.push_back(v.back());
       v.swap(next);
     }
@@ -237,9 +241,11 @@ int RunBoolean(const std::vector<std::string>& args) {
           ? (solids.size() == 1
                  ? solids[0]
                  : kernel.Boolean(op, solids[0],
-                                  balanced(Op::kUnion, std::vector<Solid>(solids.begin() + 1,
-                                                                          solids.end()))))
-          : balanced(op, solids);
+                                  balanced(Op::kUnion,
+                                           std::vector<Solid>(solids.begin() + 1, solids.end()),
+                                           ResultTree::kMerged),
+                                  last))
+          : balanced(op, solids, last);
   double tMerge = Seconds(t0);
 
   t0 = std::chrono::steady_clock::now();
@@ -331,8 +337,11 @@ int RunDiff(const std::vector<std::string>& args) {
   const Solid& b = solids[1];
   double va = SignedVolume(kernel.ToMesh(a));
   double vb = SignedVolume(kernel.ToMesh(b));
-  double amb = SignedVolume(kernel.ToMesh(kernel.Boolean(Op::kDifference, a, b)));
-  double bma = SignedVolume(kernel.ToMesh(kernel.Boolean(Op::kDifference, b, a)));
+  // Only meshed: the differences' trees are never merged (ResultTree::kOnDemand).
+  double amb = SignedVolume(
+      kernel.ToMesh(kernel.Boolean(Op::kDifference, a, b, ResultTree::kOnDemand)));
+  double bma = SignedVolume(
+      kernel.ToMesh(kernel.Boolean(Op::kDifference, b, a, ResultTree::kOnDemand)));
   double sym = amb + bma;
   // A volume beyond the double range (coordinates near 1e308 cubed) compares nothing: an
   // error, not a difference (it read as "null" volumes, exit 3, and a warning about negative

@@ -177,6 +177,7 @@ int WriteOutputs(const eval::Node* csgRoot, const eval::Node* meshRoot, const Mo
     if (!meshRoot) return scriptError("nothing to export (no 3D geometry at the top level)");
     FoldOptions fo;
     fo.jobs = FoldJobs(options.jobs);
+    fo.treeSizes = options.stats;
     if (progress)
       fo.progress = [progress](size_t done, size_t total) { progress->Update(done, total); };
     folded = FoldDag(*meshRoot, fo);

@@ -158,6 +158,7 @@ struct Task {
   int plan = -1;       // kTransform: the plan node to build when the image leaves the grid
   GridMap map;
   int users = 0;    // static count of uses (the fold's output is one)
+  bool meshOnly = false;  // the fold's output, used by nothing else: its tree is not merged
   double cost = 0;  // estimated size (source faces), to choose which operand's kernel to keep
 };
 
@@ -401,7 +402,8 @@ class Executor {
       out.error = "internal error: a solid could not be imported";
       return false;
     }
-    out.solid = out.kernel->Boolean(T.op, sa, sb);
+    out.solid = out.kernel->Boolean(T.op, sa, sb,
+                                    T.meshOnly ? ResultTree::kOnDemand : ResultTree::kMerged);
     ++out.counts.booleans;
     return true;
   }
@@ -842,6 +844,7 @@ class Folder {
 
   // ---- folding ----
   int jobs = 1;
+  bool treeSizes = false;  // FoldOptions::treeSizes
   FoldStats stats;
   std::vector<Task> tasks;
   std::vector<int> taskOf;       // plan node → the task computing it (-1: not needed yet)
@@ -1063,6 +1066,7 @@ class Folder {
     taskOf.assign(plan.size(), -1);
     int top = TaskOf(root);
     ++tasks[top].users;  // the output
+    tasks[top].meshOnly = tasks[top].users == 1;
     Executor exec(tasks, leaves, box,
                   [this](Kernel& k, int p, Solid* s, std::string* error, TaskCounts* counts) {
                     std::map<int, Solid> memo;
@@ -1104,7 +1108,7 @@ class Folder {
     stats.tasks = tasks.size();
     stats.secondsTasks = exec.SecondsTasks();
     stats.secondsCriticalPath = exec.SecondsChain(top);
-    stats.sizes = kernel.Sizes(s);
+    if (treeSizes) stats.sizes = kernel.Sizes(s);
     stats.kernel = exec.Stats();
     stats.gridStep = step;
     return true;
@@ -1116,6 +1120,7 @@ FoldResult FoldDag(const eval::Node& root, const FoldOptions& options) {
   FoldResult res;
   Folder f;
   f.jobs = options.jobs > 0 ? options.jobs : int(std::max(1u, std::thread::hardware_concurrency()));
+  f.treeSizes = options.treeSizes;
   double t0 = Now();
   if (root.dim == 2) {  // the 2D library only, sanitised as OpenSCAD exports a 2D object
     geom::Polygon2d shape;

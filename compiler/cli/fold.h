@@ -52,6 +52,9 @@ struct FoldOptions {
   // Called on the calling thread as work completes (done <= total; total may grow while the
   // plan is lowered). Used for the CLI's progress bar; may be empty.
   std::function<void(size_t done, size_t total)> progress;
+  // stats.sizes: the result's BSP. The last boolean's tree is otherwise never merged (only its
+  // boundary is meshed: ResultTree::kOnDemand), so asking for its size costs that merge.
+  bool treeSizes = false;
 };
 
 FoldResult FoldDag(const eval::Node& root, const FoldOptions& options = {});

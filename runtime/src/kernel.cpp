@@ -38,6 +38,17 @@ struct Solid::Boundary {
   }
 };
 
+// A merge left for later by Boolean(..., ResultTree::kOnDemand): the operands' trees and boxes,
+// and the merged root once TreeOf did it.
+struct Solid::Pending {
+  OpTable table;
+  NodeId a, b;
+  bool haveBoxes;
+  double loA[3], hiA[3], loB[3], hiB[3];
+  bool merged = false;
+  NodeId root = kOut;
+};
+
 struct Kernel::Impl {
   Core core;
   KernelOptions options;
@@ -600,8 +611,9 @@ NodeId MergeInOverlap(Core& core, const int64_t kLo[3], const int64_t kHi[3], Op
 }
 }  // namespace
 
-Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b) {
+Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b, ResultTree tree) {
   Core& core = impl_->core;
+  const NodeId rootA = TreeOf(a), rootB = TreeOf(b);
   OpTable t = TableOf(op);
   double t0 = Now();
   Solid r;
@@ -613,7 +625,7 @@ Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b) {
   int axis = 0;
   int64_t c = 0;
   bool aBelow = true;
-  const bool haveBoxes = !IsLeaf(a.root_) && !IsLeaf(b.root_) && a.boundary_ &&
+  const bool haveBoxes = !IsLeaf(rootA) && !IsLeaf(rootB) && a.boundary_ &&
                          a.boundary_->bounded && a.boundary_->boxed && b.boundary_ &&
                          b.boundary_->bounded && b.boundary_->boxed;
   const double* loA = haveBoxes ? a.boundary_->lo : nullptr;
@@ -632,7 +644,7 @@ Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b) {
     int64_t n[3] = {0, 0, 0};
     n[axis] = 1;
     HalfSpace h = core.planes.Intern(n, -exact::Int128(c));  // x_axis <= c
-    r.root_ = core.nodes.MakeNode(h, aBelow ? a.root_ : b.root_, aBelow ? b.root_ : a.root_);
+    r.root_ = core.nodes.MakeNode(h, aBelow ? rootA : rootB, aBelow ? rootB : rootA);
     boundary->faces.reserve(fa.size() + fb.size());
     boundary->faces.insert(boundary->faces.end(), fa.begin(), fa.end());
     boundary->faces.insert(boundary->faces.end(), fb.begin(), fb.end());
@@ -643,29 +655,47 @@ Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b) {
     impl_->stats.secondsMerge += Now() - t0;
     return r;
   }
-  r.root_ = haveBoxes ? MergeInOverlap(core, impl_->lo, impl_->hi, t, a.root_, b.root_, loA, hiA,
-                                       loB, hiB, &impl_->stats)
-                      : MergeTrees(core, a.root_, b.root_, t, &impl_->stats, nullptr, nullptr,
-                                   Copies::kShare);
+  auto pending = std::make_shared<Solid::Pending>();
+  pending->table = t, pending->a = rootA, pending->b = rootB, pending->haveBoxes = haveBoxes;
+  for (int k = 0; haveBoxes && k < 3; ++k) {
+    pending->loA[k] = loA[k], pending->hiA[k] = hiA[k];
+    pending->loB[k] = loB[k], pending->hiB[k] = hiB[k];
+  }
+  r.pending_ = std::move(pending);
+  if (tree == ResultTree::kMerged) r.root_ = TreeOf(r), r.pending_.reset();
   double t1 = Now();
   auto boundary = std::make_shared<Solid::Boundary>();
   // Union, intersection, difference and xor of bounded sets are bounded when A is (and for
   // union and xor B too; intersection needs either).
   bool ba = a.boundary_ && a.boundary_->bounded, bb = b.boundary_ && b.boundary_->bounded;
   boundary->bounded = op == Op::kIntersection ? (ba || bb) : op == Op::kDifference ? ba : ba && bb;
-  ClipBoundary(core, fa, b.root_, t, true, &boundary->faces, loB, hiB);
-  ClipBoundary(core, fb, a.root_, t, false, &boundary->faces, loA, hiA);
+  ClipBoundary(core, fa, rootB, t, true, &boundary->faces, loB, hiB);
+  ClipBoundary(core, fb, rootA, t, false, &boundary->faces, loA, hiA);
   boundary->SetBox(core);
   impl_->stats.fragments += boundary->faces.size();
   r.boundary_ = std::move(boundary);
-  impl_->stats.secondsMerge += t1 - t0;
   impl_->stats.secondsBoundary += Now() - t1;
   return r;
 }
 
+uint32_t Kernel::TreeOf(const Solid& s) const {
+  if (!s.pending_) return s.root_;
+  Solid::Pending& p = *s.pending_;
+  if (!p.merged) {
+    double t0 = Now();
+    p.root = p.haveBoxes ? MergeInOverlap(impl_->core, impl_->lo, impl_->hi, p.table, p.a, p.b,
+                                          p.loA, p.hiA, p.loB, p.hiB, &impl_->stats)
+                         : MergeTrees(impl_->core, p.a, p.b, p.table, &impl_->stats, nullptr,
+                                      nullptr, Copies::kShare);
+    p.merged = true;
+    impl_->stats.secondsMerge += Now() - t0;
+  }
+  return p.root;
+}
+
 Solid Kernel::Complement(const Solid& a) {
   Solid r;
-  r.root_ = ComplementTree(impl_->core, a.root_);
+  r.root_ = ComplementTree(impl_->core, TreeOf(a));
   auto boundary = std::make_shared<Solid::Boundary>();
   if (a.boundary_) boundary->faces = a.boundary_->faces;
   for (Poly& p : boundary->faces) FlipPoly(&p);
@@ -785,7 +815,7 @@ bool Kernel::Import(const Kernel& from, const Solid& s, Solid* out) {
   if (src.exponent != dst.exponent) return false;
   Solid r;
   auto boundary = std::make_shared<Solid::Boundary>();
-  if (!CopySolid(src.core, dst.core, AxisMap{}, dst.lo, dst.hi, s.root_,
+  if (!CopySolid(src.core, dst.core, AxisMap{}, dst.lo, dst.hi, from.TreeOf(s),
                  s.boundary_ ? &s.boundary_->faces : nullptr, &r.root_, &boundary->faces))
     return false;
   boundary->bounded = s.boundary_ && s.boundary_->bounded;
@@ -813,7 +843,7 @@ bool Kernel::Transform(const Solid& s, const std::array<int, 3>& axis,
   auto boundary = std::make_shared<Solid::Boundary>();
   // Source and destination are one core: CopySolid reads the source tables while interning
   // into them, so it works on a snapshot of the sizes it maps (new ids are only appended).
-  if (!CopySolid(k.core, k.core, m, k.lo, k.hi, s.root_,
+  if (!CopySolid(k.core, k.core, m, k.lo, k.hi, TreeOf(s),
                  s.boundary_ ? &s.boundary_->faces : nullptr, &r.root_, &boundary->faces))
     return false;
   boundary->bounded = s.boundary_ && s.boundary_->bounded;
@@ -826,14 +856,21 @@ bool Kernel::Transform(const Solid& s, const std::array<int, 3>& axis,
 TriMesh Kernel::ToMesh(const Solid& s) {
   double t0 = Now();
   TriMesh m;
-  if (s.root_ == kOut) return m;  // empty, whatever fragments a boolean left
+  if (!s.pending_ && s.root_ == kOut) return m;  // empty, whatever fragments a boolean left
   if (s.boundary_) m = AssembleMesh(impl_->core, s.boundary_->faces, impl_->step);
-  if (!IsLeaf(s.root_) && !CheckEdges(m).ClosedManifold()) {
+  // A tree left pending is merged only here, when its boundary does not close.
+  const bool closed = CheckEdges(m).ClosedManifold();
+  NodeId root = s.pending_ && closed ? kIn : TreeOf(s);
+  if (root == kOut) {
+    impl_->stats.secondsMesh += Now() - t0;
+    return TriMesh();  // empty, whatever fragments the boolean left
+  }
+  if (!IsLeaf(root) && !closed) {
     // The incremental boundary did not close (a self-intersecting snapped input): take the
     // boundary of the tree itself, which always does.
     static const std::vector<Poly> kNone;
     std::vector<Poly> faces =
-        ExtractBoundary(impl_->core, s.root_, s.boundary_ ? s.boundary_->faces : kNone);
+        ExtractBoundary(impl_->core, root, s.boundary_ ? s.boundary_->faces : kNone);
     TriMesh x = AssembleMesh(impl_->core, faces, impl_->step);
     ++impl_->stats.boundaryFallbacks;
     if (CheckEdges(x).ClosedManifold()) m = std::move(x);
@@ -993,17 +1030,17 @@ Membership Kernel::Classify(const Solid& s, const Vec3& p) const {
   double x[3] = {p[0] / impl_->step, p[1] / impl_->step, p[2] / impl_->step};
   for (int k = 0; k < 3; ++k)
     if (!(x[k] > double(impl_->lo[k]) && x[k] < double(impl_->hi[k]))) return Membership::kOutside;
-  return Descend(impl_->core, s.root_, x);
+  return Descend(impl_->core, TreeOf(s), x);
 }
 
 Membership Kernel::ClassifyGrid(const Solid& s, const std::array<int64_t, 3>& g) const {
   double x[3] = {double(g[0]), double(g[1]), double(g[2])};
   for (int k = 0; k < 3; ++k)
     if (!(g[k] > impl_->lo[k] && g[k] < impl_->hi[k])) return Membership::kOutside;
-  return Descend(impl_->core, s.root_, x);
+  return Descend(impl_->core, TreeOf(s), x);
 }
 
-SolidSizes Kernel::Sizes(const Solid& s) const { return TreeSizes(impl_->core, s.root_); }
+SolidSizes Kernel::Sizes(const Solid& s) const { return TreeSizes(impl_->core, TreeOf(s)); }
 
 namespace kernel {
 SolidSizes TreeSizes(const Core& core, NodeId root) {
@@ -1037,7 +1074,7 @@ SolidSizes TreeSizes(const Core& core, NodeId root) {
 }  // namespace kernel
 
 double Kernel::CellVolume(const Solid& s) {
-  double v = kernel::CellVolume(impl_->core, s.root_, impl_->lo, impl_->hi);
+  double v = kernel::CellVolume(impl_->core, TreeOf(s), impl_->lo, impl_->hi);
   return v * impl_->step * impl_->step * impl_->step;
 }
 

@@ -61,19 +61,30 @@ const char* ToString(Status s);
 
 class Kernel;
 
+// What Boolean does with the result's tree.
+enum class ResultTree : uint8_t {
+  kMerged,    // merged now (Alg. 2): the result can be an operand, classified, imported
+  kOnDemand,  // only the boundary now; the tree is merged when something first asks for it
+              // (ToMesh's fallback for a boundary that does not close, Sizes, Classify, ...).
+              // For a result that is only meshed: the last boolean of a model.
+};
+
 // A solid: value type, cheap to copy. Only meaningful with the Kernel that made it.
 class Solid {
  public:
   Solid() = default;
-  bool IsEmpty() const { return root_ == 0; }  // node 0 is OUT
-  bool IsFull() const { return root_ == 1; }   // node 1 is IN
-  uint32_t Root() const { return root_; }
+  // Node 0 is OUT, node 1 is IN; a tree not merged yet (ResultTree::kOnDemand) is neither.
+  bool IsEmpty() const { return !pending_ && root_ == 0; }
+  bool IsFull() const { return !pending_ && root_ == 1; }
+  uint32_t Root() const { return root_; }  // of a merged tree
 
  private:
   friend class Kernel;
   struct Boundary;
+  struct Pending;  // the operands of a merge not done yet, and its result once done
   uint32_t root_ = 0;
   std::shared_ptr<const Boundary> boundary_;
+  std::shared_ptr<Pending> pending_;
 };
 
 struct SolidSizes {
@@ -99,7 +110,7 @@ class Kernel {
   // faces are triangulated. On failure returns the status and a one-line message.
   Status FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std::string* message);
 
-  Solid Boolean(Op op, const Solid& a, const Solid& b);
+  Solid Boolean(Op op, const Solid& a, const Solid& b, ResultTree tree = ResultTree::kMerged);
   Solid Complement(const Solid& a);  // within the kernel's bounding region
 
   // Copies a solid made by another kernel into this one (planes, vertices and nodes
@@ -137,6 +148,8 @@ class Kernel {
   struct Impl;
 
  private:
+  // The solid's tree: its root, or the merge a kOnDemand Boolean left pending, done now (once).
+  uint32_t TreeOf(const Solid& s) const;
   std::unique_ptr<Impl> impl_;
 };
 
