@@ -619,3 +619,30 @@ TEST(Kernel, DenormalAndInfiniteBoxesGetAGridWithoutHanging) {
   Kernel k2(huge);
   EXPECT_EQ(k2.GridExponent(), -30);
 }
+
+// ResultTree::kOnDemand: the boundary now, the tree only when asked for. The mesh must be the
+// one a merged result gives (same triangles, same coordinates), the solid must classify points
+// and serve as an operand like a merged one, and A − A must still mesh to nothing.
+TEST(Boolean, PendingTreeMeshesClassifiesAndMergesLikeAMergedOne) {
+  Pair p = MakePair(BoxMesh({0, 0, 0}, {2, 2, 2}), BoxMesh({1, 1, 1}, {3, 3, 3}));
+  for (Op op : {Op::kUnion, Op::kIntersection, Op::kDifference, Op::kXor}) {
+    SCOPED_TRACE(int(op));
+    Solid merged = p.k->Boolean(op, p.a, p.b);
+    Solid pending = p.k->Boolean(op, p.a, p.b, ResultTree::kOnDemand);
+    EXPECT_FALSE(pending.IsEmpty());  // unknown until merged: never claimed empty
+    TriMesh tm = p.k->ToMesh(merged), tp = p.k->ToMesh(pending);
+    ExpectClosedManifold(tp);
+    EXPECT_EQ(tp.triangles, tm.triangles);
+    EXPECT_EQ(tp.vertices, tm.vertices);
+    for (const Vec3& x : {Vec3{0.5, 0.5, 0.5}, Vec3{1.5, 1.5, 1.5}, Vec3{2.5, 2.5, 2.5},
+                          Vec3{2.0, 1.5, 1.5}, Vec3{0.5, 2.5, 0.5}})
+      EXPECT_EQ(p.k->Classify(pending, x), p.k->Classify(merged, x));
+    // As an operand: (A op B) ∪ C, with C = A ∩ A (A again, through a merge), overlapping it.
+    Solid c = p.k->Boolean(Op::kIntersection, p.a, p.a);
+    EXPECT_DOUBLE_EQ(SignedVolume(p.k->ToMesh(p.k->Boolean(Op::kUnion, pending, c))),
+                     SignedVolume(p.k->ToMesh(p.k->Boolean(Op::kUnion, merged, c))));
+  }
+  Solid none = p.k->Boolean(Op::kDifference, p.a, p.a, ResultTree::kOnDemand);
+  EXPECT_EQ(p.k->ToMesh(none).triangles.size(), 0u);
+  EXPECT_EQ(p.k->Classify(none, {0.5, 0.5, 0.5}), Membership::kOutside);
+}
