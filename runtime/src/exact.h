@@ -60,9 +60,8 @@ inline Int256 Det3(const int64_t a[3], const int64_t b[3], const int64_t c[3]) {
   return Int256(a[0]) * c0 - Int256(a[1]) * c1 + Int256(a[2]) * c2;
 }
 
-// Correctly rounded num/den (den != 0) to double: the same rational always gives the same
-// double, whatever its representation, so exact points weld to identical output coordinates.
-inline double RoundedQuotient(const Int256& num, const Int256& den) {
+// Correctly rounded num/den (den != 0) by 256-bit division (RoundedQuotient's slow path).
+inline double RoundedQuotientByDivision(const Int256& num, const Int256& den) {
   if (num == 0) return 0.0;
   bool neg = (num.sign() < 0) != (den.sign() < 0);
   using U = boost::multiprecision::uint256_t;
@@ -97,6 +96,38 @@ inline double RoundedQuotient(const Int256& num, const Int256& den) {
   top = (top << 1) | (sticky ? 1 : 0);
   double v = std::ldexp(double(top), drop - s - 1);
   return neg ? -v : v;
+}
+
+
+// |v| = (top + f) * 2^shift with 2^63 <= top < 2^64 and 0 <= f < 1 (v != 0): its 64 leading bits.
+inline uint64_t LeadingBits(const Int256& v, int* shift) {
+  using U = boost::multiprecision::uint256_t;
+  U u = U(abs(v));
+  int b = int(msb(u));
+  *shift = b - 63;
+  return static_cast<uint64_t>(*shift >= 0 ? U(u >> *shift) : U(u << -*shift));
+}
+
+// Correctly rounded num/den (den != 0) to double: the same rational always gives the same
+// double, whatever its representation, so exact points weld to identical output coordinates.
+// First in 64-bit integers: q = floor(n 2^63 / d) of the leading bits of each is within 2^-61
+// relative of num/den (two truncations below 2^-63, the floor below 2^-62); when q ± q/2^59
+// round to one double, so does num/den (rounding is monotone; the scaling by 2^k is exact).
+// Otherwise (num/den within 2^-59 of a midpoint between doubles: rare) the division decides.
+inline double RoundedQuotient(const Int256& num, const Int256& den) {
+  if (num == 0) return 0.0;
+  int sn, sd;
+  const uint64_t n = LeadingBits(num, &sn), d = LeadingBits(den, &sd);
+  const uint64_t q = static_cast<uint64_t>((static_cast<unsigned __int128>(n) << 63) / d);
+  const uint64_t e = (q >> 59) + 1;  // 2^62 < q < 2^64
+  if (q < UINT64_MAX - e) {
+    const double lo = static_cast<double>(q - e), hi = static_cast<double>(q + e);
+    if (lo == hi) {
+      const double v = std::ldexp(lo, sn - sd - 63);
+      return (num.sign() < 0) != (den.sign() < 0) ? -v : v;
+    }
+  }
+  return RoundedQuotientByDivision(num, den);
 }
 
 }  // namespace bspcsg::exact

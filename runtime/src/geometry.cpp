@@ -198,21 +198,32 @@ const ExactPoint& VertexTable::Exact(VertexId vid) const {
     E.X = V.grid[0], E.Y = V.grid[1], E.Z = V.grid[2], E.W = 1;
     for (int i = 0; i < 3; ++i) E.rounded[i] = double(V.grid[i]);
   } else {
-    const Plane& A = planes_->Get(V.planes[0]);
-    const Plane& B = planes_->Get(V.planes[1]);
-    const Plane& C = planes_->Get(V.planes[2]);
-    const Plane* rows[3] = {&A, &B, &C};
-    Int256 rhs[3] = {exact::Wide(-A.d), exact::Wide(-B.d), exact::Wide(-C.d)};
-    auto det = [&](int col) {
-      Int256 m[3][3];
-      for (int r = 0; r < 3; ++r)
-        for (int k = 0; k < 3; ++k) m[r][k] = (k == col) ? rhs[r] : Int256(rows[r]->n[k]);
-      return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-             m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-             m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-    };
-    E.X = det(0), E.Y = det(1), E.Z = det(2);
-    E.W = exact::Det3(A.n, B.n, C.n);
+    const Plane* rows[3] = {&planes_->Get(V.planes[0]), &planes_->Get(V.planes[1]),
+                            &planes_->Get(V.planes[2])};
+    // Cramer's rule by cofactors of the normal matrix N: the determinant with column c
+    // replaced by the right-hand side -d is sum_r (-d_r) cof(r, c), and W = det N =
+    // sum_r N(r, 0) cof(r, 0). A cofactor is a 2x2 minor of normal components (|n| <= 2^53,
+    // so below 2^107: native 128 bits); only the nine products need 256.
+    exact::Int128 cof[3][3];
+    for (int r = 0; r < 3; ++r) {
+      const int64_t* p = rows[r == 0 ? 1 : 0]->n;
+      const int64_t* q = rows[r == 2 ? 1 : 2]->n;
+      for (int c = 0; c < 3; ++c) {
+        const int k = c == 0 ? 1 : 0, l = c == 2 ? 1 : 2;
+        exact::Int128 minor = exact::Int128(p[k]) * q[l] - exact::Int128(p[l]) * q[k];
+        cof[r][c] = (r + c) % 2 ? -minor : minor;
+      }
+    }
+    Int256 rhs[3], wide[3][3];
+    for (int r = 0; r < 3; ++r) {
+      rhs[r] = exact::Wide(-rows[r]->d);
+      for (int c = 0; c < 3; ++c) wide[r][c] = exact::Wide(cof[r][c]);
+    }
+    E.X = rhs[0] * wide[0][0] + rhs[1] * wide[1][0] + rhs[2] * wide[2][0];
+    E.Y = rhs[0] * wide[0][1] + rhs[1] * wide[1][1] + rhs[2] * wide[2][1];
+    E.Z = rhs[0] * wide[0][2] + rhs[1] * wide[1][2] + rhs[2] * wide[2][2];
+    E.W = Int256(rows[0]->n[0]) * wide[0][0] + Int256(rows[1]->n[0]) * wide[1][0] +
+          Int256(rows[2]->n[0]) * wide[2][0];
     if (E.W.sign() < 0) E.X = -E.X, E.Y = -E.Y, E.Z = -E.Z, E.W = -E.W;
     E.rounded[0] = exact::RoundedQuotient(E.X, E.W);
     E.rounded[1] = exact::RoundedQuotient(E.Y, E.W);
