@@ -61,19 +61,8 @@ NodeId BenchCore::Build(const PolyMesh& mesh, Heuristic heuristic, uint32_t seed
 }
 
 Membership ClassifyGrid(const Core& core, NodeId n, const GridPoint& g) {
-  while (!IsLeaf(n)) {
-    const Node& N = core.nodes.Get(n);
-    int s = core.planes.SideOfGrid(N.plane << 1, g);
-    if (s < 0) {
-      n = N.below;
-    } else if (s > 0) {
-      n = N.above;
-    } else {
-      Membership a = ClassifyGrid(core, N.below, g), b = ClassifyGrid(core, N.above, g);
-      return a == b ? a : Membership::kOnBoundary;
-    }
-  }
-  return n == kIn ? Membership::kInside : Membership::kOutside;
+  const double x[3] = {double(g[0]), double(g[1]), double(g[2])};  // exact: |g| < 2^25
+  return kernel::ClassifyPoint(core, n, x);
 }
 
 PolyMesh BoxMesh(Vec3 lo, Vec3 hi) {

@@ -39,7 +39,7 @@ class BenchCore {
 // Uncollapsed size (every path expanded), distinct nodes reachable (collapsed) and height.
 using kernel::TreeSizes;  // the kernel's own size walk (internal.h)
 
-// Exact membership of a grid point: descends both children on a splitting plane through it.
+// Exact membership of a grid point: the kernel's own descent (kernel::ClassifyPoint).
 Membership ClassifyGrid(const kernel::Core& core, kernel::NodeId root, const kernel::GridPoint& g);
 
 // Generated closed meshes (outward, CCW), so smoke tests need no mesh files.

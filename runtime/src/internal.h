@@ -82,6 +82,10 @@ NodeId MergeTrees(Core& core, NodeId a, NodeId b, OpTable op, KernelStats* stats
 NodeId ComplementTree(Core& core, NodeId a);
 // Uncollapsed tree size, distinct reachable nodes and height of the tree under root.
 SolidSizes TreeSizes(const Core& core, NodeId root);
+// Membership of the point x (grid units) in the tree under root: exact, and right for trees
+// whose nodes may be empty near x (shared copies, Copies::kShare): of a plane through x it
+// follows only the sides that meet x's neighbourhood within the path (an exact cone test).
+Membership ClassifyPoint(const Core& core, NodeId root, const double x[3]);
 
 // Two-sided descent (Naylor et al. 1990) of polygon f in a tree: nf / nb follow the points just
 // in front of / just behind f. Away from the tree's planes both move together, f split where a

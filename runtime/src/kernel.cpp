@@ -1020,24 +1020,27 @@ struct Descender {
   }
 };
 
-Membership Descend(const Core& core, NodeId n, const double x[3]) {
-  Descender d{core, x, {}, {}, {}};
-  return d.Run(n);
-}
 }  // namespace
+
+namespace kernel {
+Membership ClassifyPoint(const Core& core, NodeId root, const double x[3]) {
+  Descender d{core, x, {}, {}, {}};
+  return d.Run(root);
+}
+}  // namespace kernel
 
 Membership Kernel::Classify(const Solid& s, const Vec3& p) const {
   double x[3] = {p[0] / impl_->step, p[1] / impl_->step, p[2] / impl_->step};
   for (int k = 0; k < 3; ++k)
     if (!(x[k] > double(impl_->lo[k]) && x[k] < double(impl_->hi[k]))) return Membership::kOutside;
-  return Descend(impl_->core, TreeOf(s), x);
+  return kernel::ClassifyPoint(impl_->core, TreeOf(s), x);
 }
 
 Membership Kernel::ClassifyGrid(const Solid& s, const std::array<int64_t, 3>& g) const {
   double x[3] = {double(g[0]), double(g[1]), double(g[2])};
   for (int k = 0; k < 3; ++k)
     if (!(g[k] > impl_->lo[k] && g[k] < impl_->hi[k])) return Membership::kOutside;
-  return Descend(impl_->core, TreeOf(s), x);
+  return kernel::ClassifyPoint(impl_->core, TreeOf(s), x);
 }
 
 SolidSizes Kernel::Sizes(const Solid& s) const { return TreeSizes(impl_->core, TreeOf(s)); }
