@@ -44,6 +44,76 @@ bool IsConvex(const PolyMesh& mesh) {
   return true;
 }
 
+
+namespace {
+// The triangles of a closed mesh grouped into convex planar polygons (vertex loops): a seed
+// grows across its boundary edges by coplanar neighbours while the loop stays convex. P ⊕ B of
+// a convex polygon P is one hull, and P ⊕ B = ∪ (t ⊕ B) over its triangles t, so the pieces
+// (and the booleans that union them) drop from one per triangle to one per patch: the flat
+// faces of a drilled plate, split into dozens of triangles, become a few patches. Coplanar and
+// convex up to kConvexTolerance × the mesh size, as IsConvex (a rounding-level sliver at most).
+std::vector<std::vector<uint32_t>> ConvexPatches(const TriMesh& t) {
+  constexpr double kConvexTolerance = 1e-9;
+  const size_t nt = t.triangles.size();
+  Vec3 lo = t.vertices.empty() ? Vec3{0, 0, 0} : t.vertices[0], hi = lo;
+  for (const Vec3& v : t.vertices)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
+  const double tol = kConvexTolerance * std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  auto sub = [](const Vec3& a, const Vec3& b) { return Vec3{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
+  auto cross = [](const Vec3& a, const Vec3& b) {
+    return Vec3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  };
+  auto dot = [](const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  std::vector<Vec3> normal(nt);
+  for (size_t i = 0; i < nt; ++i) {
+    const auto& tri = t.triangles[i];
+    Vec3 n = cross(sub(t.vertices[tri[1]], t.vertices[tri[0]]), sub(t.vertices[tri[2]], t.vertices[tri[0]]));
+    double len = std::sqrt(dot(n, n));
+    normal[i] = len > 0 ? Vec3{n[0] / len, n[1] / len, n[2] / len} : Vec3{0, 0, 0};
+  }
+  std::unordered_map<uint64_t, uint32_t> byEdge;  // directed edge → triangle
+  for (uint32_t i = 0; i < nt; ++i)
+    for (int e = 0; e < 3; ++e)
+      byEdge[uint64_t(t.triangles[i][e]) << 32 | t.triangles[i][(e + 1) % 3]] = i;
+  std::vector<bool> used(nt, false);
+  std::vector<std::vector<uint32_t>> patches;
+  for (uint32_t seed = 0; seed < nt; ++seed) {
+    if (used[seed]) continue;
+    used[seed] = true;
+    const Vec3 n = normal[seed];
+    const Vec3& o = t.vertices[t.triangles[seed][0]];
+    std::vector<uint32_t> loop(t.triangles[seed].begin(), t.triangles[seed].end());
+    // Convex (or straight) at b, on the way a → b → c, seen along n.
+    auto convexAt = [&](uint32_t a, uint32_t b, uint32_t c) {
+      Vec3 u = sub(t.vertices[b], t.vertices[a]), w = sub(t.vertices[c], t.vertices[b]);
+      return dot(cross(u, w), n) >= -1e-12 * std::sqrt(dot(u, u) * dot(w, w));
+    };
+    bool grew = normal[seed][0] != 0 || normal[seed][1] != 0 || normal[seed][2] != 0;
+    while (grew) {
+      grew = false;
+      for (size_t i = 0; i < loop.size() && !grew; ++i) {
+        const uint32_t a = loop[i], b = loop[(i + 1) % loop.size()];
+        auto it = byEdge.find(uint64_t(b) << 32 | a);
+        if (it == byEdge.end() || used[it->second]) continue;
+        const auto& nb = t.triangles[it->second];
+        uint32_t c = nb[0] != a && nb[0] != b ? nb[0] : nb[1] != a && nb[1] != b ? nb[1] : nb[2];
+        if (dot(normal[it->second], n) < 1 - 1e-12 || std::fabs(dot(sub(t.vertices[c], o), n)) > tol ||
+            std::find(loop.begin(), loop.end(), c) != loop.end())  // closing around a vertex
+          continue;
+        const uint32_t before = loop[(i + loop.size() - 1) % loop.size()];
+        const uint32_t after = loop[(i + 2) % loop.size()];
+        if (!convexAt(before, a, c) || !convexAt(a, c, b) || !convexAt(c, b, after)) continue;
+        loop.insert(loop.begin() + long(i) + 1, c);
+        used[it->second] = true;
+        grew = true;
+      }
+    }
+    patches.push_back(std::move(loop));
+  }
+  return patches;
+}
+}  // namespace
+
 Result<std::vector<PolyMesh>> Minkowski(const PolyMesh& a, const PolyMesh& b) {
   using R = Result<std::vector<PolyMesh>>;
   if (a.faces.empty() || b.faces.empty()) return Success(std::vector<PolyMesh>{});
@@ -81,8 +151,10 @@ Result<std::vector<PolyMesh>> Minkowski(const PolyMesh& a, const PolyMesh& b) {
   TriMesh t = Triangulate(shape);
   double count = 3.0 * double(t.triangles.size()) * double(convex.vertices.size());
   if (count > kMaxMinkowskiSums) return tooMany(count);
-  for (const auto& tri : t.triangles) {
-    Result<PolyMesh> h = Hull3D(sums({t.vertices[tri[0]], t.vertices[tri[1]], t.vertices[tri[2]]}));
+  for (const std::vector<uint32_t>& patch : ConvexPatches(t)) {
+    std::vector<Vec3> pts;
+    for (uint32_t v : patch) pts.push_back(t.vertices[v]);
+    Result<PolyMesh> h = Hull3D(sums(pts));
     if (!h.Ok()) continue;  // flat piece (degenerate triangle and flat operand): no volume
     pieces.push_back(std::move(h.value));
   }

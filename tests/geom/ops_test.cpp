@@ -107,7 +107,9 @@ TEST(Minkowski, TwoFineSpheresPassTheSumLimitAndFailCleanly) {
 }
 
 TEST(Minkowski, NonConvexGivesConvexPieces) {
-  // L-shaped prism (non-convex) ⊕ small cube: pieces = one hull per triangle + translated copy.
+  // L-shaped prism (non-convex) ⊕ small cube: one hull per convex planar patch of triangles
+  // (each L cap's four triangles make its two convex quads, each side quad's two make one) and
+  // the translated copy: 2 + 2 + 6 + 1 = 11 pieces, not one per triangle (20 + 1).
   auto l = Polygon({{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}}, std::nullopt).value;
   PolyMesh prism;
   {
@@ -125,7 +127,8 @@ TEST(Minkowski, NonConvexGivesConvexPieces) {
   EXPECT_DOUBLE_EQ(Volume(lmesh), 5);
   auto r = Minkowski(lmesh, cube);
   ASSERT_TRUE(r.Ok()) << r.error;
-  EXPECT_EQ(r.value.size(), Triangulate(lmesh).triangles.size() + 1);
+  EXPECT_EQ(Triangulate(lmesh).triangles.size(), 20u);
+  EXPECT_EQ(r.value.size(), 11u);
   for (const auto& piece : r.value) ExpectClosed(piece);
   // Both orders give the same pieces count (commutative).
   EXPECT_EQ(Minkowski(cube, lmesh).value.size(), r.value.size());
