@@ -101,50 +101,202 @@ Result<Polygon2d> Hull2d(const std::vector<Polygon2d>& shapes) {
 }
 
 namespace {
+using ClipperLib::IntPoint;
+using ClipperLib::Path;
+using ClipperLib::Paths;
+
+// Twice the signed area of triangle (o, a, b), exact: coordinates are below kMaxClipperCoord.
+__int128 Cross(const IntPoint& o, const IntPoint& a, const IntPoint& b) {
+  return __int128(a.X - o.X) * (b.Y - o.Y) - __int128(a.Y - o.Y) * (b.X - o.X);
+}
+
+// Convex hull (CCW, collinear points dropped) of integer points, Andrew's monotone chain.
+Path Hull(Path pts) {
+  std::sort(pts.begin(), pts.end(), [](const IntPoint& a, const IntPoint& b) {
+    return a.X != b.X ? a.X < b.X : a.Y < b.Y;
+  });
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  if (pts.size() < 3) return {};
+  Path h(2 * pts.size());
+  size_t k = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && Cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && Cross(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  h.resize(k - 1);
+  return h.size() >= 3 ? h : Path{};
+}
+
+// Twice the signed area of a closed path.
+__int128 TwiceArea(const Path& p) {
+  __int128 a = 0;
+  for (size_t i = 0, n = p.size(); i < n; ++i)
+    a += __int128(p[i].X) * p[(i + 1) % n].Y - __int128(p[(i + 1) % n].X) * p[i].Y;
+  return a;
+}
+
+// The hull of a shape that is one convex outline up to the truncation of its vertices to
+// Clipper's grid (a circle's 2^-16 steps leave slightly concave triples): one path, and its
+// area short of its hull's by at most one grid unit along the hull's perimeter. Empty otherwise.
+Path SingleConvex(const Paths& paths) {
+  const Path* only = nullptr;
+  for (const Path& p : paths) {
+    if (p.empty()) continue;
+    if (only) return {};
+    only = &p;
+  }
+  if (!only) return {};
+  __int128 area = TwiceArea(*only);
+  if (area <= 0) return {};
+  Path h = Hull(*only);
+  if (h.empty()) return {};
+  double perimeter = 0;
+  for (size_t i = 0, n = h.size(); i < n; ++i)
+    perimeter += std::hypot(double(h[(i + 1) % n].X - h[i].X), double(h[(i + 1) % n].Y - h[i].Y));
+  double deficit = double(TwiceArea(h) - area) / 2;
+  return deficit <= perimeter ? h : Path{};
+}
+
+// a ⊕ b of two convex CCW paths: the hull of all vertex sums, from the edges merged by angle
+// (O(|a| + |b|)), then cleaned by Hull.
+Path ConvexSum(const Path& a, const Path& b) {
+  auto lowest = [](const Path& p) {
+    size_t best = 0;
+    for (size_t i = 1; i < p.size(); ++i)
+      if (p[i].Y < p[best].Y || (p[i].Y == p[best].Y && p[i].X < p[best].X)) best = i;
+    return best;
+  };
+  size_t i0 = lowest(a), j0 = lowest(b), n = a.size(), m = b.size();
+  Path out;
+  out.reserve(n + m);
+  size_t i = 0, j = 0;
+  while (i < n || j < m) {
+    const IntPoint &pa = a[(i0 + i) % n], &pb = b[(j0 + j) % m];
+    out.push_back(IntPoint(pa.X + pb.X, pa.Y + pb.Y));
+    const IntPoint &na = a[(i0 + i + 1) % n], &nb = b[(j0 + j + 1) % m];
+    __int128 c = j >= m   ? 1
+                 : i >= n ? -1
+                          : __int128(na.X - pa.X) * (nb.Y - pb.Y) -
+                                __int128(na.Y - pa.Y) * (nb.X - pb.X);
+    if (c >= 0) ++i;
+    if (c <= 0) ++j;
+  }
+  return Hull(std::move(out));
+}
+
+// The terms whose non-zero union is path ⊕ convex (one convex CCW path): for every edge pq of
+// `path`, the hull of convex + p and convex + q. Their union is ∂path ⊕ convex.
+void EdgeSweeps(const Path& convex, const Path& path, Paths* out) {
+  size_t n = path.size();
+  Path pts;
+  for (size_t i = 0; i < n; ++i) {
+    const IntPoint &p = path[i], &q = path[(i + 1) % n];
+    pts.clear();
+    for (const IntPoint& c : convex) {
+      pts.push_back(IntPoint(c.X + p.X, c.Y + p.Y));
+      if (!(p == q)) pts.push_back(IntPoint(c.X + q.X, c.Y + q.Y));
+    }
+    Path h = Hull(pts);
+    if (!h.empty()) out->push_back(std::move(h));
+  }
+}
+
 // The raw convolution quads of closed paths `pattern` and `path` (Clipper's internal Minkowski,
 // which OpenSCAD calls without Clipper's own union): quad (i, j) joins pattern points j, j+1
 // placed at path points i, i+1, turned counter-clockwise.
-void ConvolutionQuads(const ClipperLib::Path& pattern, const ClipperLib::Path& path,
-                      ClipperLib::Paths* out) {
+void ConvolutionQuads(const Path& pattern, const Path& path, Paths* out) {
   size_t m = pattern.size(), n = path.size();
   if (m == 0 || n == 0) return;
   auto at = [&](size_t i, size_t j) {
-    return ClipperLib::IntPoint(path[i % n].X + pattern[j % m].X, path[i % n].Y + pattern[j % m].Y);
+    return IntPoint(path[i % n].X + pattern[j % m].X, path[i % n].Y + pattern[j % m].Y);
   };
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j < m; ++j) {
-      ClipperLib::Path quad = {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
+      Path quad = {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
       if (!ClipperLib::Orientation(quad)) std::reverse(quad.begin(), quad.end());
       out->push_back(std::move(quad));
     }
 }
 
 // Adds `a` translated by the first point of every positive path of `b`.
-void FillInsides(const ClipperLib::Paths& a, const ClipperLib::Paths& b, ClipperLib::Paths* out) {
+void FillInsides(const Paths& a, const Paths& b, Paths* out) {
   for (const auto& bp : b) {
     if (bp.empty() || !ClipperLib::Orientation(bp)) continue;
     for (const auto& ap : a) {
-      ClipperLib::Path moved = ap;
+      Path moved = ap;
       for (auto& pt : moved) pt.X += bp[0].X, pt.Y += bp[0].Y;
       out->push_back(std::move(moved));
     }
   }
 }
+
+size_t VertexCount(const Paths& paths) {
+  size_t n = 0;
+  for (const Path& p : paths) n += p.size();
+  return n;
+}
 }  // namespace
+
+// One step of minkowski(): the terms whose non-zero union is lhs ⊕ rhs, or false when they
+// would exceed kMaxMinkowski2dTerms vertices (sweeps) or kMaxMinkowski2dQuads quads (*count:
+// the number that did).
+static bool MinkowskiTerms(const Paths& lhs, const Paths& rhs, Paths* terms, double* count) {
+  Path hl = SingleConvex(lhs), hr = SingleConvex(rhs);
+  const Path* cl = hl.empty() ? nullptr : &hl;
+  const Path* cr = hr.empty() ? nullptr : &hr;
+  double nl = double(VertexCount(lhs)), nr = double(VertexCount(rhs));
+  if (cl && cr) {  // convex ⊕ convex: one convex outline, linear time
+    *count = nl + nr;
+    terms->push_back(ConvexSum(*cl, *cr));
+    return true;
+  }
+  // One convex operand (a circle, a square): one convex sweep per edge of the other, ~|edges|
+  // × (|convex| + 2) vertices; else OpenSCAD's convolution quads, 4 vertices per pair of edges.
+  // Clipper's union of overlapping terms grows faster than linearly (8000 quads: 3.4 s).
+  if (cl || cr) {
+    *count = (cl ? nr * (nl + 2) : nl * (nr + 2)) + nl + nr;  // with the fills
+    if (*count > kMaxMinkowski2dTerms) return false;
+  } else {
+    *count = nl * nr;
+    if (*count > kMaxMinkowski2dQuads) return false;
+  }
+  if (cl || cr) {
+    const Path& convex = cl ? *cl : *cr;
+    for (const Path& p : cl ? rhs : lhs) EdgeSweeps(convex, p, terms);
+  } else {
+    for (const auto& rp : rhs)
+      for (const auto& lp : lhs) ConvolutionQuads(lp, rp, terms);
+  }
+  FillInsides(lhs, rhs, terms);
+  FillInsides(rhs, lhs, terms);
+  return true;
+}
 
 static Result<Polygon2d> Minkowski2dImpl(const std::vector<Polygon2d>& shapes) {
   if (shapes.empty()) return Success(Polygon2d{});
   if (shapes.size() == 1) return Success(shapes[0]);
-  ClipperLib::Paths lhs;
+  Paths lhs;
   if (!clip::ToPaths(shapes[0], &lhs)) return Result<Polygon2d>::Fail(kRangeError);
   ClipperLib::Clipper c;
   for (size_t i = 1; i < shapes.size(); ++i) {
-    ClipperLib::Paths rhs, terms;
+    Paths rhs, terms;
     if (!clip::ToPaths(shapes[i], &rhs)) return Result<Polygon2d>::Fail(kRangeError);
-    for (const auto& rp : rhs)
-      for (const auto& lp : lhs) ConvolutionQuads(lp, rp, &terms);
-    FillInsides(lhs, rhs, &terms);
-    FillInsides(rhs, lhs, &terms);
+    double count = 0;
+    if (!MinkowskiTerms(lhs, rhs, &terms, &count)) {
+      bool quads = SingleConvex(lhs).empty() && SingleConvex(rhs).empty();
+      char buf[240];
+      snprintf(buf, sizeof buf,
+               quads ? "too many edge pairs of two non-convex shapes (%.4g; limit "
+                       "kMaxMinkowski2dQuads = %.4g): use fewer vertices in the operands"
+                     : "too many vertices in the edge sweeps (%.4g; limit kMaxMinkowski2dTerms "
+                       "= %.4g): use fewer vertices ($fn) in the operands",
+               count, quads ? kMaxMinkowski2dQuads : kMaxMinkowski2dTerms);
+      return Result<Polygon2d>::Fail(buf);
+    }
     c.Clear();
     c.AddPaths(terms, ClipperLib::ptSubject, true);
     if (i + 1 != shapes.size())

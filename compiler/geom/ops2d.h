@@ -35,7 +35,21 @@ Result<Polygon2d> Hull2d(const std::vector<Polygon2d>& shapes);
 // minkowski() of 2D shapes, folded left to right (OpenSCAD's ClipperUtils::applyMinkowski):
 // outline-by-outline convolutions, plus each shape translated by a point of every positive
 // outline of the other (to fill the insides), unioned with non-zero fill. One shape: as is.
+// Faster where an operand is one convex outline up to Clipper's 2^-16 truncation (its hull is
+// used: the set may differ from OpenSCAD's by that one unit): convex ⊕ convex is the merge of
+// the two edge cycles, linear time; convex ⊕ other is one convex sweep per edge of the other
+// instead of |convex| quads per edge. Fails when the terms of one step would have more than
+// kMaxMinkowski2dTerms vertices or
+// kMaxMinkowski2dQuads quads.
 Result<Polygon2d> Minkowski2d(const std::vector<Polygon2d>& shapes);
+// Budgets of one minkowski() step, measured on the terms Clipper unions (overlapping terms make
+// its union superlinear). Sweeps (one convex operand: |convex| + 2 vertices per edge of the
+// other): kMaxMinkowski2dTerms vertices in all; a 1000-vertex star ⊕ circle($fn=996) (1e6)
+// takes 3.0 s and 156 MB. OpenSCAD's quads (both operands non-convex): kMaxMinkowski2dQuads quads; 2500
+// quads 0.16 s, 4900 0.6 s, 10^4 2.1 s, 19600 16 s. Before, circle($fn=10000) ⊕
+// circle($fn=10000) made 10^8 quads and grew past 9 GB.
+inline constexpr double kMaxMinkowski2dTerms = 1e6;
+inline constexpr double kMaxMinkowski2dQuads = 1e4;
 
 // projection(): cut=false → shadow: every face projected and turned up, unioned twice (the
 // second StrictlySimple) as OpenSCAD does; quantised. cut=true → the section of the closed mesh
