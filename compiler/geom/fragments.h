@@ -18,12 +18,16 @@ struct FragmentParams {
 // sphere of 1e5 fragments already has 5e9 vertices, so even this limit is generous for circles
 // and the 3D primitives check their own vertex budget (kMaxPrimitiveVertices).
 inline constexpr int kMaxFragments = 100000;
-// Vertex budget of one primitive or extrusion: beyond it we refuse. Measured end to end (mesh,
-// BSP, boundary, STL) a primitive costs ~535 bytes and ~4 us per vertex (sphere($fn=2000), 2e6
-// vertices: 1.07 GB, 7.9 s), so 5e6 stays under ~3 GB and ~25 s; the former 1e8 let one
-// linear_extrude(slices=99999) of a $fn=1000 circle run for minutes toward 50 GB.
-inline constexpr double kMaxPrimitiveVertices = 5e6;
-// "too many vertices: N (limit kMaxPrimitiveVertices = 5e+06)".
+// Vertex budget of one primitive, extrusion or surface(): beyond it we refuse. Measured end to
+// end (h5 sweep, this 2-core machine): a lone sphere($fn=1414), 10^6 vertices, needs no BSP
+// (3.6 s, 0.66 GB), but as an operand of a boolean it is built into a BSP: sphere($fn=1000)
+// minus a cube, 5e5 vertices, 22 s and 1.8 GB; sphere($fn=1414) minus a cube 10^6 vertices,
+// 28 s and 3.5 GB. 10^6 keeps any one primitive to about a minute and 4 GB while every real use
+// passes: sphere($fn=1000) (5e5), cylinder($fn=10^5) (2e5), surface() of a 700x700 image
+// (9.8e5), linear_extrude(slices=1000) of a 999-gon. OpenSCAD has no limit; 5e6 let
+// sphere($fn=3000) (4.5e6 vertices) take 23 s and 3.2 GB alone, far more in a boolean.
+inline constexpr double kMaxPrimitiveVertices = 1e6;
+// "too many vertices: N (limit kMaxPrimitiveVertices = 1e+06)".
 std::string TooManyVertices(double n);
 
 // Calc::get_fragments_from_r of 2021.01: 3 if r < 2^-20 or $fn is inf/NaN; trunc(max($fn,3)) if

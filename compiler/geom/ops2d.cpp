@@ -61,6 +61,41 @@ static Result<Polygon2d> OffsetImpl(const Polygon2d& shape, const OffsetParams& 
   }
   ClipperLib::Paths paths;
   if (!clip::ToPaths(shape, &paths)) return Result<Polygon2d>::Fail(kRangeError);
+  if (p.round) {
+    // Clipper's round joins (ClipperOffset::DoOffset/OffsetPoint/DoRound): steps = π /
+    // acos(1 − tol/|δ|) per turn (at most |δ|·π); a vertex turning away from δ gets 3 points,
+    // one turning by less than 1/|δ| toward it 1, else max(1, round(steps/2π · |angle|)) + 1.
+    double delta = std::fabs(p.amount) * kClipperScale;
+    double tol = std::min(arcTolerance * kClipperScale, delta * 0.25);
+    if (!(tol > 0)) tol = 0.25;
+    double steps = std::min(M_PI / std::acos(1 - tol / delta), delta * M_PI);
+    double perRad = steps / (2 * M_PI), points = 0, sign = p.amount < 0 ? -1 : 1;
+    for (const ClipperLib::Path& path : paths)
+      for (size_t i = 0, n = path.size(); i < n; ++i) {
+        const ClipperLib::IntPoint &a = path[(i + n - 1) % n], &b = path[i], &c = path[(i + 1) % n];
+        double ux = double(b.X - a.X), uy = double(b.Y - a.Y);
+        double vx = double(c.X - b.X), vy = double(c.Y - b.Y);
+        double lu = std::hypot(ux, uy), lv = std::hypot(vx, vy);
+        if (!(lu > 0 && lv > 0)) continue;
+        // Outer outlines are CCW, holes CW: a left turn is convex for δ > 0 in both.
+        double sinA = (ux * vy - uy * vx) / (lu * lv), cosA = (ux * vx + uy * vy) / (lu * lv);
+        if (std::fabs(sinA * delta) < 1 && cosA > 0) {
+          points += 1;
+        } else if (sinA * sign < 0) {
+          points += 3;
+        } else {
+          points += std::max(1.0, std::round(perRad * std::fabs(std::atan2(sinA, cosA)))) + 1;
+        }
+      }
+    if (!(points <= kMaxOffsetVertices)) {
+      char buf[200];
+      snprintf(buf, sizeof buf,
+               "too many vertices in the rounded result (about %.4g; limit kMaxOffsetVertices = "
+               "%.4g): use a smaller $fn or fewer corners",
+               points, kMaxOffsetVertices);
+      return Result<Polygon2d>::Fail(buf);
+    }
+  }
   ClipperLib::ClipperOffset co(join == ClipperLib::jtMiter ? kMiterLimit : 2.0,
                                p.round ? arcTolerance * kClipperScale : 0.25);
   co.AddPaths(paths, join, ClipperLib::etClosedPolygon);

@@ -25,7 +25,13 @@ struct OffsetParams {
   bool chamfer = false;  // only for delta
   FragmentParams fp;
 };
+// Fails when the round joins would make more than kMaxOffsetVertices points (estimated from
+// the turn at every vertex, as Clipper spaces them).
 Result<Polygon2d> Offset(const Polygon2d& shape, const OffsetParams& p);
+// A rounded offset of a 10000-spike star with $fn=1e5 asked Clipper for ~5e8 points (4.2 GB,
+// then std::bad_alloc), one of circle(10, $fn=1e5) with $fn=1e5 ~1e7 (over 60 s: Clipper's
+// truncated vertices each turn a little). Measured: 250-spike star, $fn=7900, ~9.9e5: 2.1 s, 0.17 GB.
+inline constexpr double kMaxOffsetVertices = 1e6;
 
 // Convex hull of all outline vertices of all shapes, exact turns, collinear points dropped;
 // one CCW outline from the lexicographically smallest point, not quantised (as OpenSCAD's
@@ -39,14 +45,13 @@ Result<Polygon2d> Hull2d(const std::vector<Polygon2d>& shapes);
 // used: the set may differ from OpenSCAD's by that one unit): convex ⊕ convex is the merge of
 // the two edge cycles, linear time; convex ⊕ other is one convex sweep per edge of the other
 // instead of |convex| quads per edge. Fails when the terms of one step would have more than
-// kMaxMinkowski2dTerms vertices or
-// kMaxMinkowski2dQuads quads.
+// kMaxMinkowski2dTerms vertices or kMaxMinkowski2dQuads quads.
 Result<Polygon2d> Minkowski2d(const std::vector<Polygon2d>& shapes);
 // Budgets of one minkowski() step, measured on the terms Clipper unions (overlapping terms make
 // its union superlinear). Sweeps (one convex operand: |convex| + 2 vertices per edge of the
 // other): kMaxMinkowski2dTerms vertices in all; a 1000-vertex star ⊕ circle($fn=996) (1e6)
-// takes 3.0 s and 156 MB. OpenSCAD's quads (both operands non-convex): kMaxMinkowski2dQuads quads; 2500
-// quads 0.16 s, 4900 0.6 s, 10^4 2.1 s, 19600 16 s. Before, circle($fn=10000) ⊕
+// takes 3.0 s and 156 MB. OpenSCAD's quads (both operands non-convex): kMaxMinkowski2dQuads
+// quads; 2500 quads 0.16 s, 4900 0.6 s, 10^4 2.1 s, 19600 16 s. Before, circle($fn=10000) ⊕
 // circle($fn=10000) made 10^8 quads and grew past 9 GB.
 inline constexpr double kMaxMinkowski2dTerms = 1e6;
 inline constexpr double kMaxMinkowski2dQuads = 1e4;

@@ -114,14 +114,17 @@ TEST(Hostile, UnionOfSquaresInARow) {
 }
 
 // One primitive of 1e8 vertices (linear_extrude(slices=99999) of a $fn=1000 circle) used to run
-// for minutes toward 50 GB; the budget kMaxPrimitiveVertices (5e6) refuses it with the count.
+// for minutes toward 50 GB; the budget kMaxPrimitiveVertices (1e6) refuses it with the count.
 TEST(Hostile, PrimitiveVertexBudget) {
-  EXPECT_EQ(geom::TooManyVertices(1e8), "too many vertices: 1e+08 (limit kMaxPrimitiveVertices = 5e+06)");
+  EXPECT_EQ(geom::TooManyVertices(1e8), "too many vertices: 1e+08 (limit kMaxPrimitiveVertices = 1e+06)");
   geom::FragmentParams fine;
   fine.fn = 4000;  // 4000 x 2000 rings
   geom::Result<PolyMesh> sphere = geom::Sphere(1, fine);
   EXPECT_FALSE(sphere.Ok());
-  EXPECT_EQ(sphere.error, "too many vertices: 8e+06 (limit kMaxPrimitiveVertices = 5e+06)");
+  EXPECT_EQ(sphere.error, "too many vertices: 8e+06 (limit kMaxPrimitiveVertices = 1e+06)");
+  fine.fn = 1416;  // 1416 x 708 = 1002528 vertices: just beyond
+  EXPECT_EQ(geom::Sphere(1, fine).error,
+            "too many vertices: 1.00253e+06 (limit kMaxPrimitiveVertices = 1e+06)");
   fine.fn = 1000;  // 5e5 vertices: built
   sphere = geom::Sphere(1, fine);
   ASSERT_TRUE(sphere.Ok()) << sphere.error;
