@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 #include "geom/clipper_bridge.h"
 #include "geom/predicates.h"
@@ -276,14 +277,24 @@ size_t VertexCount(const Paths& paths) {
 }
 }  // namespace
 
+// Up to this many quads, OpenSCAD's convolution is used whatever the operands (2500 quads of a
+// 50-spike star and its copy: 0.16 s): its outlines start at the same vertices as OpenSCAD's.
+constexpr double kMinkowski2dQuadsAsOpenScad = 2500;
+
 // One step of minkowski(): the terms whose non-zero union is lhs ⊕ rhs, or false when they
 // would exceed kMaxMinkowski2dTerms vertices (sweeps) or kMaxMinkowski2dQuads quads (*count:
 // the number that did).
-static bool MinkowskiTerms(const Paths& lhs, const Paths& rhs, Paths* terms, double* count) {
-  Path hl = SingleConvex(lhs), hr = SingleConvex(rhs);
+enum class MinkowskiKind { kQuads, kSweeps, kConvex };
+static bool MinkowskiTerms(const Paths& lhs, const Paths& rhs, Paths* terms, double* count,
+                           MinkowskiKind* kind) {
+  double nl = double(VertexCount(lhs)), nr = double(VertexCount(rhs));
+  Path hl, hr;
+  if (nl * nr > kMinkowski2dQuadsAsOpenScad) hl = SingleConvex(lhs), hr = SingleConvex(rhs);
   const Path* cl = hl.empty() ? nullptr : &hl;
   const Path* cr = hr.empty() ? nullptr : &hr;
-  double nl = double(VertexCount(lhs)), nr = double(VertexCount(rhs));
+  *kind = cl && cr ? MinkowskiKind::kConvex
+          : cl || cr ? MinkowskiKind::kSweeps
+                     : MinkowskiKind::kQuads;
   if (cl && cr) {  // convex ⊕ convex: one convex outline, linear time
     *count = nl + nr;
     terms->push_back(ConvexSum(*cl, *cr));
@@ -321,8 +332,9 @@ static Result<Polygon2d> Minkowski2dImpl(const std::vector<Polygon2d>& shapes) {
     Paths rhs, terms;
     if (!clip::ToPaths(shapes[i], &rhs)) return Result<Polygon2d>::Fail(kRangeError);
     double count = 0;
-    if (!MinkowskiTerms(lhs, rhs, &terms, &count)) {
-      bool quads = SingleConvex(lhs).empty() && SingleConvex(rhs).empty();
+    MinkowskiKind kind;
+    if (!MinkowskiTerms(lhs, rhs, &terms, &count, &kind)) {
+      bool quads = kind == MinkowskiKind::kQuads;
       char buf[240];
       snprintf(buf, sizeof buf,
                quads ? "too many edge pairs of two non-convex shapes (%.4g; limit "
@@ -428,6 +440,79 @@ void RemoveCollinear(std::vector<Vec2>* loop) {
 }
 }  // namespace
 
+namespace {
+struct PointHash {
+  size_t operator()(const ClipperLib::IntPoint& p) const {
+    uint64_t h = uint64_t(p.X) * 0x9e3779b97f4a7c15ull ^ (uint64_t(p.Y) + 0x632be59bd9b4e019ull);
+    return size_t(h ^ (h >> 29));
+  }
+};
+struct EdgeHash {
+  size_t operator()(const std::pair<ClipperLib::IntPoint, ClipperLib::IntPoint>& e) const {
+    return PointHash()(e.first) * 31 + PointHash()(e.second);
+  }
+};
+
+// The edges of every face projected (Clipper's grid) and turned up, opposite pairs cancelled,
+// chained into closed loops: their winding number is the sum of the faces' everywhere.
+ClipperLib::Paths ShadowLoops(const PolyMesh& mesh) {
+  using ClipperLib::IntPoint;
+  using Edge = std::pair<IntPoint, IntPoint>;
+  std::unordered_map<Edge, uint32_t, EdgeHash> count;  // directed edge → multiplicity
+  ClipperLib::Path p;
+  for (const auto& f : mesh.faces) {
+    Outline2d o;
+    for (uint32_t i : f) o.vertices.push_back({mesh.vertices[i][0], mesh.vertices[i][1]});
+    clip::ToPath(o, false, &p);
+    for (size_t i = 0, n = p.size(); i < n; ++i) {
+      const IntPoint &a = p[i], &b = p[(i + 1) % n];
+      if (a == b) continue;
+      auto back = count.find({b, a});
+      if (back != count.end()) {
+        if (--back->second == 0) count.erase(back);
+      } else {
+        ++count[{a, b}];
+      }
+    }
+  }
+  // Every point has as many edges in as out (a sum of cycles): a walk always closes its loop.
+  // Deterministic: edges sorted, each loop started from the smallest unused edge.
+  std::vector<Edge> edges;
+  for (const auto& [e, k] : count) edges.insert(edges.end(), k, e);
+  auto less = [](const IntPoint& a, const IntPoint& b) {
+    return a.X != b.X ? a.X < b.X : a.Y < b.Y;
+  };
+  std::sort(edges.begin(), edges.end(), [&](const Edge& a, const Edge& b) {
+    if (!(a.first == b.first)) return less(a.first, b.first);
+    return less(a.second, b.second);
+  });
+  std::unordered_map<IntPoint, size_t, PointHash> firstOut;  // first edge that may be unused
+  for (size_t i = edges.size(); i-- > 0;) firstOut[edges[i].first] = i;
+  std::vector<bool> used(edges.size(), false);
+  ClipperLib::Paths loops;
+  for (size_t start = 0; start < edges.size(); ++start) {
+    if (used[start]) continue;
+    ClipperLib::Path loop;
+    size_t cur = start;
+    while (true) {
+      used[cur] = true;
+      loop.push_back(edges[cur].first);
+      const IntPoint& to = edges[cur].second;
+      if (to == edges[start].first) break;
+      auto it = firstOut.find(to);
+      if (it == firstOut.end()) break;  // unbalanced (cannot happen): the loop closes early
+      size_t k = it->second;
+      while (k < edges.size() && used[k] && edges[k].first == to) ++k;
+      if (k >= edges.size() || !(edges[k].first == to)) break;
+      it->second = k;
+      cur = k;
+    }
+    if (loop.size() >= 2) loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+}  // namespace
+
 static Result<Polygon2d> ProjectionImpl(const PolyMesh& mesh, bool cut) {
   for (const Vec3& v : mesh.vertices)
     for (double c : v)
@@ -437,14 +522,12 @@ static Result<Polygon2d> ProjectionImpl(const PolyMesh& mesh, bool cut) {
   if (!cut) {
     // OpenSCAD: every face as an outline turned up, unioned (non-zero), then a second,
     // StrictlySimple union of that result.
-    ClipperLib::Paths faces, merged;
-    for (const auto& f : mesh.faces) {
-      Outline2d o;
-      for (uint32_t i : f) o.vertices.push_back({mesh.vertices[i][0], mesh.vertices[i][1]});
-      ClipperLib::Path p;
-      clip::ToPath(o, false, &p);
-      faces.push_back(std::move(p));
-    }
+    // The union's winding number is the sum of the faces' (each +1 inside, turned up): the
+    // same sum comes from their edges once each pair a→b, b→a cancels, chained into loops.
+    // Interior edges of the surface cancel, so Clipper sees about the silhouettes instead of
+    // every face: projection() of sphere($fn=500) (250k faces) took 26 s in one union, 0.4 s.
+    ClipperLib::Paths merged;
+    ClipperLib::Paths faces = ShadowLoops(mesh);
     ClipperLib::Clipper first;
     first.AddPaths(faces, ClipperLib::ptSubject, true);
     first.Execute(ClipperLib::ctUnion, merged, ClipperLib::pftNonZero, ClipperLib::pftNonZero);

@@ -41,10 +41,11 @@ Result<Polygon2d> Hull2d(const std::vector<Polygon2d>& shapes);
 // minkowski() of 2D shapes, folded left to right (OpenSCAD's ClipperUtils::applyMinkowski):
 // outline-by-outline convolutions, plus each shape translated by a point of every positive
 // outline of the other (to fill the insides), unioned with non-zero fill. One shape: as is.
-// Faster where an operand is one convex outline up to Clipper's 2^-16 truncation (its hull is
-// used: the set may differ from OpenSCAD's by that one unit): convex ⊕ convex is the merge of
-// the two edge cycles, linear time; convex ⊕ other is one convex sweep per edge of the other
-// instead of |convex| quads per edge. Fails when the terms of one step would have more than
+// Beyond 2500 quads, faster where an operand is one convex outline up to Clipper's 2^-16
+// truncation (its hull is used): convex ⊕ convex is the merge of the two edge cycles, linear
+// time; convex ⊕ other is one convex sweep per edge of the other instead of |convex| quads per
+// edge. The same set up to that one unit, but outlines may start at other vertices than
+// OpenSCAD's (up to 2500 quads they are OpenSCAD's, vertex for vertex). Fails when the terms of one step would have more than
 // kMaxMinkowski2dTerms vertices or kMaxMinkowski2dQuads quads.
 Result<Polygon2d> Minkowski2d(const std::vector<Polygon2d>& shapes);
 // Budgets of one minkowski() step, measured on the terms Clipper unions (overlapping terms make
@@ -57,7 +58,9 @@ inline constexpr double kMaxMinkowski2dTerms = 1e6;
 inline constexpr double kMaxMinkowski2dQuads = 1e4;
 
 // projection(): cut=false → shadow: every face projected and turned up, unioned twice (the
-// second StrictlySimple) as OpenSCAD does; quantised. cut=true → the section of the closed mesh
+// second StrictlySimple) as OpenSCAD does; quantised. The first union gets the faces' edges
+// with opposite pairs cancelled, chained into loops (the same winding numbers, hence the same
+// set; loops may come out in another order or from another start than OpenSCAD's). cut=true → the section of the closed mesh
 // with z=0: exact (unquantised, like OpenSCAD's Nef section; rounding-level collinear points
 // dropped) when no vertex lies on the plane, else the quantised union of the sections just
 // above and just below (so faces lying in the plane are included).
