@@ -1384,13 +1384,16 @@ void Interpreter::Run(uint32_t mainFile) {
     std::string value = d.substr(eq + 1);
     while (!value.empty() && (blank(value.back()) || value.back() == '\n')) value.pop_back();
     if (!value.empty() && value.back() == ';') value.pop_back();
-    // OpenSCAD appends "\n\x03\n" and then one "name=value;" line per -D to the main file, so
-    // its messages about a -D expression name the main file at that line: do the same.
-    std::string_view mainText = sources_.Text(mainFile);
-    size_t line = static_cast<size_t>(std::count(mainText.begin(), mainText.end(), '\n')) + 3 +
-                  defineExprs_.size();
-    uint32_t id = sources_.AddString(sources_.Name(mainFile), std::string(line - 1, '\n') + value);
-    ExprPtr e = ParseExpression(sources_, id, diags_);
+    // OpenSCAD appends "\n\x03\n" and one "name=value;" line per -D to the main file, so its
+    // messages about a -D expression name a line past the end of the main file. Ours name the
+    // -D text itself: "<command line -D N>:1:COL" (N counts the -D options from 1), with that
+    // text as the excerpt.
+    std::string text = d.substr(0, eq + 1) + value;
+    for (char& c : text)
+      if (c == '\n' || c == '\r') c = ' ';  // one line: columns stay those of the -D text
+    uint32_t id = sources_.AddString(
+        "<command line -D " + std::to_string(defineExprs_.size() + 1) + ">", std::move(text));
+    ExprPtr e = ParseExpression(sources_, id, diags_, static_cast<uint32_t>(eq + 1));
     if (!e) throw EvalAbort{};
     defines.emplace_back(Symbol::Intern(name), e.get());
     defineExprs_.push_back(std::move(e));

@@ -3,6 +3,7 @@
 
 #include <locale.h>
 
+#include <algorithm>
 #include <charconv>
 #include <clocale>
 #include <cmath>
@@ -217,10 +218,11 @@ const char* TokName(Tok t) {
   return "token";
 }
 
-Lexer::Lexer(SourceManager& sources, uint32_t fileId, Diagnostics& diags)
+Lexer::Lexer(SourceManager& sources, uint32_t fileId, Diagnostics& diags, uint32_t start)
     : sources_(sources), diags_(diags) {
   std::string_view text = sources.Text(fileId);
-  stack_.push_back(Frame{fileId, text.data(), static_cast<uint32_t>(text.size()), 0, 1, 0});
+  uint32_t size = static_cast<uint32_t>(text.size());
+  stack_.push_back(Frame{fileId, text.data(), size, std::min(start, size), 1, 0});
 }
 
 std::string_view Lexer::Spelling(const Token& t) const {

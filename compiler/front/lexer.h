@@ -87,7 +87,8 @@ struct Token {
 
 class Lexer {
  public:
-  Lexer(SourceManager& sources, uint32_t fileId, Diagnostics& diags);
+  // Lexes from byte `start` of the file's first line (columns still count from its start).
+  Lexer(SourceManager& sources, uint32_t fileId, Diagnostics& diags, uint32_t start = 0);
 
   // A missing include file: error (default) or warning.
   void SetMissingIncludeIsError(bool error) { missingIncludeIsError_ = error; }

@@ -18,7 +18,8 @@ class Parser {
  public:
   Parser(SourceManager& sources, uint32_t fileId, Diagnostics& diags,
          const ParseOptions& options = {})
-      : sources_(sources), diags_(diags), lex_(sources, fileId, diags), fileId_(fileId) {
+      : sources_(sources), diags_(diags), lex_(sources, fileId, diags, options.start),
+        fileId_(fileId) {
     lex_.SetMissingIncludeIsError(options.missingIncludeIsError);
     Fill(0);
     SkipErrorTokens();
@@ -1155,8 +1156,11 @@ ParsedFile Parse(SourceManager& sources, uint32_t fileId, Diagnostics& diags,
   return parser.ParseFile();
 }
 
-ExprPtr ParseExpression(SourceManager& sources, uint32_t fileId, Diagnostics& diags) {
-  Parser parser(sources, fileId, diags);
+ExprPtr ParseExpression(SourceManager& sources, uint32_t fileId, Diagnostics& diags,
+                        uint32_t start) {
+  ParseOptions options;
+  options.start = start;
+  Parser parser(sources, fileId, diags, options);
   return parser.ParseWholeExpression();
 }
 

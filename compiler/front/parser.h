@@ -32,6 +32,7 @@ struct ParseOptions {
   // OpenSCAD 2021.01 only warns about a missing include file and goes on; bspcsg makes it an
   // error by default so that a build with a missing file fails visibly.
   bool missingIncludeIsError = true;
+  uint32_t start = 0;  // byte where lexing starts (on the first line); see ParseExpression
 };
 
 // One `use <path>` of a file.
@@ -55,9 +56,12 @@ ParsedFile Parse(SourceManager& sources, uint32_t fileId, Diagnostics& diags);
 ParsedFile Parse(SourceManager& sources, uint32_t fileId, Diagnostics& diags,
                  const ParseOptions& options);
 
-// Parses the whole text of `fileId` as one expression (for `-D name=value`: AddString the value,
-// then parse). Returns null (after reporting) on a syntax error or trailing tokens.
-ExprPtr ParseExpression(SourceManager& sources, uint32_t fileId, Diagnostics& diags);
+// Parses the text of `fileId` from byte `start` (on its first line) to the end as one
+// expression (for `-D name=value`: AddString the whole text, parse from after the '=', so that
+// messages point into the -D text). Returns null (after reporting) on a syntax error or
+// trailing tokens.
+ExprPtr ParseExpression(SourceManager& sources, uint32_t fileId, Diagnostics& diags,
+                        uint32_t start = 0);
 
 // Convenience for tests/tools: parse an in-memory text under a display name.
 ParsedFile ParseString(SourceManager& sources, std::string name, std::string text,

@@ -203,6 +203,14 @@ def judge_error(script, want, want_exit, code, out, err, tmp):
         name = re.escape(os.path.basename(script))
         pat = re.compile(r"^(.*/)?%s:(%s):\d+: error: " % (
             name, "|".join(lines) if lines else r"\d+"), re.M)
+        # OpenSCAD appends "\n\x03\n" and one line per -D to the main file: an error on line
+        # (newlines + 2 + k) is about the k-th -D, which bspcsg names `<command line -D k>:1:COL`.
+        with open(script, "rb") as f:
+            newlines = f.read().count(b"\n")
+        define = [int(l) - newlines - 2 for l in lines if int(l) > newlines + 2]
+        if define:
+            pat = re.compile(r"^(.*/)?%s:(%s):\d+: error: |^<command line -D %d>:1:\d+: error: "
+                             % (name, "|".join(lines), define[0]), re.M)
         line = "|".join(lines) if lines else None
         if not pat.search(err):
             ok = False
