@@ -79,6 +79,15 @@ static std::string RecursionLimit(int depth) {
          "kEvalStackBytes = " + std::to_string(kEvalStackBytes) + " bytes";
 }
 
+void Interpreter::TooManySteps(SourceLoc loc) {
+  std::string message = "evaluation takes too many steps (limit kMaxEvalSteps = " +
+                        std::to_string(kMaxEvalSteps) +
+                        " steps: a user function call or a loop iteration is one, a user "
+                        "module call " + std::to_string(kModuleCallSteps) + ")";
+  if (depth_ < kUnwindThrowDepth && EvalStackUsed() < kMaxThrowStackBytes) Fail(loc, message);
+  StartUnwinding(loc, message);
+}
+
 void Interpreter::CheckUnwind() const {
   if (unwinding_ && depth_ < kUnwindThrowDepth && EvalStackUsed() < kMaxThrowStackBytes)
     throw EvalAbort{};
@@ -364,16 +373,25 @@ void Interpreter::Iterate(const Value& v, uint32_t maxRange, SourceLoc loc, F f)
         return;
       }
       if (r.step == 0) return;
-      for (uint32_t k = 0; k < n; ++k) f(Value::Number(r.At(k)));
+      for (uint32_t k = 0; k < n; ++k) {
+        Step(loc);
+        f(Value::Number(r.At(k)));
+      }
       return;
     }
     case Type::kVector: {
       VectorPtr keep = v.VectorShared();
-      for (const Value& e : *keep) f(e);
+      for (const Value& e : *keep) {
+        Step(loc);
+        f(e);
+      }
       return;
     }
     case Type::kString: {
-      for (std::string_view c : SplitUtf8(v.AsString())) f(Value::String(std::string(c)));
+      for (std::string_view c : SplitUtf8(v.AsString())) {
+        Step(loc);
+        f(Value::String(std::string(c)));
+      }
       return;
     }
     default:
@@ -419,6 +437,7 @@ void Interpreter::EvalElement(const Expr& e, const ScopePtr& scope, ValueList& o
         if (++iterations > kMaxForCIterations)
           Fail(e.loc, "for loop counter exceeded limit (kMaxForCIterations = " +
                           std::to_string(kMaxForCIterations) + ")");
+        Step(e.loc);
         EvalElement(*f.body, s, out);
         // Updates run in order, each seeing the ones before it (as OpenSCAD).
         auto next = std::make_shared<Scope>();
@@ -797,6 +816,8 @@ Value Interpreter::CallUser(const FunctionDefStmt* def, const Closure* closure, 
 Value Interpreter::CallUserBody(const FunctionDefStmt* def, const Closure* closure,
                                 ScopePtr defScope, const std::vector<Argument>* args,
                                 const ScopePtr& caller, SourceLoc loc, Symbol calleeName) {
+  Step(loc);
+  if (unwinding_) return Value();
   if (++depth_ > kMaxCallDepth || StackExhausted()) {
     --depth_;
     std::string name = def                  ? def->name.Str()
@@ -887,6 +908,8 @@ Value Interpreter::CallUserBody(const FunctionDefStmt* def, const Closure* closu
       // handled above
     }
     if (!nextDef && !nextClosure) return Eval(*body, cur);
+    Step(call.loc);
+    if (unwinding_) return Value();
     if (++tailCalls > kMaxTailCalls) {
       std::string name = nextDef ? nextDef->name.Str()
                          : call.callee->kind == ExprKind::kIdent
@@ -1134,6 +1157,8 @@ const Node* Interpreter::ModuleCall(const ModuleCallStmt& call, const ScopePtr& 
 
 const Node* Interpreter::UserModule(const ModuleDefStmt& def, const ScopePtr& defScope,
                                     const ModuleCallStmt& call, const ScopePtr& scope) {
+  if (unwinding_) return nullptr;
+  Step(call.loc, kModuleCallSteps);
   if (unwinding_) return nullptr;
   if (depth_ + 1 > kMaxCallDepth || StackExhausted()) {
     StartUnwinding(call.loc, "Recursion detected calling module '" + def.name.Str() + "' (" +

@@ -179,6 +179,13 @@ class Interpreter : public BuiltinHost {
   void Warning(front::SourceLoc loc, const std::string& message);
   void StartUnwinding(front::SourceLoc loc, const std::string& message);
   void CheckUnwind() const;
+  // Evaluation steps (a user function call or a loop iteration 1, a user module call
+  // kModuleCallSteps): past kMaxEvalSteps, an error (thrown here when the stack is shallow,
+  // else by unwinding).
+  void Step(front::SourceLoc loc, uint64_t steps = 1) {
+    if ((steps_ += steps) > kMaxEvalSteps && !unwinding_) TooManySteps(loc);
+  }
+  void TooManySteps(front::SourceLoc loc);
   [[noreturn]] void Fail(front::SourceLoc loc, const std::string& message);
 
   // --- used by modules.cpp ---
@@ -281,6 +288,7 @@ class Interpreter : public BuiltinHost {
   front::SourceLoc loc_;
   uint32_t mainFile_ = front::kNoFile;
   int depth_ = 0;
+  uint64_t steps_ = 0;  // Step() calls so far
   bool unwinding_ = false;
   std::vector<std::weak_ptr<Closure>> closures_;  // every function literal value made
   size_t closureSweepAt_ = 1024;  // the recursion limit was hit: return undef up to the throw depth
