@@ -98,6 +98,14 @@ constexpr double kMaxGridOffset = 0x1p40;
 // error instead of being handed to the kernel.
 constexpr double kMinModelExtent = 0x1p-1000;
 
+// Vertices of all the leaf meshes one fold builds into BSPs (every instance counted; a hull(),
+// minkowski() or resize() child is folded on its own, with its own budget). Each vertex costs
+// ~1.6 KB and ~12 us (99856 unioned cubes, 8e5 vertices: 9.9 s, 1.3 GB) to ~3.5 KB and ~28 us
+// (a 10^6-vertex sphere minus a cube: 28 s, 3.5 GB), so 10^6 bounds a fold to a few GB; 10^6
+// unioned cubes (8e6 vertices) would have needed ~13 GB. The same budget as one primitive
+// (geom::kMaxPrimitiveVertices).
+constexpr double kMaxModelVertices = 1e6;
+
 // a - b, or false when the difference is not exactly representable (TwoSum's error term).
 bool ExactDifference(double a, double b, double* out) {
   double s = a - b;
@@ -445,8 +453,19 @@ class Folder {
     return uint32_t(palette.size() - 1);
   }
 
+  double leafVertices = 0;  // of every leaf so far, against kMaxModelVertices
   int AddLeaf(PolyMesh mesh, uint32_t material) {
     if (mesh.faces.empty()) return kEmpty;
+    leafVertices += double(mesh.vertices.size());
+    if (leafVertices > kMaxModelVertices) {  // Lower3 stops at the error
+      char msg[200];
+      snprintf(msg, sizeof msg,
+               "the model has too many vertices to fold: more than %g in its meshes so far "
+               "(limit kMaxModelVertices = %g)",
+               leafVertices, kMaxModelVertices);
+      Fail(msg);
+      return kEmpty;
+    }
     leaves.push_back({std::move(mesh), material, current ? current->loc : front::SourceLoc()});
     plan.push_back({PlanNode::kLeaf, int(leaves.size() - 1), {}});
     return int(plan.size() - 1);
@@ -638,7 +657,7 @@ class Folder {
     }
     const Node* saved = current;
     current = &n;
-    bool ok = Lower3Uncached(n, M, material, out);
+    bool ok = Lower3Uncached(n, M, material, out) && error.empty();
     current = saved;
     if (!ok) return false;
     memo.emplace(key, *out);

@@ -353,6 +353,13 @@ Result<Polygon2d> RenderText(const TextParams& p, std::string* warning) {
   hb_shape(hbFont, buf, nullptr, 0);
   unsigned int count = 0;
   hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buf, &count);
+  if (count > kMaxTextGlyphs) {
+    hb_buffer_destroy(buf);
+    hb_font_destroy(hbFont);
+    return Result<Polygon2d>::Fail("text(): too many glyphs: " + std::to_string(count) +
+                                   " (limit kMaxTextGlyphs = " + std::to_string(kMaxTextGlyphs) +
+                                   ")");
+  }
   hb_glyph_position_t* pos = hb_buffer_get_glyph_positions(buf, &count);
   const bool horizontal = HB_DIRECTION_IS_HORIZONTAL(hb_buffer_get_direction(buf));
 
@@ -411,7 +418,12 @@ Result<Polygon2d> RenderText(const TextParams& p, std::string* warning) {
   o.segments = segs.value;
   o.scale = p.size / kBaseSize;
   std::vector<Polygon2d> shapes;
+  double vertices = 0;
   for (const Glyph& g : glyphs) {
+    if (vertices > kMaxTextVertices) {  // refused below; the glyphs are still freed
+      FT_Done_Glyph(g.glyph);
+      continue;
+    }
     o.glyph = Polygon2d{};
     o.current = Outline2d{};
     o.ox = xOff + g.pos.x_offset / kMetricScale;
@@ -423,6 +435,7 @@ Result<Polygon2d> RenderText(const TextParams& p, std::string* warning) {
     o.ax += g.pos.x_advance / kMetricScale * p.spacing;
     o.ay += g.pos.y_advance / kMetricScale * p.spacing;
     o.Flush();
+    for (const Outline2d& outline : o.glyph.outlines) vertices += outline.vertices.size();
     if (!o.glyph.outlines.empty()) {
       o.glyph.sanitized = true;  // DrawingCallback marks glyphs sanitised: orientation kept
       shapes.push_back(std::move(o.glyph));
@@ -431,6 +444,14 @@ Result<Polygon2d> RenderText(const TextParams& p, std::string* warning) {
   }
   hb_buffer_destroy(buf);
   hb_font_destroy(hbFont);
+  if (vertices > kMaxTextVertices) {
+    char msg[160];
+    snprintf(msg, sizeof msg,
+             "text(): too many vertices: more than %g (limit kMaxTextVertices = %g; check $fn "
+             "and the length of the text)",
+             vertices, kMaxTextVertices);
+    return Result<Polygon2d>::Fail(msg);
+  }
 
   if (shapes.empty()) return Success(Polygon2d{});
   std::vector<ClipperLib::Paths> paths(shapes.size());

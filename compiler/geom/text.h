@@ -40,6 +40,13 @@ Result<int> TextSegments(const TextParams& p);
 // equal steps in the curve parameter) and the union of all glyphs under non-zero fill, as
 // OpenSCAD's ClipperUtils::apply(ctUnion) computes it. Sanitised. `warning` receives
 // OpenSCAD's messages for unknown halign/valign values (empty if none).
+// Fails beyond kMaxTextGlyphs glyphs (after shaping, before any is loaded) or
+// kMaxTextVertices outline vertices (counted glyph by glyph, before the union).
 Result<Polygon2d> RenderText(const TextParams& p, std::string* warning);
+// A text() of 5 million characters ran for minutes toward gigabytes of loaded glyphs; its
+// outline would be far beyond kMaxPrimitiveVertices once extruded anyway. 10^5 glyphs is ~30
+// pages of text; 10^6 outline vertices is what one extrusion may have (fragments.h).
+inline constexpr unsigned kMaxTextGlyphs = 100000;
+inline constexpr double kMaxTextVertices = 1e6;
 
 }  // namespace bspcsg::geom
