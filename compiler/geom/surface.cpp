@@ -24,14 +24,31 @@ namespace {
 
 // Largest image or matrix we build a solid of (4 triangles per cell: 2.4e8 faces at this size).
 constexpr double kMaxCells = 6e7;
+// Largest surface() file read (see ReadHeightMap).
+constexpr uint64_t kMaxSurfaceFileBytes = uint64_t{256} << 20;
 
 bool IsPng(const std::string& bytes) {
   static const unsigned char kSig[8] = {0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a};
   return bytes.size() >= 8 && std::memcmp(bytes.data(), kSig, 8) == 0;
 }
 
+// The solid has a vertex per value and one per cell centre: bounded as every primitive is
+// (a 3000 x 3000 matrix, within kMaxCells, took minutes and gigabytes to build). Checked before
+// the image is decoded or the matrix allocated.
+bool TooManyCells(double rows, double columns, std::string* error) {
+  if (2.0 * rows * columns <= kMaxPrimitiveVertices) return false;
+  *error = "surface(): " + TooManyVertices(2.0 * rows * columns);
+  return true;
+}
+
 Result<HeightMap> FromPng(const std::string& path, const std::string& bytes, bool invert) {
   int w = 0, h = 0, channels = 0;
+  std::string error;
+  // A few KiB of PNG can claim 30000 x 30000 pixels (3.6 GB decoded): its header first.
+  if (stbi_info_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
+                            static_cast<int>(bytes.size()), &w, &h, &channels) &&
+      TooManyCells(h, w, &error))
+    return Result<HeightMap>::Fail(error);
   unsigned char* px = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes.data()),
                                             static_cast<int>(bytes.size()), &w, &h, &channels, 4);
   if (!px) return Result<HeightMap>::Fail("surface(): can't read PNG image '" + path + "'");
@@ -89,6 +106,12 @@ Result<HeightMap> FromDat(const std::string& text, const std::string& path, std:
         break;
       }
       data[{rows, col++}] = v;
+      // Each value is a map entry (~80 bytes): stop reading a huge file once the values alone
+      // are beyond the vertex budget (two vertices each).
+      if (2.0 * double(data.size()) > kMaxPrimitiveVertices)
+        return Result<HeightMap>::Fail(
+            "surface(): too many values: more than " + std::to_string(data.size() - 1) +
+            " in '" + path + "' (limit kMaxPrimitiveVertices = 1e+06, two vertices a value)");
       columns = std::max(columns, col);
       i = e;
     }
@@ -99,6 +122,8 @@ Result<HeightMap> FromDat(const std::string& text, const std::string& path, std:
   int maxRow = 0;
   for (const auto& [k, v] : data) maxRow = std::max(maxRow, k.first + 1);
   m.rows = maxRow, m.columns = columns;
+  if (std::string error; TooManyCells(m.rows, m.columns, &error))
+    return Result<HeightMap>::Fail(error);
   if (static_cast<double>(m.rows) * m.columns > kMaxCells)
     return Result<HeightMap>::Fail("surface(): matrix too large (limit kMaxCells = 6e7 values)");
   m.z.assign(static_cast<size_t>(m.rows) * m.columns, 0);
@@ -112,6 +137,14 @@ Result<HeightMap> ReadHeightMap(const std::string& path, bool invert, std::strin
   warning->clear();
   std::ifstream f(path, std::ios::binary);
   if (!f) return Result<HeightMap>::Fail("surface(): cannot open file '" + path + "'");
+  // Within kMaxPrimitiveVertices a PNG is at most a few MiB and a matrix a few tens of MiB of
+  // text (5e5 values): a larger file is refused before it is read into memory.
+  f.seekg(0, std::ios::end);
+  if (std::streamoff size = f.tellg(); size > std::streamoff(kMaxSurfaceFileBytes))
+    return Result<HeightMap>::Fail("surface(): file '" + path + "' too large: " +
+                                   std::to_string(size) + " bytes (limit kMaxSurfaceFileBytes = " +
+                                   std::to_string(kMaxSurfaceFileBytes) + ")");
+  f.seekg(0, std::ios::beg);
   std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   Result<HeightMap> m = IsPng(bytes) ? FromPng(path, bytes, invert) : FromDat(bytes, path, warning);
   // The solid has a vertex per value and one per cell centre: bounded as every primitive is

@@ -5,10 +5,12 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "eval/eval_harness.h"
 #include "geom/ops2d.h"
 #include "geom/primitives.h"
+#include "geom/surface.h"
 #include "geom/text.h"
 
 namespace bspcsg::eval {
@@ -129,6 +131,45 @@ TEST(Hostile, PrimitiveVertexBudget) {
   sphere = geom::Sphere(1, fine);
   ASSERT_TRUE(sphere.Ok()) << sphere.error;
   EXPECT_EQ(sphere.value.vertices.size(), 500000u);
+}
+
+// surface() of a big .dat matrix was parsed whole (a map entry per value, ~80 bytes) before its
+// size was checked; now reading stops once the values are beyond kMaxPrimitiveVertices, and a
+// file beyond kMaxSurfaceFileBytes is not read at all. Within the budget it is still a surface.
+TEST(Hostile, SurfaceMatrixBeyondTheVertexBudgetStopsEarly) {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                              ("bspcsg_hostile_surface_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  auto write = [&](const char* name, int rows, int columns) {
+    std::ofstream f(dir / name);
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < columns; ++c) f << (r + c) % 7 << ' ';
+      f << '\n';
+    }
+    return (dir / name).string();
+  };
+  std::string warning;
+  std::string big = write("big.dat", 1000, 600);  // 6e5 values, 1.2e6 vertices
+  geom::Result<geom::HeightMap> m = geom::ReadHeightMap(big, false, &warning);
+  EXPECT_FALSE(m.Ok());
+  EXPECT_EQ(m.error, "surface(): too many values: more than 500000 in '" + big +
+                         "' (limit kMaxPrimitiveVertices = 1e+06, two vertices a value)");
+  std::string ok = write("ok.dat", 100, 600);  // 6e4 values
+  m = geom::ReadHeightMap(ok, false, &warning);
+  ASSERT_TRUE(m.Ok()) << m.error;
+  EXPECT_EQ(m.value.rows, 100);
+  EXPECT_EQ(m.value.columns, 600);
+  std::string huge = (dir / "huge.dat").string();
+  {
+    std::ofstream f(huge);
+    f.seekp((std::streamoff(256) << 20) + 10);  // sparse: 256 MiB + 11 bytes
+    f << '\n';
+  }
+  m = geom::ReadHeightMap(huge, false, &warning);
+  EXPECT_FALSE(m.Ok());
+  EXPECT_EQ(m.error, "surface(): file '" + huge +
+                         "' too large: 268435467 bytes (limit kMaxSurfaceFileBytes = 268435456)");
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
