@@ -132,13 +132,25 @@ def expects_failure(lines, exit_code):
     return exit_code != 0 or any(l.startswith("ERROR:") for l in lines)
 
 
+def define_locations(err, script):
+    """bspcsg names the k-th -D expression `<command line -D k>:1:COL`; OpenSCAD appends
+    "\n\x03\n" and one line per -D to the main file, so it says line (newlines + 2 + k) of the
+    script: bspcsg's form is rewritten to that for the comparison."""
+    with open(script, "rb") as f:
+        newlines = f.read().count(b"\n")
+    return re.sub(r"^<command line -D (\d+)>:1:(\d+): ",
+                  lambda m: "%s:%d:%s: " % (os.path.basename(script),
+                                            newlines + 2 + int(m.group(1)), m.group(2)),
+                  err, flags=re.M)
+
+
 def check_case(binary, script, expected_path):
     want, want_exit = read_expected(expected_path)
     code, _, err = run(binary, script, case_args(script))
     if code is None:
         print("FAIL: timed out after %d s" % CASE_TIME_LIMIT)
         return 1
-    got = match_locations(normalise(err), want)
+    got = match_locations(normalise(define_locations(err, script)), want)
     ok = True
     if got != want:
         ok = False
