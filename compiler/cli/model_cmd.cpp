@@ -390,6 +390,13 @@ int RunParsed(const ModelOptions& options) {
     paramFileRead = std::filesystem::weakly_canonical(options.paramFile, ec).string();
     if (ec) paramFileRead = options.paramFile;
   }
+  // Diagnostics name each define's text: the parameter set's entries, --animate's $t, then
+  // the -D options counted from 1 as given.
+  eo.defineSources.assign(eo.defines.size(), "<parameter set '" + options.paramSet + "'>");
+  for (size_t i = 0, k = 0; i < options.defines.size(); ++i)
+    eo.defineSources.push_back(options.animate > 0 && i == 0
+                                   ? std::string("<--animate $t>")
+                                   : "<command line -D " + std::to_string(++k) + ">");
   eo.defines.insert(eo.defines.end(), options.defines.begin(), options.defines.end());
   eo.quiet = options.quiet;
   // OpenSCAD sets $preview only for previews; exports (mesh) render with $preview = false.

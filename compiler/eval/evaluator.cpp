@@ -1384,7 +1384,8 @@ void Interpreter::Run(uint32_t mainFile) {
   // -D name=value: parsed as expressions; they replace the file's assignment of that name at
   // its position, silently, or are appended.
   std::vector<std::pair<Symbol, const Expr*>> defines;
-  for (const std::string& d : opts_.defines) {
+  for (size_t index = 0; index < opts_.defines.size(); ++index) {
+    const std::string& d = opts_.defines[index];
     size_t eq = d.find('=');
     if (eq == std::string::npos || eq == 0) {
       diags_.Error(SourceLoc{}, "-D expects name=value, got '" + d + "'");
@@ -1416,8 +1417,9 @@ void Interpreter::Run(uint32_t mainFile) {
     std::string text = d.substr(0, eq + 1) + value;
     for (char& c : text)
       if (c == '\n' || c == '\r') c = ' ';  // one line: columns stay those of the -D text
-    uint32_t id = sources_.AddString(
-        "<command line -D " + std::to_string(defineExprs_.size() + 1) + ">", std::move(text));
+    std::string source = index < opts_.defineSources.size() ? opts_.defineSources[index] : "";
+    if (source.empty()) source = "<command line -D " + std::to_string(index + 1) + ">";
+    uint32_t id = sources_.AddString(std::move(source), std::move(text));
     ExprPtr e = ParseExpression(sources_, id, diags_, static_cast<uint32_t>(eq + 1));
     if (!e) throw EvalAbort{};
     defines.emplace_back(Symbol::Intern(name), e.get());

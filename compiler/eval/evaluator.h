@@ -41,6 +41,9 @@ inline constexpr size_t kEvalStackBytes = size_t{1} << 30;
 
 struct EvalOptions {
   std::vector<std::string> defines;  // "-D name=value" payloads, value is an expression
+  // The source name of each define's text in diagnostics (by index; missing or empty:
+  // "<command line -D N>", N = index + 1).
+  std::vector<std::string> defineSources;
   bool preview = false;              // value of $preview
   std::ostream* echo = nullptr;      // ECHO lines; null: std::cerr
   bool quiet = false;                // no ECHO output (diagnostics' own quiet flag is separate)
