@@ -753,8 +753,13 @@ class Folder {
       }
       case NodeKind::kHull: {
         // Hull of the children's vertices, in world space (hull commutes with affine maps).
+        // The children's leaves only give points (they are never built into BSPs): not
+        // charged against kMaxModelVertices, the hull is (Hull3D of 5e5 points on a sphere:
+        // 11 s). Each child leaf is still within the budget when it is made.
+        double before = leafVertices;
         std::vector<int> kids;
         if (!Kids3(n, M, material, &kids)) return false;
+        leafVertices = before;
         std::vector<Vec3> pts;
         for (int k : kids) CollectPoints(k, &pts);
         if (pts.empty()) return true;
