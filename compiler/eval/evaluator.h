@@ -29,11 +29,11 @@ inline constexpr uint32_t kMaxListForRange = 1000000;
 // C-style list-comprehension for(;;) iterations before the evaluator gives up (as OpenSCAD).
 inline constexpr int kMaxForCIterations = 1000000;
 // Evaluation steps of one run: a user function call or a loop iteration (for, list
-// comprehension, each) is one step, a user module call kModuleCallSteps (it costs ~8x a
-// function call: 0.44 M/s against 2.9 M/s; list iterations 24 M/s). OpenSCAD has no such limit
+// comprehension, each) is one step, a user module call kModuleCallSteps (measured: module calls
+// 0.6 M/s, function calls 4.7 M/s, list iterations 24 M/s). OpenSCAD has no such limit
 // (exponential recursion runs until killed). The most any sample, MCAD or robust3 model takes
-// is 6566 steps (involute_test_gears); the limit stops module calls after ~18 s, function
-// calls after ~22 s, loop iterations ~4.5 s (this 2-core machine).
+// is 6566 steps (involute_test_gears); at the limit, module fan-out (m(d-1); m(d-1);) stops
+// after 17 s, function fan-out after 21 s, four nested loops after 4.5 s (this 2-core machine).
 inline constexpr uint64_t kMaxEvalSteps = 100000000;
 inline constexpr uint64_t kModuleCallSteps = 10;
 // Stack of the evaluation thread: room for kMaxCallDepth calls of deeply nested expressions.
