@@ -80,7 +80,15 @@ Result<std::vector<PolyMesh>> Minkowski(const PolyMesh& a, const PolyMesh& b) {
   }
   TriMesh t = Triangulate(shape);
   double count = 3.0 * double(t.triangles.size()) * double(convex.vertices.size());
-  if (count > kMaxMinkowskiSums) return tooMany(count);
+  if (count > kMaxMinkowskiPieceSums) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "too many vertex sums in the convex pieces of a non-convex operand (%.4g; "
+                  "limit kMaxMinkowskiPieceSums = %.4g): use operands with fewer vertices (a "
+                  "lower $fn)",
+                  count, kMaxMinkowskiPieceSums);
+    return R::Fail(buf);
+  }
   for (const auto& tri : t.triangles) {
     Result<PolyMesh> h = Hull3D(sums({t.vertices[tri[0]], t.vertices[tri[1]], t.vertices[tri[2]]}));
     if (!h.Ok()) continue;  // flat piece (degenerate triangle and flat operand): no volume
