@@ -306,6 +306,10 @@ Value B_lookup(const Args& a, BuiltinHost& h) {
   return Value::Number(highV * f + lowV * (1 - f));
 }
 
+// search() of many terms is quadratic (10^5 terms in 10^5 entries: 21 s): each term is charged
+// one evaluation step per this many entries (a comparison ~4 ns, a loop step ~40 ns).
+constexpr size_t kSearchComparesPerStep = 16;
+
 // search(): see OpenSCAD's builtin_search.
 Value B_search(const Args& a, BuiltinHost& h) {
   if (a.size() < 2 || a.size() > 4) {
@@ -356,7 +360,8 @@ Value B_search(const Args& a, BuiltinHost& h) {
       unsigned count = 0;
       bool warnMiss = !table.IsString();  // OpenSCAD warns only for table searches
       ValueList hits;
-      for (size_t j = 0; j < tn; ++j) {
+      size_t j = 0;
+      for (; j < tn; ++j) {
         bool hit;
         if (table.IsString()) {
           hit = tchars[j] == c;
@@ -377,6 +382,7 @@ Value B_search(const Args& a, BuiltinHost& h) {
         hits.push_back(Value::Number(static_cast<double>(j)));
         if (numReturns > 1 && count >= numReturns) break;
       }
+      if (!h.Steps(1 + j / kSearchComparesPerStep)) return Value();  // the entries compared
       if (count == 0 && warnMiss) h.Warn("search term not found: \"" + std::string(c) + "\"");
       if (numReturns != 1) out.push_back(Value::Vector(std::move(hits)));
     }
@@ -387,7 +393,8 @@ Value B_search(const Args& a, BuiltinHost& h) {
     for (const Value& f : find.AsVector()) {
       unsigned count = 0;
       ValueList hits;
-      for (size_t j = 0; j < t.size(); ++j) {
+      size_t j = 0;
+      for (; j < t.size(); ++j) {
         if (!matches(f, t[j])) continue;
         ++count;
         if (numReturns == 1) {
@@ -397,6 +404,7 @@ Value B_search(const Args& a, BuiltinHost& h) {
         hits.push_back(Value::Number(static_cast<double>(j)));
         if (numReturns > 1 && count >= numReturns) break;
       }
+      if (!h.Steps(1 + j / kSearchComparesPerStep)) return Value();  // the entries compared
       if (numReturns == 1 && count == 0) out.push_back(Value::Vector(ValueList{}));
       if (numReturns != 1) out.push_back(Value::Vector(std::move(hits)));
     }

@@ -21,6 +21,9 @@ class BuiltinHost {
   virtual const std::string* ParentModuleName(size_t n) const = 0;
   virtual size_t ModuleDepth() const = 0;
   virtual std::mt19937& Random() = 0;
+  // Charges `n` evaluation steps (kMaxEvalSteps) for a builtin's own work; false when the
+  // evaluation must stop (the error is reported): the builtin returns at once.
+  virtual bool Steps(uint64_t n) = 0;
 };
 
 using BuiltinFunction = Value (*)(const std::vector<Value>& args, BuiltinHost& host);

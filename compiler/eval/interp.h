@@ -175,6 +175,10 @@ class Interpreter : public BuiltinHost {
   const std::string* ParentModuleName(size_t n) const override;
   size_t ModuleDepth() const override { return moduleStack_.size(); }
   std::mt19937& Random() override { return rng_; }
+  bool Steps(uint64_t n) override {
+    Step(loc_, n);
+    return !unwinding_;
+  }
 
   void Warning(front::SourceLoc loc, const std::string& message);
   void StartUnwinding(front::SourceLoc loc, const std::string& message);

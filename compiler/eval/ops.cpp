@@ -170,6 +170,15 @@ Value VecMul(const Value& a, const Value& b, std::string* warning) {
             Count(xc, y.size());
       return Value();
     }
+    // 4 ns a multiply-add: two 4000 x 4000 matrices (within kMaxVectorElements) took 4 min.
+    constexpr double kMaxMatrixProduct = 2.5e9;  // ~10 s
+    if (double terms = double(x.size()) * double(xc) * double(yc); terms > kMaxMatrixProduct) {
+      char msg[160];
+      snprintf(msg, sizeof msg,
+               "matrix*matrix too large: %g multiplications (limit kMaxMatrixProduct = %g)",
+               terms, kMaxMatrixProduct);
+      throw ValueTooLarge{msg};
+    }
     ValueList out;
     out.reserve(x.size());
     for (const Value& row : x) {
