@@ -79,6 +79,15 @@ static std::string RecursionLimit(int depth) {
          "kEvalStackBytes = " + std::to_string(kEvalStackBytes) + " bytes";
 }
 
+void Interpreter::TooManySteps(SourceLoc loc) {
+  std::string message = "evaluation takes too many steps (limit kMaxEvalSteps = " +
+                        std::to_string(kMaxEvalSteps) +
+                        " steps: a user function call or a loop iteration is one, a user "
+                        "module call " + std::to_string(kModuleCallSteps) + ")";
+  if (depth_ < kUnwindThrowDepth && EvalStackUsed() < kMaxThrowStackBytes) Fail(loc, message);
+  StartUnwinding(loc, message);
+}
+
 void Interpreter::CheckUnwind() const {
   if (unwinding_ && depth_ < kUnwindThrowDepth && EvalStackUsed() < kMaxThrowStackBytes)
     throw EvalAbort{};
@@ -364,16 +373,25 @@ void Interpreter::Iterate(const Value& v, uint32_t maxRange, SourceLoc loc, F f)
         return;
       }
       if (r.step == 0) return;
-      for (uint32_t k = 0; k < n; ++k) f(Value::Number(r.At(k)));
+      for (uint32_t k = 0; k < n; ++k) {
+        Step(loc);
+        f(Value::Number(r.At(k)));
+      }
       return;
     }
     case Type::kVector: {
       VectorPtr keep = v.VectorShared();
-      for (const Value& e : *keep) f(e);
+      for (const Value& e : *keep) {
+        Step(loc);
+        f(e);
+      }
       return;
     }
     case Type::kString: {
-      for (std::string_view c : SplitUtf8(v.AsString())) f(Value::String(std::string(c)));
+      for (std::string_view c : SplitUtf8(v.AsString())) {
+        Step(loc);
+        f(Value::String(std::string(c)));
+      }
       return;
     }
     default:
@@ -419,6 +437,7 @@ void Interpreter::EvalElement(const Expr& e, const ScopePtr& scope, ValueList& o
         if (++iterations > kMaxForCIterations)
           Fail(e.loc, "for loop counter exceeded limit (kMaxForCIterations = " +
                           std::to_string(kMaxForCIterations) + ")");
+        Step(e.loc);
         EvalElement(*f.body, s, out);
         // Updates run in order, each seeing the ones before it (as OpenSCAD).
         auto next = std::make_shared<Scope>();
@@ -797,6 +816,8 @@ Value Interpreter::CallUser(const FunctionDefStmt* def, const Closure* closure, 
 Value Interpreter::CallUserBody(const FunctionDefStmt* def, const Closure* closure,
                                 ScopePtr defScope, const std::vector<Argument>* args,
                                 const ScopePtr& caller, SourceLoc loc, Symbol calleeName) {
+  Step(loc);
+  if (unwinding_) return Value();
   if (++depth_ > kMaxCallDepth || StackExhausted()) {
     --depth_;
     std::string name = def                  ? def->name.Str()
@@ -887,6 +908,8 @@ Value Interpreter::CallUserBody(const FunctionDefStmt* def, const Closure* closu
       // handled above
     }
     if (!nextDef && !nextClosure) return Eval(*body, cur);
+    Step(call.loc);
+    if (unwinding_) return Value();
     if (++tailCalls > kMaxTailCalls) {
       std::string name = nextDef ? nextDef->name.Str()
                          : call.callee->kind == ExprKind::kIdent
@@ -1135,6 +1158,8 @@ const Node* Interpreter::ModuleCall(const ModuleCallStmt& call, const ScopePtr& 
 const Node* Interpreter::UserModule(const ModuleDefStmt& def, const ScopePtr& defScope,
                                     const ModuleCallStmt& call, const ScopePtr& scope) {
   if (unwinding_) return nullptr;
+  Step(call.loc, kModuleCallSteps);
+  if (unwinding_) return nullptr;
   if (depth_ + 1 > kMaxCallDepth || StackExhausted()) {
     StartUnwinding(call.loc, "Recursion detected calling module '" + def.name.Str() + "' (" +
                                  RecursionLimit(depth_) + ")");
@@ -1359,7 +1384,8 @@ void Interpreter::Run(uint32_t mainFile) {
   // -D name=value: parsed as expressions; they replace the file's assignment of that name at
   // its position, silently, or are appended.
   std::vector<std::pair<Symbol, const Expr*>> defines;
-  for (const std::string& d : opts_.defines) {
+  for (size_t index = 0; index < opts_.defines.size(); ++index) {
+    const std::string& d = opts_.defines[index];
     size_t eq = d.find('=');
     if (eq == std::string::npos || eq == 0) {
       diags_.Error(SourceLoc{}, "-D expects name=value, got '" + d + "'");
@@ -1384,13 +1410,17 @@ void Interpreter::Run(uint32_t mainFile) {
     std::string value = d.substr(eq + 1);
     while (!value.empty() && (blank(value.back()) || value.back() == '\n')) value.pop_back();
     if (!value.empty() && value.back() == ';') value.pop_back();
-    // OpenSCAD appends "\n\x03\n" and then one "name=value;" line per -D to the main file, so
-    // its messages about a -D expression name the main file at that line: do the same.
-    std::string_view mainText = sources_.Text(mainFile);
-    size_t line = static_cast<size_t>(std::count(mainText.begin(), mainText.end(), '\n')) + 3 +
-                  defineExprs_.size();
-    uint32_t id = sources_.AddString(sources_.Name(mainFile), std::string(line - 1, '\n') + value);
-    ExprPtr e = ParseExpression(sources_, id, diags_);
+    // OpenSCAD appends "\n\x03\n" and one "name=value;" line per -D to the main file, so its
+    // messages about a -D expression name a line past the end of the main file. Ours name the
+    // -D text itself: "<command line -D N>:1:COL" (N counts the -D options from 1), with that
+    // text as the excerpt.
+    std::string text = d.substr(0, eq + 1) + value;
+    for (char& c : text)
+      if (c == '\n' || c == '\r') c = ' ';  // one line: columns stay those of the -D text
+    std::string source = index < opts_.defineSources.size() ? opts_.defineSources[index] : "";
+    if (source.empty()) source = "<command line -D " + std::to_string(index + 1) + ">";
+    uint32_t id = sources_.AddString(std::move(source), std::move(text));
+    ExprPtr e = ParseExpression(sources_, id, diags_, static_cast<uint32_t>(eq + 1));
     if (!e) throw EvalAbort{};
     defines.emplace_back(Symbol::Intern(name), e.get());
     defineExprs_.push_back(std::move(e));

@@ -28,11 +28,22 @@ inline constexpr uint32_t kMaxModuleForRange = 10000;
 inline constexpr uint32_t kMaxListForRange = 1000000;
 // C-style list-comprehension for(;;) iterations before the evaluator gives up (as OpenSCAD).
 inline constexpr int kMaxForCIterations = 1000000;
+// Evaluation steps of one run: a user function call or a loop iteration (for, list
+// comprehension, each) is one step, a user module call kModuleCallSteps (measured: module calls
+// 0.6 M/s, function calls 4.7 M/s, list iterations 24 M/s). OpenSCAD has no such limit
+// (exponential recursion runs until killed). The most any sample, MCAD or robust3 model takes
+// is 6566 steps (involute_test_gears); at the limit, module fan-out (m(d-1); m(d-1);) stops
+// after 17 s, function fan-out after 21 s, four nested loops after 4.5 s (this 2-core machine).
+inline constexpr uint64_t kMaxEvalSteps = 100000000;
+inline constexpr uint64_t kModuleCallSteps = 10;
 // Stack of the evaluation thread: room for kMaxCallDepth calls of deeply nested expressions.
 inline constexpr size_t kEvalStackBytes = size_t{1} << 30;
 
 struct EvalOptions {
   std::vector<std::string> defines;  // "-D name=value" payloads, value is an expression
+  // The source name of each define's text in diagnostics (by index; missing or empty:
+  // "<command line -D N>", N = index + 1).
+  std::vector<std::string> defineSources;
   bool preview = false;              // value of $preview
   std::ostream* echo = nullptr;      // ECHO lines; null: std::cerr
   bool quiet = false;                // no ECHO output (diagnostics' own quiet flag is separate)

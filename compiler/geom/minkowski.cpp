@@ -151,7 +151,19 @@ Result<std::vector<PolyMesh>> Minkowski(const PolyMesh& a, const PolyMesh& b) {
   TriMesh t = Triangulate(shape);
   double count = 3.0 * double(t.triangles.size()) * double(convex.vertices.size());
   if (count > kMaxMinkowskiSums) return tooMany(count);
-  for (const std::vector<uint32_t>& patch : ConvexPatches(t)) {
+  const std::vector<std::vector<uint32_t>> patches = ConvexPatches(t);
+  double pieceSums = 0;  // the vertex sums the pieces' hulls take
+  for (const auto& patch : patches) pieceSums += double(patch.size()) * double(convex.vertices.size());
+  if (pieceSums > kMaxMinkowskiPieceSums) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "too many vertex sums in the convex pieces of a non-convex operand (%.4g; "
+                  "limit kMaxMinkowskiPieceSums = %.4g): use operands with fewer vertices (a "
+                  "lower $fn)",
+                  pieceSums, kMaxMinkowskiPieceSums);
+    return R::Fail(buf);
+  }
+  for (const std::vector<uint32_t>& patch : patches) {
     std::vector<Vec3> pts;
     for (uint32_t v : patch) pts.push_back(t.vertices[v]);
     Result<PolyMesh> h = Hull3D(sums(pts));

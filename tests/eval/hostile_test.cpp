@@ -5,10 +5,12 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "eval/eval_harness.h"
 #include "geom/ops2d.h"
 #include "geom/primitives.h"
+#include "geom/surface.h"
 #include "geom/text.h"
 
 namespace bspcsg::eval {
@@ -114,18 +116,60 @@ TEST(Hostile, UnionOfSquaresInARow) {
 }
 
 // One primitive of 1e8 vertices (linear_extrude(slices=99999) of a $fn=1000 circle) used to run
-// for minutes toward 50 GB; the budget kMaxPrimitiveVertices (5e6) refuses it with the count.
+// for minutes toward 50 GB; the budget kMaxPrimitiveVertices (1e6) refuses it with the count.
 TEST(Hostile, PrimitiveVertexBudget) {
-  EXPECT_EQ(geom::TooManyVertices(1e8), "too many vertices: 1e+08 (limit kMaxPrimitiveVertices = 5e+06)");
+  EXPECT_EQ(geom::TooManyVertices(1e8), "too many vertices: 1e+08 (limit kMaxPrimitiveVertices = 1e+06)");
   geom::FragmentParams fine;
   fine.fn = 4000;  // 4000 x 2000 rings
   geom::Result<PolyMesh> sphere = geom::Sphere(1, fine);
   EXPECT_FALSE(sphere.Ok());
-  EXPECT_EQ(sphere.error, "too many vertices: 8e+06 (limit kMaxPrimitiveVertices = 5e+06)");
+  EXPECT_EQ(sphere.error, "too many vertices: 8e+06 (limit kMaxPrimitiveVertices = 1e+06)");
+  fine.fn = 1416;  // 1416 x 708 = 1002528 vertices: just beyond
+  EXPECT_EQ(geom::Sphere(1, fine).error,
+            "too many vertices: 1.00253e+06 (limit kMaxPrimitiveVertices = 1e+06)");
   fine.fn = 1000;  // 5e5 vertices: built
   sphere = geom::Sphere(1, fine);
   ASSERT_TRUE(sphere.Ok()) << sphere.error;
   EXPECT_EQ(sphere.value.vertices.size(), 500000u);
+}
+
+// surface() of a big .dat matrix was parsed whole (a map entry per value, ~80 bytes) before its
+// size was checked; now reading stops once the values are beyond kMaxPrimitiveVertices, and a
+// file beyond kMaxSurfaceFileBytes is not read at all. Within the budget it is still a surface.
+TEST(Hostile, SurfaceMatrixBeyondTheVertexBudgetStopsEarly) {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                              ("bspcsg_hostile_surface_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  auto write = [&](const char* name, int rows, int columns) {
+    std::ofstream f(dir / name);
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < columns; ++c) f << (r + c) % 7 << ' ';
+      f << '\n';
+    }
+    return (dir / name).string();
+  };
+  std::string warning;
+  std::string big = write("big.dat", 1000, 600);  // 6e5 values, 1.2e6 vertices
+  geom::Result<geom::HeightMap> m = geom::ReadHeightMap(big, false, &warning);
+  EXPECT_FALSE(m.Ok());
+  EXPECT_EQ(m.error, "surface(): too many values: more than 500000 in '" + big +
+                         "' (limit kMaxPrimitiveVertices = 1e+06, two vertices a value)");
+  std::string ok = write("ok.dat", 100, 600);  // 6e4 values
+  m = geom::ReadHeightMap(ok, false, &warning);
+  ASSERT_TRUE(m.Ok()) << m.error;
+  EXPECT_EQ(m.value.rows, 100);
+  EXPECT_EQ(m.value.columns, 600);
+  std::string huge = (dir / "huge.dat").string();
+  {
+    std::ofstream f(huge);
+    f.seekp((std::streamoff(256) << 20) + 10);  // sparse: 256 MiB + 11 bytes
+    f << '\n';
+  }
+  m = geom::ReadHeightMap(huge, false, &warning);
+  EXPECT_FALSE(m.Ok());
+  EXPECT_EQ(m.error, "surface(): file '" + huge +
+                         "' too large: 268435467 bytes (limit kMaxSurfaceFileBytes = 268435456)");
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
