@@ -15,10 +15,13 @@ bool IsConvex(const PolyMesh& mesh) {
   TriMesh t = Triangulate(mesh);
   if (t.triangles.empty() || !CheckEdges(t).ClosedManifold()) return false;
   // Tessellated primitives have planar quads split in two whose four points are coplanar only
-  // up to rounding, so an exact test would call every sphere non-convex. A fold counts as
-  // concave when the far vertex rises above the triangle's plane by more than
-  // kConvexTolerance × the mesh size (a tiny error in the hull of sums, not a wrong shape).
-  constexpr double kConvexTolerance = 1e-9;
+  // up to rounding, and a boolean's result was snapped to the kernel's grid (~2^-25 of the
+  // model), which bends them by about a grid step; an exact test would call every such sphere
+  // non-convex. A fold counts as concave when the far vertex rises above the triangle's plane
+  // by more than kConvexTolerance × the mesh size (a grid-step-sized error in the hull of sums,
+  // not a wrong shape): sphere($fn=40) cut by a cube's face ⊕ sphere($fn=16) is one hull in
+  // milliseconds, not 1442 unioned pieces in 25 s (OpenSCAD 2021.01, decomposing, 0.3 s).
+  constexpr double kConvexTolerance = 1e-7;
   Vec3 lo = t.vertices[0], hi = t.vertices[0];
   for (const Vec3& v : t.vertices)
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
@@ -50,15 +53,18 @@ namespace {
 // grows across its boundary edges by coplanar neighbours while the loop stays convex. P ⊕ B of
 // a convex polygon P is one hull, and P ⊕ B = ∪ (t ⊕ B) over its triangles t, so the pieces
 // (and the booleans that union them) drop from one per triangle to one per patch: the flat
-// faces of a drilled plate, split into dozens of triangles, become a few patches. Coplanar and
-// convex up to kConvexTolerance × the mesh size, as IsConvex (a rounding-level sliver at most).
+// faces of a drilled plate, split into dozens of triangles, become a few patches, and the two
+// triangles of each quad of a sphere or cylinder one. Coplanar and convex up to kPatchTolerance
+// × the mesh size: the kernel's output was snapped to its grid (~2^-25 of the model), which
+// bends a tessellated quad by about a grid step; the hull of such a patch reaches at most that
+// far beyond the pieces it replaces.
 std::vector<std::vector<uint32_t>> ConvexPatches(const TriMesh& t) {
-  constexpr double kConvexTolerance = 1e-9;
+  constexpr double kPatchTolerance = 1e-7;
   const size_t nt = t.triangles.size();
   Vec3 lo = t.vertices.empty() ? Vec3{0, 0, 0} : t.vertices[0], hi = lo;
   for (const Vec3& v : t.vertices)
     for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
-  const double tol = kConvexTolerance * std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+  const double tol = kPatchTolerance * std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
   auto sub = [](const Vec3& a, const Vec3& b) { return Vec3{a[0] - b[0], a[1] - b[1], a[2] - b[2]}; };
   auto cross = [](const Vec3& a, const Vec3& b) {
     return Vec3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
@@ -86,7 +92,8 @@ std::vector<std::vector<uint32_t>> ConvexPatches(const TriMesh& t) {
     // Convex (or straight) at b, on the way a → b → c, seen along n.
     auto convexAt = [&](uint32_t a, uint32_t b, uint32_t c) {
       Vec3 u = sub(t.vertices[b], t.vertices[a]), w = sub(t.vertices[c], t.vertices[b]);
-      return dot(cross(u, w), n) >= -1e-12 * std::sqrt(dot(u, u) * dot(w, w));
+      // reflex by at most tol: c within tol of the line through a and b
+      return dot(cross(u, w), n) >= -tol * std::sqrt(dot(u, u));
     };
     bool grew = normal[seed][0] != 0 || normal[seed][1] != 0 || normal[seed][2] != 0;
     while (grew) {
@@ -97,7 +104,7 @@ std::vector<std::vector<uint32_t>> ConvexPatches(const TriMesh& t) {
         if (it == byEdge.end() || used[it->second]) continue;
         const auto& nb = t.triangles[it->second];
         uint32_t c = nb[0] != a && nb[0] != b ? nb[0] : nb[1] != a && nb[1] != b ? nb[1] : nb[2];
-        if (dot(normal[it->second], n) < 1 - 1e-12 || std::fabs(dot(sub(t.vertices[c], o), n)) > tol ||
+        if (dot(normal[it->second], n) <= 0 || std::fabs(dot(sub(t.vertices[c], o), n)) > tol ||
             std::find(loop.begin(), loop.end(), c) != loop.end())  // closing around a vertex
           continue;
         const uint32_t before = loop[(i + loop.size() - 1) % loop.size()];

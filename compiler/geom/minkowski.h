@@ -22,12 +22,13 @@ bool IsConvex(const PolyMesh& mesh);
 // |convex| otherwise) is an error naming the limit: two $fn = 200 spheres would need 4e8 sums
 // (~10 GB) before the hulls even start.
 inline constexpr double kMaxMinkowskiSums = 1e7;
-// With a non-convex operand the pieces (one hull per triangle) are unioned by the kernel, at
-// ~150 us per vertex sum (they overlap their neighbours): sphere($fn=40) minus a cube (1442
-// triangles) ⊕ a cube, 3.5e4 sums: 4.7 s; the same with sphere($fn=100), 2.1e5: 40 s;
-// sphere($fn=40) minus a cube ⊕ sphere($fn=16), 5.5e5: 88 s and 1.3 GB. Beyond kMaxMinkowskiPieceSums (3 × triangles × |convex|) it is an error;
-// under kMaxMinkowskiSums the same model could have run for half an hour.
-inline constexpr double kMaxMinkowskiPieceSums = 2e5;
+// With a non-convex operand the pieces (one hull per convex planar patch of its triangles) are
+// unioned by the kernel, at ~70 us per vertex sum (they overlap their neighbours): sphere($fn=40)
+// minus cube(10) ⊕ sphere($fn=16), 1442 triangles in 1258 patches, 3.6e5 sums: 25 s and 0.6 GB
+// (one hull per triangle: 5.5e5 sums, 88 s, 1.3 GB; OpenSCAD 2021.01, which decomposes the
+// solid into a few convex parts, 1.9 s). Beyond kMaxMinkowskiPieceSums (Σ patch vertices ×
+// |convex|) it is an error: under kMaxMinkowskiSums the same model could run for half an hour.
+inline constexpr double kMaxMinkowskiPieceSums = 4e5;
 Result<std::vector<PolyMesh>> Minkowski(const PolyMesh& a, const PolyMesh& b);
 
 }  // namespace bspcsg::geom

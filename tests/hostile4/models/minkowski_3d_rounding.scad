@@ -1,3 +1,4 @@
-// Rounding a non-convex solid (1442 triangles) with sphere($fn=16): 1442 hulls of 384 sums,
-// unioned by the kernel: 88 s and 1.3 GB (kMaxMinkowskiSums = 1e7 let 20x more through).
-minkowski() { difference() { sphere(10, $fn=40); cube(10); } sphere(0.5, $fn=16); }
+// Rounding a non-convex solid (sphere($fn=60) minus a cube) with
+// sphere($fn=16): ~8e5 vertex sums in the convex patches' hulls, beyond kMaxMinkowskiPieceSums
+// (at $fn=40 it is 3.6e5 sums and 25 s; one hull per triangle took 88 s there).
+minkowski() { difference() { sphere(10, $fn=60); cube(10); } sphere(0.5, $fn=16); }
