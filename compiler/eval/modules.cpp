@@ -11,6 +11,7 @@
 #include "colors.h"
 #include "geom/dxf.h"
 #include "geom/surface.h"
+#include "geom/svg.h"
 #include "geom/text.h"
 #include "interp.h"
 
@@ -23,6 +24,8 @@ namespace {
 // $fa and $fs below this are clamped by the primitives (OpenSCAD 2021.01: avoids runaway
 // fragment counts).
 constexpr double kMinFragmentSetting = 0.01;
+// import("x.svg", dpi = ...) below this warns and uses 72 (OpenSCAD 2021.01).
+constexpr double kMinSvgDpi = 0.001;
 
 // A builtin's arguments by parameter name: already resolved against its signature
 // (FindBuiltinSignature; the warnings were given then) and evaluated. An argument that is
@@ -760,10 +763,44 @@ const Node* Interpreter::BuiltinModule(
       opt.fp = {np.frag.fn, np.frag.fs, np.frag.fa};
       return dxfNode("import", written, opt, NodeText(shown));
     }
+    if (ext == ".svg") {
+      // 2D: read now (OpenSCAD 2021.01: dpi below 0.001 warns and is 72), a polygon node
+      // printed as OpenSCAD's import(...) line with center and dpi.
+      geom::SvgOptions opt;
+      double dpi;
+      if (Num(p.Get("dpi"), &dpi)) {
+        if (dpi >= kMinSvgDpi)
+          opt.dpi = dpi;
+        else
+          Warning(loc, "Invalid dpi value giving, using default of 72 dpi. Value must be "
+                       "positive and >= 0.001");
+      }
+      const Value* c = p.Get("center");
+      opt.center = c && c->IsBool() && c->AsBool();
+      np.fileAsWritten = written;
+      Node shown;
+      shown.kind = NodeKind::kImport;
+      shown.params = np;
+      std::string text = NodeText(shown);
+      const size_t at = text.find(", scale = ");
+      if (at != std::string::npos)
+        text.insert(at, std::string(", center = ") + (opt.center ? "true" : "false") +
+                            ", dpi = " + CsgNumber(opt.dpi));
+      std::filesystem::path path = dataFile("import", written);
+      std::vector<std::string> warnings;
+      geom::Result<geom::Polygon2d> shape = geom::ReadSvg(path.string(), opt, &warnings);
+      if (!shape.Ok()) Fail(loc, "import(\"" + written + "\"): " + shape.error);
+      for (const std::string& w : warnings) Warning(loc, "import(\"" + written + "\"): " + w);
+      NodeParams poly;
+      poly.csgText = std::move(text);
+      if (shape.value.Empty()) return dag.Make(NodeKind::kGroup, std::move(poly), {}, kFlagNone, 0, loc);
+      ShapeToPolygon(shape.value, &poly);
+      return dag.Make(NodeKind::kPolygon, std::move(poly), {}, kFlagNone, 0, loc);
+    }
     if (ext != ".stl" && ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".3mf" &&
         ext != ".amf")
       Fail(loc, "import(\"" + written + "\"): unsupported file format '" + ext +
-                    "' (bspcsg imports STL, OFF, OBJ, PLY, 3MF, AMF and DXF)");
+                    "' (bspcsg imports STL, OFF, OBJ, PLY, 3MF, AMF, DXF and SVG)");
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
       Fail(loc, "import(\"" + written + "\"): cannot open file '" + path.string() + "'");

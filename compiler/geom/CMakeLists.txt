@@ -20,8 +20,11 @@ add_library(bspcsg_geom
   text.cpp
   surface.cpp
   dxf.cpp
+  svg_path.cpp
+  svg.cpp
 )
 target_include_directories(bspcsg_geom
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
-target_link_libraries(bspcsg_geom PUBLIC bspcsg_runtime PRIVATE PkgConfig::POLYCLIPPING PkgConfig::FONTS
+# svg.cpp reads its XML with io's scanner (io/xml_scan.h).
+target_link_libraries(bspcsg_geom PUBLIC bspcsg_runtime PRIVATE bspcsg_io PkgConfig::POLYCLIPPING PkgConfig::FONTS
                       Boost::headers)

@@ -7,6 +7,7 @@ add_library(bspcsg_io
   mesh_check.cpp
   mesh_read.cpp
   mesh_read_xml.cpp
+  xml_scan.cpp
   mesh_write.cpp
 )
 target_include_directories(bspcsg_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)

@@ -1,9 +1,11 @@
 // io/mesh_io_internal.h — what the mesh readers and the writer share: format from the
-// extension, the parse error, the 3MF/AMF readers (mesh_read_xml.cpp).
+// extension, the parse error, the 3MF/AMF readers (mesh_read_xml.cpp; their XML scanner is
+// xml_scan.h, shared with the SVG reader).
 #pragma once
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "bspcsg/mesh.h"
 
@@ -25,7 +27,11 @@ std::string Printable(std::string_view s, size_t max);
 struct ParseError {
   size_t line;  // 0: no line
   std::string message;
+  size_t at = std::string::npos;  // byte offset of the problem, when known (the XML scanner)
 };
+
+// 1-based line and column (in bytes) of byte offset `at` of `s`.
+std::pair<size_t, size_t> LineColumn(std::string_view s, size_t at);
 
 // .3mf: the ZIP package's model part, every <object>'s <mesh> (vertices, triangles) in file
 // order, components and build transforms ignored (as OpenSCAD 2021.01's import). .amf: XML, or a

@@ -1,8 +1,8 @@
 // io/mesh_read_xml.cpp — the 3MF and AMF readers: a ZIP reader (central directory, stored or
 // deflated entries through zlib, sizes bounded) and a small pull XML scanner (elements,
 // attributes, text; comments, processing instructions, DOCTYPE and CDATA skipped; namespace
-// prefixes dropped), enough for the mesh parts of both formats. Only the entries read are
-// inflated. Hostile files end in ParseError: truncated ZIP records, zip bombs (inflated size
+// prefixes dropped: xml_scan.h, shared with the SVG reader), enough for the mesh parts of both
+// formats. Only the entries read are inflated. Hostile files end in ParseError: truncated ZIP records, zip bombs (inflated size
 // beyond kMaxInflatedBytes or the declared size), unterminated markup, bad numbers, indices out
 // of range; names from the file are shown printable and short.
 #include <zlib.h>
@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "mesh_io_internal.h"
+#include "xml_scan.h"
 
 namespace bspcsg::io {
 namespace {
@@ -140,114 +141,6 @@ std::string Inflate(std::string_view d, const std::string& name, const ZipEntry&
 
 // ---- XML ---------------------------------------------------------------------------------------
 
-struct XmlEvent {
-  enum Kind { kStart, kEnd, kText, kDone } kind = kDone;
-  std::string_view name;                                             // local name (prefix dropped)
-  std::vector<std::pair<std::string_view, std::string_view>> attrs;  // local names, raw values
-  std::string_view text;
-  bool selfClosing = false;
-};
-
-class XmlScanner {
- public:
-  explicit XmlScanner(std::string_view s) : s_(s) {}
-  size_t Line() const {
-    size_t n = 1;
-    for (size_t i = 0; i < pos_ && i < s_.size(); ++i) n += s_[i] == '\n';
-    return n;
-  }
-  // The next event; a self-closing element gives kStart (selfClosing) and then kEnd.
-  XmlEvent Next() {
-    XmlEvent e;
-    if (pendingEnd_) {
-      pendingEnd_ = false;
-      e.kind = XmlEvent::kEnd;
-      e.name = pendingName_;
-      return e;
-    }
-    while (pos_ < s_.size()) {
-      if (s_[pos_] != '<') {
-        size_t lt = s_.find('<', pos_);
-        if (lt == std::string_view::npos) lt = s_.size();
-        e.kind = XmlEvent::kText;
-        e.text = s_.substr(pos_, lt - pos_);
-        pos_ = lt;
-        return e;
-      }
-      if (Skip("<?", "?>") || Skip("<!--", "-->") || Skip("<![CDATA[", "]]>") || Skip("<!", ">"))
-        continue;
-      bool end = s_.substr(pos_, 2) == "</";
-      pos_ += end ? 2 : 1;
-      e.kind = end ? XmlEvent::kEnd : XmlEvent::kStart;
-      e.name = Local(Name());
-      if (e.name.empty()) Fail("malformed XML (line " + std::to_string(Line()) + ")");
-      for (;;) {
-        Blank();
-        if (pos_ >= s_.size())
-          Fail("malformed XML: unterminated tag <" + Shown(e.name) + ">");
-        if (s_[pos_] == '>') {
-          ++pos_;
-          break;
-        }
-        if (s_.substr(pos_, 2) == "/>") {
-          pos_ += 2;
-          e.selfClosing = pendingEnd_ = true;
-          pendingName_ = e.name;
-          break;
-        }
-        std::string_view an = Local(Name());
-        Blank();
-        if (an.empty() || pos_ >= s_.size() || s_[pos_] != '=')
-          Fail("malformed XML attribute in <" + Shown(e.name) + ">");
-        ++pos_;
-        Blank();
-        if (pos_ >= s_.size() || (s_[pos_] != '"' && s_[pos_] != '\''))
-          Fail("malformed XML attribute in <" + Shown(e.name) + ">");
-        char q = s_[pos_++];
-        size_t close = s_.find(q, pos_);
-        if (close == std::string_view::npos) Fail("malformed XML: unterminated attribute value");
-        e.attrs.push_back({an, s_.substr(pos_, close - pos_)});
-        pos_ = close + 1;
-      }
-      return e;
-    }
-    return e;  // kDone
-  }
-
- private:
-  bool Skip(std::string_view open, std::string_view close) {
-    if (s_.substr(pos_, open.size()) != open) return false;
-    size_t at = s_.find(close, pos_ + open.size());
-    if (at == std::string_view::npos)
-      Fail("malformed XML: unterminated '" + std::string(open) + "'");
-    pos_ = at + close.size();
-    return true;
-  }
-  void Blank() {
-    while (pos_ < s_.size() &&
-           (s_[pos_] == ' ' || s_[pos_] == '\t' || s_[pos_] == '\n' || s_[pos_] == '\r'))
-      ++pos_;
-  }
-  std::string_view Name() {
-    size_t start = pos_;
-    while (pos_ < s_.size()) {
-      char c = s_[pos_];
-      if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '>' || c == '/' || c == '=')
-        break;
-      ++pos_;
-    }
-    return s_.substr(start, pos_ - start);
-  }
-  static std::string_view Local(std::string_view n) {
-    size_t colon = n.find(':');
-    return colon == std::string_view::npos ? n : n.substr(colon + 1);
-  }
-  std::string_view s_;
-  size_t pos_ = 0;
-  bool pendingEnd_ = false;
-  std::string_view pendingName_;
-};
-
 std::string_view Trim(std::string_view t) {
   while (!t.empty() && std::strchr(" \t\r\n", t.front())) t.remove_prefix(1);
   while (!t.empty() && std::strchr(" \t\r\n", t.back())) t.remove_suffix(1);
@@ -277,17 +170,8 @@ uint32_t Index(std::string_view t, size_t base, size_t count, const char* what) 
   return uint32_t(base + v);
 }
 
-std::string_view Attr(const XmlEvent& e, std::string_view name) {
-  for (const auto& [n, v] : e.attrs)
-    if (n == name) return v;
-  return {};
-}
-
-bool Has(const XmlEvent& e, std::string_view name) {
-  for (const auto& a : e.attrs)
-    if (a.first == name) return true;
-  return false;
-}
+std::string_view Attr(const XmlEvent& e, std::string_view name) { return XmlAttr(e, name); }
+bool Has(const XmlEvent& e, std::string_view name) { return XmlHas(e, name); }
 
 // 3MF model XML: <object><mesh><vertices><vertex x y z/>...</vertices><triangles><triangle v1
 // v2 v3/>...</triangles></mesh></object>; indices are per object.
