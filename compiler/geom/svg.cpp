@@ -6,6 +6,7 @@
 
 #include <clipper.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -175,6 +176,14 @@ class Reader {
       throw Failure{data_.size(), "truncated: <" + io::Printable(stack.back().name, 40) +
                                       "> is never closed"};
     if (!done) throw Failure{0, "not an SVG file (no <svg> element)"};
+    if (!ignored_.empty()) {  // one warning: "ignored unsupported elements: <text> (2), <image>"
+      std::string w = "ignored unsupported elements:";
+      for (size_t i = 0; i < ignored_.size(); ++i) {
+        w.append(i ? ", <" : " <").append(ignored_[i].first).append(">");
+        if (ignored_[i].second > 1) w.append(" (").append(std::to_string(ignored_[i].second)).append(")");
+      }
+      warnings_->push_back(std::move(w));
+    }
     return Assemble();
   }
 
@@ -191,10 +200,13 @@ class Reader {
         warnings_->push_back("nested <svg> elements are drawn as groups (their viewport ignored)");
       return true;
     }
-    if (kVisible.count(e.name) && warned_.insert(std::string(e.name)).second) {
-      std::string w = "<";  // (appended: GCC 12 warns falsely about "<" + std::string)
-      w.append(e.name).append("> elements are not supported and were ignored");
-      warnings_->push_back(std::move(w));
+    if (kVisible.count(e.name)) {
+      auto it = std::find_if(ignored_.begin(), ignored_.end(),
+                             [&](const auto& k) { return k.first == e.name; });
+      if (it == ignored_.end())
+        ignored_.push_back({std::string(e.name), 1});
+      else
+        ++it->second;
     }
     return false;  // defs, clipPath, mask, marker, pattern, symbol, metadata, style, ...
   }
@@ -320,7 +332,7 @@ class Reader {
         std::string_view d = io::XmlAttr(e, "d");
         for (svg::Subpath& sp : Attribute(d, [&](auto s) { return svg::ParsePathData(s, &budget_); })) {
           const Vec2 a = sp.points.front(), b = sp.points.back();
-          if (std::hypot(a[0] - b[0], a[1] - b[1]) > kOpenPathDistance)
+          if (!sp.closed && std::hypot(a[0] - b[0], a[1] - b[1]) > kOpenPathDistance)
             open.push_back(std::move(sp.points));
           else
             fill.push_back(std::move(sp.points));
@@ -374,6 +386,7 @@ class Reader {
       shape.outlines.push_back(std::move(o));
     }
     shapes_.push_back(std::move(shape));
+    shapeAt_.push_back(e.at);
   }
 
   // User units (after transforms) to millimetres, y up; centred; the union of the elements.
@@ -389,10 +402,14 @@ class Reader {
         }
     const bool centre = opt_.center && lo[0] <= hi[0];
     const double cx = centre ? (lo[0] + hi[0]) / 2 : 0, cy = centre ? (lo[1] + hi[1]) / 2 : 0;
-    for (Polygon2d& s : shapes_)
-      for (Outline2d& o : s.outlines)
-        for (Vec2& p : o.vertices)
+    for (size_t i = 0; i < shapes_.size(); ++i)
+      for (Outline2d& o : shapes_[i].outlines)
+        for (Vec2& p : o.vertices) {
           p = {sx_ * (-vx_ + p[0]) + tx_ - cx, sy_ * (-vy_ - p[1]) + (height_ - ty_) - cy};
+          if (!(std::fabs(p[0]) * kClipperScale <= kMaxClipperCoord) ||
+              !(std::fabs(p[1]) * kClipperScale <= kMaxClipperCoord))
+            throw Failure{shapeAt_[i], "coordinates out of range (limit kMaxClipperCoord)"};
+        }
     if (shapes_.empty()) return {};
     Result<Polygon2d> u = Boolean2d(Op2d::kUnion, shapes_);
     if (!u.Ok()) throw Failure{0, u.error};
@@ -403,8 +420,10 @@ class Reader {
   SvgOptions opt_;
   std::vector<std::string>* warnings_;
   std::set<std::string, std::less<>> warned_;
+  std::vector<std::pair<std::string, size_t>> ignored_;  // unsupported visible kinds, counts
   svg::PointBudget budget_;
   std::vector<Polygon2d> shapes_;
+  std::vector<size_t> shapeAt_;  // where each shape's element starts in the file
   double height_ = 0, sx_ = 1, sy_ = 1, vx_ = 0, vy_ = 0, tx_ = 0, ty_ = 0;
 };
 

@@ -118,8 +118,12 @@ void ArcTo(std::vector<Vec2>* out, Vec2 p1, double rx, double ry, double angleDe
   const double cx1 = k * rx * y1 / ry, cy1 = -k * ry * x1 / rx;
   const double cx = c * cx1 - s * cy1 + (p1[0] + p2[0]) / 2;
   const double cy = s * cx1 + c * cy1 + (p1[1] + p2[1]) / 2;
+  // F.6.5.4 literally: ±arccos(u·v / (|u||v|)), the sign of u×v (libsvg's rounding).
   auto angle = [](double ux, double uy, double vx, double vy) {
-    return std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
+    const double cosine = (ux * vx + uy * vy) / (std::sqrt(ux * ux + uy * uy) *
+                                                 std::sqrt(vx * vx + vy * vy));
+    const double a = std::acos(std::max(-1.0, std::min(1.0, cosine)));
+    return ux * vy - uy * vx < 0 ? -a : a;
   };
   const double ux = (x1 - cx1) / rx, uy = (y1 - cy1) / ry;
   const double vx = (-x1 - cx1) / rx, vy = (-y1 - cy1) / ry;
@@ -156,12 +160,21 @@ std::vector<Subpath> ParsePathData(std::string_view d, PointBudget* budget) {
   Vec2 lastCubic{0, 0}, lastQuad{0, 0};  // the last control point, for S and T
   char prev = 0;                         // the previous segment's command (upper case)
   char cmd = 0;
+  bool closedSeen = false;
   auto flush = [&] {
+    cur.closed = closedSeen;
     if (!cur.points.empty()) out.push_back(std::move(cur));
     cur = Subpath{};
   };
+  // The current point starts a subpath drawn without a moveto, except right after a closepath:
+  // there 2021.01 (libsvg) leaves it out, so "M0 0 h10 v10 h-10 z l5 0 0 5 -5 0 z" cuts a
+  // triangle, not a square, out of the first square.
+  bool afterClose = false;
+  auto begin = [&] {
+    if (cur.points.empty() && !afterClose) budget->Take(1), cur.points.push_back(p);
+  };
   auto lineTo = [&](Vec2 q) {
-    if (cur.points.empty()) budget->Take(1), cur.points.push_back(p);
+    begin();
     budget->Take(1);
     cur.points.push_back(q);
     p = q;
@@ -187,15 +200,19 @@ std::vector<Subpath> ParsePathData(std::string_view d, PointBudget* budget) {
     switch (up) {
       case 'Z':
         if (!cur.points.empty()) {
+          start = cur.points.front();
           budget->Take(1);
           cur.points.push_back(start);
         }
+        closedSeen = true;
         flush();
         p = start;
+        afterClose = true;
         break;
       case 'M': {
         double x = lx.Number(), y = lx.Number();
         flush();
+        afterClose = false;
         p = start = Add(base, {x, y});
         budget->Take(1);
         cur.points.push_back(p);
@@ -241,7 +258,7 @@ std::vector<Subpath> ParsePathData(std::string_view d, PointBudget* budget) {
           double g = lx.Number(), h = lx.Number();
           q = Add(base, {g, h});
         }
-        if (cur.points.empty()) budget->Take(1), cur.points.push_back(p);
+        begin();
         budget->Take(kSvgCurveSteps);
         const Vec2 p0 = p;
         for (int i = 1; i <= kSvgCurveSteps; ++i) {
@@ -265,7 +282,7 @@ std::vector<Subpath> ParsePathData(std::string_view d, PointBudget* budget) {
         bool large = lx.Flag(), sweep = lx.Flag();
         double x = lx.Number(), y = lx.Number();
         Vec2 q = Add(base, {x, y});
-        if (cur.points.empty()) budget->Take(1), cur.points.push_back(p);
+        begin();
         ArcTo(&cur.points, p, rx, ry, angle, large, sweep, q, budget);
         p = q;
         break;
@@ -326,14 +343,17 @@ std::vector<Vec2> RectPoints(double x, double y, double w, double h, double rx, 
   if (rx <= 0) rx = ry;
   if (ry <= 0) ry = rx;
   rx = std::min(rx, w / 2), ry = std::min(ry, h / 2);
-  // Corners clockwise on screen (y down) from the top right; each kSvgCornerPoints points from
-  // 0° to 90° of its quarter.
+  // Corners clockwise on screen (y down) from the top right, each kSvgCornerPoints points 10°
+  // apart over its quarter; the top left one runs from −180° to −90° (so that, as in libsvg,
+  // the rounding of cos/sin at the quarter ends falls the same way: the same vertices after
+  // OpenSCAD's truncation to 2^-16). 2021.01 sometimes gives one corner 9 points (its sweep
+  // angle rounds below 90°: seen with non-integer sizes); this always gives 10.
   const Vec2 centres[4] = {
       {x + w - rx, y + ry}, {x + w - rx, y + h - ry}, {x + rx, y + h - ry}, {x + rx, y + ry}};
+  const double firstDeg[4] = {-90, 0, 90, -180};
   for (int c = 0; c < 4; ++c) {
-    const double first = 270 + 90 * c;
     for (int i = 0; i < kSvgCornerPoints; ++i) {
-      const double a = (first + 90.0 * i / (kSvgCornerPoints - 1)) * kPi / 180;
+      const double a = (firstDeg[c] + 90.0 * i / (kSvgCornerPoints - 1)) * kPi / 180;
       out.push_back({centres[c][0] + rx * std::cos(a), centres[c][1] + ry * std::sin(a)});
     }
   }

@@ -22,6 +22,9 @@ inline constexpr size_t kMaxSvgPoints = size_t(1) << 24;
 
 struct Subpath {
   std::vector<Vec2> points;
+  // A closepath came before the end of this subpath, in it or in an earlier one: 2021.01 fills
+  // every subpath after the first Z, whatever its ends ("M0 0 h9 v9 z M20 0 h9" fills both).
+  bool closed = false;
 };
 
 // A syntax error in an attribute value: `at` = byte offset within that value.
