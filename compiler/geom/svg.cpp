@@ -13,7 +13,7 @@
 #include <set>
 #include <sstream>
 
-#include "geom/ops2d.h"
+#include "geom/clipper_bridge.h"
 #include "geom/svg_path.h"
 #include "io/xml_scan.h"
 
@@ -391,29 +391,37 @@ class Reader {
 
   // User units (after transforms) to millimetres, y up; centred; the union of the elements.
   Polygon2d Assemble() {
-    // As 2021.01: x' = sx·(x − vx) + tx, y' = sy·(−vy − y) + (h − ty), then minus the centre
-    // of their bounding box when centred.
+    // As 2021.01: x' = sx·(x − vx) + tx, y' = sy·(−vy − y) + (h − ty). Centred, the page
+    // offsets tx, h − ty are replaced by minus the centre of the user-unit bounding box, scaled
+    // (so a viewBox offset survives centring, as in 2021.01).
     double lo[2] = {HUGE_VAL, HUGE_VAL}, hi[2] = {-HUGE_VAL, -HUGE_VAL};
     for (const Polygon2d& s : shapes_)
       for (const Outline2d& o : s.outlines)
-        for (const Vec2& p : o.vertices) {
-          const Vec2 q = {sx_ * (-vx_ + p[0]) + tx_, sy_ * (-vy_ - p[1]) + (height_ - ty_)};
-          for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], q[k]), hi[k] = std::max(hi[k], q[k]);
-        }
-    const bool centre = opt_.center && lo[0] <= hi[0];
-    const double cx = centre ? (lo[0] + hi[0]) / 2 : 0, cy = centre ? (lo[1] + hi[1]) / 2 : 0;
+        for (const Vec2& p : o.vertices)
+          for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+    double offX = tx_, offY = height_ - ty_;
+    if (opt_.center && lo[0] <= hi[0])
+      offX = -sx_ * ((lo[0] + hi[0]) / 2), offY = sy_ * ((lo[1] + hi[1]) / 2);
     for (size_t i = 0; i < shapes_.size(); ++i)
       for (Outline2d& o : shapes_[i].outlines)
         for (Vec2& p : o.vertices) {
-          p = {sx_ * (-vx_ + p[0]) + tx_ - cx, sy_ * (-vy_ - p[1]) + (height_ - ty_) - cy};
+          p = {sx_ * (-vx_ + p[0]) + offX, sy_ * (-vy_ - p[1]) + offY};
           if (!(std::fabs(p[0]) * kClipperScale <= kMaxClipperCoord) ||
               !(std::fabs(p[1]) * kClipperScale <= kMaxClipperCoord))
             throw Failure{shapeAt_[i], "coordinates out of range (limit kMaxClipperCoord)"};
         }
     if (shapes_.empty()) return {};
-    Result<Polygon2d> u = Boolean2d(Op2d::kUnion, shapes_);
-    if (!u.Ok()) throw Failure{0, u.error};
-    return u.value;
+    // ClipperUtils::apply(shapes, union) as 2021.01's import: each element sanitised (even-odd),
+    // then one non-zero union, even of a single element.
+    std::vector<ClipperLib::Paths> all(shapes_.size());
+    for (size_t i = 0; i < shapes_.size(); ++i)
+      if (!clip::SanitizedPaths(shapes_[i], &all[i]))
+        throw Failure{shapeAt_[i], "coordinates out of range (limit kMaxClipperCoord)"};
+    try {
+      return clip::UnionPaths(all);
+    } catch (const std::exception& e) {
+      throw Failure{0, std::string("2D union failed: ") + e.what()};
+    }
   }
 
   std::string_view data_;

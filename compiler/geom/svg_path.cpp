@@ -262,12 +262,14 @@ std::vector<Subpath> ParsePathData(std::string_view d, PointBudget* budget) {
         budget->Take(kSvgCurveSteps);
         const Vec2 p0 = p;
         for (int i = 1; i <= kSvgCurveSteps; ++i) {
-          const double t = double(i) / kSvgCurveSteps, u = 1 - t;
+          // t = i·(1/steps) and powers, the form whose rounding matches 2021.01's vertices
+          // best (measured: after its truncations, a last-bit difference moves a vertex).
+          const double t = i * (1.0 / kSvgCurveSteps), u = 1 - t;
           Vec2 v;
           for (int k = 0; k < 2; ++k)
-            v[k] = cubic ? u * u * u * p0[k] + 3 * u * u * t * c1[k] + 3 * u * t * t * c2[k] +
-                               t * t * t * q[k]
-                         : u * u * p0[k] + 2 * u * t * c1[k] + t * t * q[k];
+            v[k] = cubic ? std::pow(u, 3) * p0[k] + 3 * std::pow(u, 2) * t * c1[k] +
+                               3 * u * std::pow(t, 2) * c2[k] + std::pow(t, 3) * q[k]
+                         : std::pow(u, 2) * p0[k] + 2 * u * t * c1[k] + std::pow(t, 2) * q[k];
           cur.points.push_back(v);
         }
         p = q;

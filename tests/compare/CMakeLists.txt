@@ -20,3 +20,19 @@ foreach(m ${models})
     set_tests_properties(compare.${name} PROPERTIES DISABLED TRUE)
   endif()
 endforeach()
+# SVG import (tests/compare/svg/*.scad with their drawings): OpenSCAD 2021.01's 3MF (6 decimals)
+# against ours to 1e-6, and the same 2D vertex counts (svg_compare.sh). Stroked curves: 1e-4
+# (libsvg truncates curve points to 1e-4 before offsetting them; the last bits of a point, which
+# differ between the two evaluations, can move a miter join by 1e-3).
+file(GLOB svg_models CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/svg/*.scad)
+foreach(m ${svg_models})
+  get_filename_component(name ${m} NAME_WE)
+  set(tol 1e-6)
+  if(name STREQUAL "strokes_curved")
+    set(tol 1e-4)
+  endif()
+  add_test(NAME compare.svg_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/svg_compare.sh $<TARGET_FILE:bspcsg> ${m}
+                   ${CMAKE_CURRENT_BINARY_DIR}/svg_out ${tol})
+  set_tests_properties(compare.svg_${name} PROPERTIES TIMEOUT 120)
+endforeach()

@@ -1,4 +1,4 @@
-// Every text/surface/DXF form whose .csg line tests/text2/csg_vs_openscad.sh compares with
+// Every text/surface/DXF/SVG form whose .csg line tests/text2/csg_vs_openscad.sh compares with
 // OpenSCAD 2021.01's own `-o x.csg` (timestamps set to 0 on both sides).
 text("A");
 text("Hello", size=5.5, font="DejaVu Serif:style=Bold", halign="center", valign="top", spacing=1.2, $fn=20);
@@ -16,3 +16,6 @@ import(file="dxf_shapes.dxf", scale=2, origin=[3,4], $fn=10);
 linear_extrude(height=3, file="dxf_shapes.dxf", layer="circles");
 linear_extrude(height=3, twist=30, slices=4, file="dxf_shapes.dxf", origin=[1,2]);
 rotate_extrude(file="dxf_shapes.dxf", layer="lw", angle=90);
+import("svg_small.svg");
+import(file="svg_small.svg", center=true, dpi=96, $fn=7);
+import("svg_small.svg", dpi=25.4, convexity=3);
