@@ -61,6 +61,10 @@ constexpr const char* kUsage =
     "                 --view=edges, --colorscheme=NAME as OpenSCAD's (--render, --preview,\n"
     "                 --csglimit: no effect)\n"
     "  --hardwarnings any warning is an error: exit 1, nothing written\n"
+    "  --check-parameters=BOOL        false: no unknown-argument warnings of module calls\n"
+    "  --check-parameter-ranges=BOOL  true: warn about non-positive builtin sizes (cube...)\n"
+    "  -m CMD         run CMD 'FILE' for a data file (import, surface) found nowhere\n"
+    "  --info         print build information and exit; --debug=WHAT accepted (no effect)\n"
     "  --animate N    N builds with $t = i/N, each -o named with its frame: out00000.png ...\n"
     "  -j N           fold independent subtrees on N threads (default and 0: all cores); the\n"
     "                 output is the same for every N\n"
@@ -148,6 +152,35 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o, st
     } else if (a.rfind("-d", 0) == 0 && a.rfind("--", 0) != 0) {
       if (!value("-d", &v)) return false;
       o->depfile = v;
+    } else if (a == "--info") {
+      o->info = true;
+    } else if (a == "-m" || (a.rfind("-m", 0) == 0 && a.size() > 2)) {
+      if (!value("-m", &v)) return false;
+      if (v.empty()) return *error = "-m needs a make command", false;
+      o->makeCommand = v;
+    } else if (a.rfind("--check-parameters", 0) == 0 ||
+               a.rfind("--check-parameter-ranges", 0) == 0 || a.rfind("--debug", 0) == 0) {
+      // "--flag=value" or "--flag value"; the checks take a boolean as OpenSCAD's option parser
+      // (true/false, 1/0, on/off).
+      std::string flag = a.substr(0, a.find('='));
+      if (flag != "--check-parameters" && flag != "--check-parameter-ranges" && flag != "--debug")
+        return *error = "unknown option '" + a + "'", false;
+      if (a.find('=') != std::string::npos) {
+        v = a.substr(a.find('=') + 1);
+      } else if (i + 1 < args.size()) {
+        v = args[++i];
+      } else {
+        return *error = "option " + flag + " needs a value", false;
+      }
+      if (flag == "--debug") {
+        o->debug = v;
+      } else {
+        bool b;
+        if (v == "true" || v == "1" || v == "on") b = true;
+        else if (v == "false" || v == "0" || v == "off") b = false;
+        else return *error = flag + " takes true or false (1/0, on/off), not '" + v + "'", false;
+        (flag == "--check-parameters" ? o->checkParameters : o->checkParameterRanges) = b;
+      }
     } else if (a == "-q" || a == "--quiet") {
       o->quiet = true;
     } else if (a == "--dump-csg") {
@@ -237,6 +270,7 @@ bool ParseModelOptions(const std::vector<std::string>& args, ModelOptions* o, st
       return false;
     }
   }
+  if (o->info) return true;  // prints and exits; the rest is not needed
   if (o->input.empty()) {
     *error = "no input file";
     return false;
@@ -331,6 +365,18 @@ int RunModel(const std::vector<std::string>& args) {
     std::fprintf(stderr, "bspcsg: error: %s\n%s", error.c_str(), kUsage);
     return 2;
   }
+  if (options.info) {  // OpenSCAD's --info: what the build is made of, then exit
+    std::printf("bspcsg version: %s\n", BSPCSG_VERSION);
+#if defined(__clang__)
+    std::printf("Compiler: clang %s %zubit\n", __clang_version__, sizeof(void*) * 8);
+#elif defined(__GNUC__)
+    std::printf("Compiler: GCC \"%s\" %zubit\n", __VERSION__, sizeof(void*) * 8);
+#endif
+    std::printf("Language: OpenSCAD 2021.01 semantics (grammar/README.md)\n");
+    std::printf("Geometry: exact BSP kernel (runtime/), 2D through Clipper 1\n");
+    std::printf("Hardware threads: %u\n", std::thread::hardware_concurrency());
+    return 0;
+  }
   if (options.animate == 0) return RunParsed(options);
   // --animate N: N runs with $t = i/N, each output named with its frame number; the worst exit
   // code wins and every frame is attempted.
@@ -397,6 +443,9 @@ int RunParsed(const ModelOptions& options) {
   eo.preview = !anyMesh;
   // OpenSCAD's render-time warnings (2D/3D mixing) come with mesh exports, as from its render.
   eo.renderWarnings = anyMesh;
+  eo.checkParameters = options.checkParameters;
+  eo.checkParameterRanges = options.checkParameterRanges;
+  eo.makeCommand = options.makeCommand;
   eval::EvalResult result = eval::Evaluate(sources, diags, *file, eo);
   if (!result.ok) return 1;
   if (options.hardWarnings && diags.WarningCount() > 0) {

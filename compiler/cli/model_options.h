@@ -31,6 +31,11 @@ struct ModelOptions {
   std::string colorScheme;               // --colorscheme=NAME (checked; empty: Cornfield)
   bool hardWarnings = false;             // --hardwarnings: a warning fails the build
   int animate = 0;                       // --animate N: N frames with $t = i/N (0: off)
+  bool info = false;                     // --info: print build information and exit
+  std::string makeCommand;               // -m CMD: make missing data files (OpenSCAD's -m)
+  bool checkParameters = true;           // --check-parameters=BOOL (user module calls)
+  bool checkParameterRanges = false;     // --check-parameter-ranges=BOOL (builtin sizes)
+  std::string debug;                     // --debug=WHAT: accepted, no debug output
 };
 
 // Parses the arguments of RunModel. On a usage error returns false with *error set.

@@ -724,14 +724,22 @@ void Interpreter::EvalDefaults(const std::vector<Parameter>& params, const Scope
 
 void Interpreter::BindParams(const std::vector<Parameter>& params,
                              const std::vector<Argument>& args, const ScopePtr& argScope,
-                             const ScopePtr& defScope, Scope& body, SourceLoc loc) {
+                             const ScopePtr& defScope, Scope& body, SourceLoc loc,
+                             bool checkUnknown) {
   EvalDefaults(
       params, defScope, body.caller, [](Symbol) { return true; },
       [&](Symbol name, Value v) { body.Set(name, std::move(v)); });
   // Then the arguments (MakeArgPlan). Every binding becomes a variable of the body, an
   // argument no parameter names included (g(q = 5) with function g(a) = q gives 5, warned).
   const ArgPlan& plan = PlanArgs(args, params, loc);
-  for (const auto& [where, message] : plan.warnings) Warning(where, message);
+  for (const auto& [where, message] : plan.warnings) {
+    // --check-parameters=false (module calls): 2021.01 skips these two checks.
+    const bool unknown = message.rfind("variable ", 0) == 0 &&
+                         message.size() > 27 &&
+                         message.compare(message.size() - 27, 27, " not specified as parameter") == 0;
+    if (!checkUnknown && (unknown || message == "Too many unnamed arguments supplied")) continue;
+    Warning(where, message);
+  }
   for (const ArgPlan::Bind& b : plan.binds) body.Set(b.name, Eval(*args[b.arg].value, argScope));
 }
 
@@ -1160,7 +1168,7 @@ const Node* Interpreter::UserModule(const ModuleDefStmt& def, const ScopePtr& de
   body->frame = &frame;
   body->Set(sChildren_, Value::Number(static_cast<double>(frame.childCount)));
   body->Set(sParentModules_, Value::Number(static_cast<double>(moduleStack_.size())));
-  BindParams(def.params, call.args, scope, defScope, *body, call.loc);
+  BindParams(def.params, call.args, scope, defScope, *body, call.loc, opts_.checkParameters);
   const BodyPlan& plan = Plan(def.body);
   for (const BodyPlan::Assign& a : plan.assigns) {
     ExprKind k = a.value->kind;

@@ -40,6 +40,15 @@ struct EvalOptions {
   // dimension (render_warnings.h). OpenSCAD prints them only when it renders (mesh export), not
   // for .csg export or a preview: set it with preview = false for mesh outputs.
   bool renderWarnings = false;
+  // OpenSCAD's --check-parameters: false drops the "variable x not specified as parameter" and
+  // "Too many unnamed arguments supplied" warnings of user module calls (not of functions).
+  bool checkParameters = true;
+  // OpenSCAD's --check-parameter-ranges: true warns about non-positive sizes of cube, square,
+  // sphere, circle and cylinder ("cube(size=-1, ...)").
+  bool checkParameterRanges = false;
+  // OpenSCAD's -m: a data file (import, surface, DXF) found nowhere is first made by running
+  // `makeCommand 'path'` (the path next to the script), as 2021.01 does for its dependencies.
+  std::string makeCommand;
 };
 
 struct EvalResult {

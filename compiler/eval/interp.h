@@ -229,9 +229,11 @@ class Interpreter : public BuiltinHost {
   Value CallUserBody(const front::FunctionDefStmt* def, const Closure* closure, ScopePtr defScope,
                      const std::vector<front::Argument>* args, const ScopePtr& caller,
                      front::SourceLoc loc, Symbol calleeName);
+  // checkUnknown false: no unknown-name / too-many-arguments warnings (--check-parameters).
   void BindParams(const std::vector<front::Parameter>& params,
                   const std::vector<front::Argument>& args, const ScopePtr& argScope,
-                  const ScopePtr& defScope, Scope& body, front::SourceLoc loc);
+                  const ScopePtr& defScope, Scope& body, front::SourceLoc loc,
+                  bool checkUnknown = true);
   // A function's tail call of itself (see evaluator.cpp): the site's warnings and the defaults
   // of the parameters it does not bind come once per call site.
   void BindSelfTailParams(const std::vector<front::Parameter>& params,

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <initializer_list>
 #include <optional>
@@ -282,6 +283,21 @@ const Node* Interpreter::BuiltinModule(
       const std::string& dir = sources_.Dir(loc.file);
       if (!dir.empty()) path = std::filesystem::path(dir) / path;
     }
+    if (!opts_.makeCommand.empty()) {
+      // -m CMD (OpenSCAD's make_cmd): CMD 'absolute path', quotes in the path escaped as the
+      // shell needs; then the file is looked for again.
+      std::error_code ec;
+      std::filesystem::path full = std::filesystem::absolute(path, ec);
+      std::string quoted = "'";
+      for (char ch : (ec ? path : full).string())
+        quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+      quoted += "'";
+      std::fflush(nullptr);
+      if (std::system((opts_.makeCommand + " " + quoted).c_str()) != 0)
+        Warning(loc, "-m: '" + opts_.makeCommand + " " + quoted + "' failed");
+      if (std::optional<std::string> made = sources_.FindFile(written, loc.file))
+        return std::filesystem::path(*made);
+    }
     return path;
   };
   // A data file named by a builtin (DXF, surface): located as above, must exist; recorded for
@@ -366,6 +382,8 @@ const Node* Interpreter::BuiltinModule(
       }
     }
     np.size = {s[0], s[1], s[2]};
+    if (opts_.checkParameterRanges && !(s[0] > 0 && s[1] > 0 && s[2] > 0))
+      Warning(loc, "cube(size=" + (size ? size->ToEcho() : std::string("1")) + ", ...)");
     const Value* c = p.Get("center");
     np.center = c && c->IsBool() && c->AsBool();
     return leaf(NodeKind::kCube);
@@ -380,6 +398,8 @@ const Node* Interpreter::BuiltinModule(
       r = d / 2;
     }
     np.r = r;
+    if (opts_.checkParameterRanges && !(r > 0))
+      Warning(loc, name + "(r=" + Value::Number(r).ToEcho() + ")");
     return leaf(name == "sphere" ? NodeKind::kSphere : NodeKind::kCircle);
   }
   if (name == "cylinder") {
@@ -402,6 +422,12 @@ const Node* Interpreter::BuiltinModule(
     np.h = h;
     np.r1 = r1;
     np.r2 = r2;
+    if (opts_.checkParameterRanges) {
+      if (!(h > 0)) Warning(loc, "cylinder(h=" + Value::Number(h).ToEcho() + ", ...)");
+      if (r1 < 0 || r2 < 0 || (r1 == 0 && r2 == 0))
+        Warning(loc, "cylinder(r1=" + Value::Number(r1).ToEcho() +
+                         ", r2=" + Value::Number(r2).ToEcho() + ", ...)");
+    }
     const Value* c = p.Get("center");
     np.center = c && c->IsBool() && c->AsBool();
     return leaf(NodeKind::kCylinder);
@@ -420,6 +446,8 @@ const Node* Interpreter::BuiltinModule(
       }
     }
     np.size = {s[0], s[1], 0};
+    if (opts_.checkParameterRanges && !(s[0] > 0 && s[1] > 0))
+      Warning(loc, "square(size=" + (size ? size->ToEcho() : std::string("1")) + ", ...)");
     const Value* c = p.Get("center");
     np.center = c && c->IsBool() && c->AsBool();
     return leaf(NodeKind::kSquare);

@@ -8,6 +8,7 @@ add_executable(cli2_tests
   cli2_export2d_test.cpp
   cli2_paramset_test.cpp
   cli2_openscad_flags_test.cpp
+  cli2_openscad_checks_test.cpp
   cli2_progress_test.cpp
   pty_util.h
   ${CMAKE_SOURCE_DIR}/compiler/cli/progress.cpp
