@@ -111,6 +111,54 @@ int64_t Convexity(const Params& p, int64_t dflt) {
 
 
 // A computed 2D shape (text, 2D import) as polygon() parameters: every outline one path.
+// Whether OpenSCAD 2021.01's geometry for the 3D node `n` is a PolySet rather than a Nef
+// polyhedron: primitives, polyhedra, extrusions, imports and hulls are; a group, boolean,
+// transform, colour, render or resize of a single (non-background) 3D child is what that child
+// is (2021.01 passes a lone child through); several children are unioned into a Nef; a
+// minkowski sum is a PolySet when all its operands are (measured). A singular transform flattens a PolySet silently and removes a Nef with
+// "Scaling a 3D object with 0 - removing object".
+bool IsPolySet(const Node* n) {
+  switch (n->kind) {
+    case NodeKind::kCube:
+    case NodeKind::kSphere:
+    case NodeKind::kCylinder:
+    case NodeKind::kPolyhedron:
+    case NodeKind::kLinearExtrude:
+    case NodeKind::kRotateExtrude:
+    case NodeKind::kImport:
+    case NodeKind::kHull:
+      return true;
+    case NodeKind::kRoot:
+    case NodeKind::kGroup:
+    case NodeKind::kUnion:
+    case NodeKind::kDifference:
+    case NodeKind::kIntersection:
+    case NodeKind::kMultmatrix:
+    case NodeKind::kColor:
+    case NodeKind::kRender:
+    case NodeKind::kResize: {
+      const Node* only = nullptr;
+      for (const Node* c : n->children) {
+        if (c->Background() || c->dim != 3) continue;
+        if (only) return false;
+        only = c;
+      }
+      return only && IsPolySet(only);
+    }
+    case NodeKind::kMinkowski: {
+      bool any = false;
+      for (const Node* c : n->children) {
+        if (c->Background() || c->dim != 3) continue;
+        if (!IsPolySet(c)) return false;
+        any = true;
+      }
+      return any;
+    }
+    default:
+      return false;
+  }
+}
+
 void ShapeToPolygon(const geom::Polygon2d& shape, NodeParams* np) {
   np->hasPaths = true;
   for (const geom::Outline2d& o : shape.outlines) {
@@ -240,6 +288,8 @@ const Node* Interpreter::BuiltinModule(
   // A transform node, with OpenSCAD 2021.01's two removals (GeometryEvaluator and
   // CGAL_Nef_polyhedron::transform): a matrix with NaN/inf removes its children, and a singular
   // linear part removes 3D children (they would be flat, zero-volume meshes: no solid to build).
+  // 2021.01 warns about the latter only when the children make a Nef polyhedron (IsPolySet); a
+  // PolySet it flattens silently into a zero-volume mesh, which adds nothing to any boolean.
   auto transform = [&]() {
     kids();
     bool finite = true;
@@ -256,7 +306,12 @@ const Node* Interpreter::BuiltinModule(
     } else if (det == 0 && std::any_of(children.begin(), children.end(), [](const Node* c) {
                  return c->dim == 3 && !c->Background();
                })) {
-      Warning(loc, "Scaling a 3D object with 0 - removing object");
+      const Node* only = nullptr;
+      size_t solids = 0;
+      for (const Node* c : children)
+        if (c->dim == 3 && !c->Background()) ++solids, only = c;
+      if (solids != 1 || !IsPolySet(only))
+        Warning(loc, "Scaling a 3D object with 0 - removing object");
       dropChildren([](const Node* c) { return c->dim == 3; });
     }
     return make(NodeKind::kMultmatrix);

@@ -123,5 +123,40 @@ TEST(Files, UseImportsDefinitionsOnly) {
   EXPECT_NE(r.result.filesRead[1].find("lib/util.scad"), std::string::npos);
 }
 
+// A singular transform removes its 3D children (zero volume); 2021.01 warns only when they make a
+// Nef polyhedron (several children, booleans of several), not for a PolySet it flattens
+// silently (primitives, extrusions, hulls, imports, a lone child of a group/colour/render/
+// resize, a minkowski of PolySets). Warning counts measured with openscad -o x.off.
+TEST(Dag, ZeroScaleWarnsOnlyForNefChildren) {
+  const std::string w = "warning: Scaling a 3D object with 0 - removing object";
+  for (const char* quiet :
+       {"scale([1,1,0]) cube(10);", "scale([1,1,0]) union(){cube(10);}",
+        "scale([1,1,0]) linear_extrude(3) square(4);",
+        "scale([1,1,0]) color(\"red\") translate([1,0,0]) sphere(2);",
+        "scale([1,1,0]) hull() difference(){cube(1); sphere(0.5);}",
+        "scale([1,1,0]) render() cube(1);", "scale([1,1,0]) resize([2,2,2]) cube(1);",
+        "scale([1,1,0]) minkowski() {cube(1); sphere(1); cube(2);}",
+        "scale([1,1,0]) { cube(1); %sphere(1); }",
+        "multmatrix([[1,0,0,0],[0,1,0,0],[0,0,0,0]]) cube(2);"}) {
+    auto r = RunScript(quiet);
+    ASSERT_TRUE(r.ok) << quiet;
+    EXPECT_EQ(r.diagnostics.find(w), std::string::npos) << quiet << "\n" << r.diagnostics;
+    EXPECT_TRUE(r.result.dag.Root()->children.empty() ||
+                r.result.dag.Root()->children[0]->children.empty())
+        << quiet;  // removed all the same
+  }
+  for (const char* warned :
+       {"scale([1,1,0]) difference(){cube(10); sphere(3);}",
+        "scale([1,1,0]) {cube(10); translate([20,0,0]) cube(3);}",
+        "scale([1,1,0]) intersection() {cube(1); sphere(1);}",
+        "scale([1,1,0]) render() {cube(1); translate([3,0,0]) cube(1);}",
+        "scale([1,1,0]) resize([2,2,2]) difference(){cube(1); sphere(0.5);}",
+        "scale([1,1,0]) minkowski() {difference(){cube(1); sphere(0.5);} sphere(1);}"}) {
+    auto r = RunScript(warned);
+    ASSERT_TRUE(r.ok) << warned;
+    EXPECT_NE(r.diagnostics.find(w), std::string::npos) << warned << "\n" << r.diagnostics;
+  }
+}
+
 }  // namespace
 }  // namespace bspcsg::eval
