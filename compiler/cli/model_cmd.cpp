@@ -64,7 +64,7 @@ constexpr const char* kUsage =
     "  --check-parameters=BOOL        false: no unknown-argument warnings of module calls\n"
     "  --check-parameter-ranges=BOOL  true: warn about non-positive builtin sizes (cube...)\n"
     "  -m CMD         run CMD 'FILE' for a data file (import, surface) found nowhere\n"
-    "  --info         print build information and exit; --debug=WHAT accepted (no effect)\n"
+    "  --info         print build information and exit (--debug=WHAT: no debug output)\n"
     "  --animate N    N builds with $t = i/N, each -o named with its frame: out00000.png ...\n"
     "  -j N           fold independent subtrees on N threads (default and 0: all cores); the\n"
     "                 output is the same for every N\n"

@@ -35,7 +35,7 @@ struct ModelOptions {
   std::string makeCommand;               // -m CMD: make missing data files (OpenSCAD's -m)
   bool checkParameters = true;           // --check-parameters=BOOL (user module calls)
   bool checkParameterRanges = false;     // --check-parameter-ranges=BOOL (builtin sizes)
-  std::string debug;                     // --debug=WHAT: accepted, no debug output
+  std::string debug;                     // --debug=WHAT: taken, no debug output
 };
 
 // Parses the arguments of RunModel. On a usage error returns false with *error set.

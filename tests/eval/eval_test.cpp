@@ -181,11 +181,11 @@ TEST(Echo, BinaryOperandsRightFirst) {
 }
 
 TEST(Files, ImportNeedsSupportedFormat) {
-  auto r = RunScript("import(\"model.svg\");");
+  auto r = RunScript("import(\"model.xyz\");");
   EXPECT_FALSE(r.ok);
   EXPECT_EQ(r.diagnostics,
-            "t.scad:1:1: error: import(\"model.svg\"): unsupported file format '.svg' (bspcsg "
-            "imports STL, OFF, OBJ, PLY, 3MF, AMF and DXF)\n");
+            "t.scad:1:1: error: import(\"model.xyz\"): unsupported file format '.xyz' (bspcsg "
+            "imports STL, OFF, OBJ, PLY, 3MF, AMF, DXF and SVG)\n");
 }
 
 TEST(Files, SurfaceNeedsItsFile) {  // text() and surface() are tested in tests/text2
