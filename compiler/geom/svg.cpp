@@ -8,6 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <deque>
+#include <map>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -25,6 +28,7 @@ constexpr double kStrokeScale = 10000;      // libsvg's integer grid for strokes
 constexpr double kOpenPathDistance = 0.1;   // ends farther apart: an open subpath (stroked)
 constexpr double kMinStrokeWidth = 0.01;    // thinner (or absent): libsvg's default width 1
 constexpr double kMaxStrokeCoord = 4.0e14;  // |user coordinate| a stroke accepts (Clipper range)
+constexpr size_t kMaxEntityLength = 10;     // "&#x0000020;": longer is not a reference here
 
 struct Failure {  // an error at a byte offset of the file
   size_t at;
@@ -99,7 +103,8 @@ Matrix ParseTransform(std::string_view s) {
   return m;
 }
 
-// The value of `key` in a style attribute ("a:b; c:d"), trimmed; "" when absent.
+// The value of `key` in a style attribute ("a:b; c:d"), as written (libsvg does not trim it);
+// "" when absent.
 std::string StyleValue(std::string_view style, std::string_view key) {
   std::string found;
   size_t i = 0;
@@ -114,7 +119,7 @@ std::string StyleValue(std::string_view style, std::string_view key) {
         while (!t.empty() && std::isspace(static_cast<unsigned char>(t.back()))) t.remove_suffix(1);
         return t;
       };
-      if (trim(decl.substr(0, colon)) == key) found = std::string(trim(decl.substr(colon + 1)));
+      if (trim(decl.substr(0, colon)) == key) found = std::string(decl.substr(colon + 1));
     }
     i = semi + 1;
   }
@@ -211,24 +216,75 @@ class Reader {
     return false;  // defs, clipPath, mask, marker, pattern, symbol, metadata, style, ...
   }
 
-  size_t Offset(std::string_view value) const { return size_t(value.data() - data_.data()); }
+  // An attribute's value with XML's entity and character references decoded (&amp; &lt; &gt;
+  // &quot; &apos; &#N; &#xH;), as libxml2 gives them to 2021.01; undecodable ones stay as
+  // written. A decoded value lives in decoded_; Position maps a character of it back to where
+  // it was written.
+  std::string_view Attr(const io::XmlEvent& e, std::string_view name) {
+    std::string_view raw = io::XmlAttr(e, name);
+    if (raw.find('&') == std::string_view::npos) return raw;
+    std::string out;
+    std::vector<size_t> from;  // file offset of each character of `out`
+    const size_t base = size_t(raw.data() - data_.data());
+    for (size_t i = 0; i < raw.size(); ++i) {
+      const size_t semi = raw[i] == '&' ? raw.find(';', i) : std::string_view::npos;
+      from.push_back(base + i);
+      if (semi == std::string_view::npos || semi - i > kMaxEntityLength) {
+        out += raw[i];
+        continue;
+      }
+      const std::string_view ref = raw.substr(i + 1, semi - i - 1);
+      long code = -1;
+      if (ref == "amp") code = '&';
+      else if (ref == "lt") code = '<';
+      else if (ref == "gt") code = '>';
+      else if (ref == "quot") code = '"';
+      else if (ref == "apos") code = '\'';
+      else if (ref.size() > 1 && ref[0] == '#') {
+        const bool hex = ref[1] == 'x' || ref[1] == 'X';
+        const std::string digits(ref.substr(hex ? 2 : 1));
+        char* end = nullptr;
+        code = digits.empty() ? -1 : std::strtol(digits.c_str(), &end, hex ? 16 : 10);
+        if (!end || *end != '\0') code = -1;
+      }
+      if (code < 0 || code > 0x7f) {  // not one this reader needs (path data is ASCII): kept
+        out += raw[i];
+        continue;
+      }
+      out += static_cast<char>(code);
+      i = semi;
+    }
+    from.push_back(base + raw.size());  // the end of the value
+    decoded_.push_back(std::move(out));
+    decodedAt_[decoded_.back().data()] = std::move(from);
+    return decoded_.back();
+  }
+
+  // The file offset of character `at` of an attribute value (Attr's).
+  size_t Position(std::string_view value, size_t at) const {
+    if (value.data() >= data_.data() && value.data() <= data_.data() + data_.size())
+      return size_t(value.data() - data_.data()) + at;
+    auto it = decodedAt_.find(value.data());
+    if (it == decodedAt_.end() || it->second.empty()) return 0;
+    return it->second[std::min(at, it->second.size() - 1)];
+  }
 
   template <class F>
   auto Attribute(std::string_view value, F&& parse) {
     try {
       return parse(value);
     } catch (const svg::SyntaxError& err) {
-      throw Failure{Offset(value) + err.at, err.message};
+      throw Failure{Position(value, err.at), err.message};
     }
   }
 
   Matrix Transform(const io::XmlEvent& e) {
     if (!io::XmlHas(e, "transform")) return {};
-    return Attribute(io::XmlAttr(e, "transform"), ParseTransform);
+    return Attribute(Attr(e, "transform"), ParseTransform);
   }
 
   double Num(const io::XmlEvent& e, std::string_view name) {
-    std::string_view v = io::XmlAttr(e, name);
+    std::string_view v = Attr(e, name);
     double x = 0;
     std::string unit;
     Attribute(v, [&](std::string_view s) { return svg::ParseLength(s, &x, &unit); });
@@ -253,16 +309,16 @@ class Reader {
     std::string unit;
     double v;
     if (io::XmlHas(e, "width") &&
-        Attribute(io::XmlAttr(e, "width"), [&](auto s) { return svg::ParseLength(s, &v, &unit); }))
+        Attribute(Attr(e, "width"), [&](auto s) { return svg::ParseLength(s, &v, &unit); }))
       w = Millimetres(v, unit, &wPct), hasW = true;
     if (io::XmlHas(e, "height") &&
-        Attribute(io::XmlAttr(e, "height"), [&](auto s) { return svg::ParseLength(s, &v, &unit); }))
+        Attribute(Attr(e, "height"), [&](auto s) { return svg::ParseLength(s, &v, &unit); }))
       h = Millimetres(v, unit, &hPct), hasH = true;
     std::vector<double> vb;
     if (io::XmlHas(e, "viewBox")) {
-      vb = Attribute(io::XmlAttr(e, "viewBox"), svg::ParseNumberList);
+      vb = Attribute(Attr(e, "viewBox"), svg::ParseNumberList);
       if (vb.size() != 4 || !(vb[2] > 0) || !(vb[3] > 0)) {
-        warnings_->push_back("viewBox \"" + io::Printable(io::XmlAttr(e, "viewBox"), 40) +
+        warnings_->push_back("viewBox \"" + io::Printable(Attr(e, "viewBox"), 40) +
                              "\" ignored (four numbers, positive width and height expected)");
         vb.clear();
       }
@@ -277,7 +333,7 @@ class Reader {
     sx_ = w / vb[2], sy_ = h / vb[3];
     vx_ = vb[0], vy_ = vb[1];
     // preserveAspectRatio: [defer] <align> [meet|slice]; default xMidYMid meet.
-    std::string par(io::XmlAttr(e, "preserveAspectRatio"));
+    std::string par(Attr(e, "preserveAspectRatio"));
     std::istringstream words(par);
     std::string align = "xMidYMid", mode = "meet", word;
     while (words >> word) {
@@ -329,7 +385,7 @@ class Reader {
     std::vector<std::vector<Vec2>> fill, open;
     try {
       if (n == "path") {
-        std::string_view d = io::XmlAttr(e, "d");
+        std::string_view d = Attr(e, "d");
         for (svg::Subpath& sp : Attribute(d, [&](auto s) { return svg::ParsePathData(s, &budget_); })) {
           const Vec2 a = sp.points.front(), b = sp.points.back();
           if (!sp.closed && std::hypot(a[0] - b[0], a[1] - b[1]) > kOpenPathDistance)
@@ -339,7 +395,7 @@ class Reader {
         }
       } else if (n == "polyline" || n == "polygon") {
         std::vector<Vec2> pts = Attribute(
-            io::XmlAttr(e, "points"), [&](auto s) { return svg::ParsePoints(s, &budget_); });
+            Attr(e, "points"), [&](auto s) { return svg::ParsePoints(s, &budget_); });
         if (n == "polyline")
           open.push_back(std::move(pts));
         else
@@ -363,16 +419,20 @@ class Reader {
     if (!open.empty()) {
       double width = 0;
       std::string unit;
-      std::string style(io::XmlAttr(e, "style"));
+      std::string style(Attr(e, "style"));
       std::string sw = StyleValue(style, "stroke-width");
-      if (sw.empty()) sw = std::string(io::XmlAttr(e, "stroke-width"));
+      if (sw.empty()) sw = std::string(Attr(e, "stroke-width"));
+      // libsvg: the whole value a plain number ("2px", "2 ", "2&" are unreadable: width 1).
       try {
-        if (!svg::ParseLength(sw, &width, &unit) || !(width >= kMinStrokeWidth)) width = 1;
+        if (!svg::ParseLength(sw, &width, &unit) || !unit.empty() || sw.empty() ||
+            std::isspace(static_cast<unsigned char>(sw.front())) ||
+            std::isspace(static_cast<unsigned char>(sw.back())) || !(width >= kMinStrokeWidth))
+          width = 1;
       } catch (const svg::SyntaxError&) {
-        width = 1;  // unreadable: the default
+        width = 1;
       }
       std::string cap = StyleValue(style, "stroke-linecap");
-      if (cap.empty()) cap = std::string(io::XmlAttr(e, "stroke-linecap"));
+      if (cap.empty()) cap = std::string(Attr(e, "stroke-linecap"));
       const ClipperLib::EndType end = cap == "butt"    ? ClipperLib::etOpenButt
                                       : cap == "round" ? ClipperLib::etOpenRound
                                                        : ClipperLib::etOpenSquare;
@@ -431,6 +491,8 @@ class Reader {
   std::vector<std::pair<std::string, size_t>> ignored_;  // unsupported visible kinds, counts
   svg::PointBudget budget_;
   std::vector<Polygon2d> shapes_;
+  std::deque<std::string> decoded_;                // attribute values with references decoded
+  std::map<const char*, std::vector<size_t>> decodedAt_;  // decoded value → file offsets
   std::vector<size_t> shapeAt_;  // where each shape's element starts in the file
   double height_ = 0, sx_ = 1, sy_ = 1, vx_ = 0, vy_ = 0, tx_ = 0, ty_ = 0;
 };

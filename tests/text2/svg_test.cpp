@@ -293,6 +293,22 @@ TEST(Svg, HiddenAndUnsupportedElements) {
   EXPECT_TRUE(Read(Doc("")).Empty());
 }
 
+TEST(Svg, AttributeValuesDecodeReferences) {
+  // As libxml2 hands them to 2021.01: &#32; &#x20; are blanks, &amp; is '&' ("2&" is no number:
+  // width 1, as "2px" and " 2 " in libsvg); a tab or newline written as a reference is a blank here (2021.01's path
+  // parser rejects it and draws nothing).
+  EXPECT_DOUBLE_EQ(SignedArea(Read(Doc(R"(<path d="M0 0&#32;L10 0&#x20;L10&#10;10z"/>)"))), 50);
+  for (const char* w : {"2&amp;", "2px", " 2 ", "2mm"})
+    EXPECT_DOUBLE_EQ(SignedArea(Read(Doc(std::string("<line x2=\"10\" style=\"stroke-width:") + w +
+                                         ";stroke-linecap:butt\"/>"))),
+                     10)
+        << w;
+  EXPECT_DOUBLE_EQ(SignedArea(Read(Doc(R"(<line x2="10" style="stroke-width:2.5e0;stroke-linecap:butt"/>)"))),
+                   25);
+  // An error inside a decoded value names the place in the file.
+  EXPECT_EQ(Error("<svg><path d=\"M0 0&#32;L x\"/></svg>"), "t.svg:1:26: expected a number");
+}
+
 // ---- errors and hostile files ------------------------------------------------------------------
 
 TEST(Svg, ErrorsNameFileLineAndColumn) {
