@@ -2,9 +2,10 @@
 // Elements: path (every command), rect (rx/ry), circle, ellipse, line, polyline, polygon, inside
 // svg/g/a/switch with their transforms (matrix, translate, scale, rotate about a centre, skewX,
 // skewY, lists). Closed subpaths are filled even-odd within their element, elements are
-// unioned (non-zero); open subpaths (ends more than 0.1 apart), polylines and lines are their
-// stroke outline instead (stroke-width, default 1, below 0.01 taken as 1; caps butt / round /
-// square, the default square; miter joins), whatever fill and stroke say. Curves use fixed
+// unioned (non-zero); open subpaths (ends more than 0.1 apart, and no Z earlier in the path),
+// polylines and lines are their stroke outline instead (stroke-width a plain number, default
+// 1, below 0.01 taken as 1; caps butt / round / square, the default square; miter joins),
+// whatever fill and stroke say. Attribute values decode XML's references. Curves use fixed
 // segment counts (svg_path.h), not $fn/$fa/$fs. Units: with no viewBox one user unit is 1 mm
 // and y is flipped about the height in mm; with a viewBox, width/height (px at `dpi`, pt, pc,
 // mm, cm, in; % = the viewBox size in mm; absent = the viewBox size in px) scale it, with
