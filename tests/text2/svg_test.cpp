@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -379,6 +380,48 @@ TEST(Svg, TooManyPointsIsAnError) {
   for (size_t i = 0; i < curves; ++i) d += "c1 1 1 1 1 1";
   EXPECT_EQ(Error("<svg><path d=\"" + d + "\"/></svg>"),
             "t.svg:1:15: too many points (limit kMaxSvgPoints = 2^24)");  // the d value
+}
+
+TEST(Svg, MutatedDocumentsFailCleanly) {
+  // 3000 deterministic mutations (bytes replaced, deleted, duplicated, cut) of a document using
+  // most features: every parse ends in a shape or one "t.svg:line:col: ..." error.
+  const std::string base = Doc(
+      R"x(<g transform="translate(5 5) rotate(30, 2, 2) skewX(10)"><path d="M0 0 C 10 0 10 10 20 10 )x"
+      R"x(s 5 5 10 0 Q 3 3 6 0 T 9 0 A 5 3 20 1 1 0 4 z m 30 0 h 5 v 5 H 30 V 0"/>)x"
+      R"x(<rect x="1" y="2" width="8" height="4" rx="1"/><circle cx="3" cy="3" r="2"/></g>)x"
+      R"x(<polyline points="0,0 5,5 10,0" style="stroke-width:0.5;stroke-linecap:round"/>)x"
+      R"x(<ellipse cx="50" cy="50" rx="4" ry="2"/><line x1="0" y1="0" x2="3" y2="4"/>)x",
+      R"x(width="40mm" height="30mm" viewBox="0 0 80 60" preserveAspectRatio="xMinYMax slice")x");
+  const std::string alphabet = "<>/=\"' MmLlCcAaZz0123456789.-e,()&#;x";
+  uint64_t state = 12345;
+  auto next = [&] {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<size_t>(state >> 33);
+  };
+  size_t ok = 0, failed = 0;
+  for (int round = 0; round < 3000; ++round) {
+    std::string d = base;
+    for (int k = 1 + next() % 4; k > 0; --k) {
+      const size_t at = next() % d.size();
+      switch (next() % 4) {
+        case 0: d[at] = alphabet[next() % alphabet.size()]; break;
+        case 1: d.erase(at, 1 + next() % 8); break;
+        case 2: d.insert(at, d.substr(at, 1 + next() % 16)); break;
+        default: d.resize(at); break;
+      }
+      if (d.empty()) d = "<";
+    }
+    std::vector<std::string> w;
+    Result<Polygon2d> r = ParseSvg(d, "t.svg", {}, &w);
+    if (r.Ok()) {
+      ++ok;
+    } else {
+      ++failed;
+      ASSERT_EQ(r.error.rfind("t.svg:", 0), 0u) << r.error;
+    }
+  }
+  EXPECT_GT(ok, 100u);  // the mutations do not all break the document
+  EXPECT_GT(failed, 100u);
 }
 
 // ---- import() ----------------------------------------------------------------------------------
