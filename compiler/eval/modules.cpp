@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <initializer_list>
 #include <optional>
@@ -11,6 +12,7 @@
 #include "colors.h"
 #include "geom/dxf.h"
 #include "geom/surface.h"
+#include "geom/svg.h"
 #include "geom/text.h"
 #include "interp.h"
 
@@ -23,6 +25,8 @@ namespace {
 // $fa and $fs below this are clamped by the primitives (OpenSCAD 2021.01: avoids runaway
 // fragment counts).
 constexpr double kMinFragmentSetting = 0.01;
+// import("x.svg", dpi = ...) below this warns and uses 72 (OpenSCAD 2021.01).
+constexpr double kMinSvgDpi = 0.001;
 
 // A builtin's arguments by parameter name: already resolved against its signature
 // (FindBuiltinSignature; the warnings were given then) and evaluated. An argument that is
@@ -107,6 +111,54 @@ int64_t Convexity(const Params& p, int64_t dflt) {
 
 
 // A computed 2D shape (text, 2D import) as polygon() parameters: every outline one path.
+// Whether OpenSCAD 2021.01's geometry for the 3D node `n` is a PolySet rather than a Nef
+// polyhedron: primitives, polyhedra, extrusions, imports and hulls are; a group, boolean,
+// transform, colour, render or resize of a single (non-background) 3D child is what that child
+// is (2021.01 passes a lone child through); several children are unioned into a Nef; a
+// minkowski sum is a PolySet when all its operands are (measured). A singular transform flattens a PolySet silently and removes a Nef with
+// "Scaling a 3D object with 0 - removing object".
+bool IsPolySet(const Node* n) {
+  switch (n->kind) {
+    case NodeKind::kCube:
+    case NodeKind::kSphere:
+    case NodeKind::kCylinder:
+    case NodeKind::kPolyhedron:
+    case NodeKind::kLinearExtrude:
+    case NodeKind::kRotateExtrude:
+    case NodeKind::kImport:
+    case NodeKind::kHull:
+      return true;
+    case NodeKind::kRoot:
+    case NodeKind::kGroup:
+    case NodeKind::kUnion:
+    case NodeKind::kDifference:
+    case NodeKind::kIntersection:
+    case NodeKind::kMultmatrix:
+    case NodeKind::kColor:
+    case NodeKind::kRender:
+    case NodeKind::kResize: {
+      const Node* only = nullptr;
+      for (const Node* c : n->children) {
+        if (c->Background() || c->dim != 3) continue;
+        if (only) return false;
+        only = c;
+      }
+      return only && IsPolySet(only);
+    }
+    case NodeKind::kMinkowski: {
+      bool any = false;
+      for (const Node* c : n->children) {
+        if (c->Background() || c->dim != 3) continue;
+        if (!IsPolySet(c)) return false;
+        any = true;
+      }
+      return any;
+    }
+    default:
+      return false;
+  }
+}
+
 void ShapeToPolygon(const geom::Polygon2d& shape, NodeParams* np) {
   np->hasPaths = true;
   for (const geom::Outline2d& o : shape.outlines) {
@@ -236,6 +288,8 @@ const Node* Interpreter::BuiltinModule(
   // A transform node, with OpenSCAD 2021.01's two removals (GeometryEvaluator and
   // CGAL_Nef_polyhedron::transform): a matrix with NaN/inf removes its children, and a singular
   // linear part removes 3D children (they would be flat, zero-volume meshes: no solid to build).
+  // 2021.01 warns about the latter only when the children make a Nef polyhedron (IsPolySet); a
+  // PolySet it flattens silently into a zero-volume mesh, which adds nothing to any boolean.
   auto transform = [&]() {
     kids();
     bool finite = true;
@@ -252,7 +306,12 @@ const Node* Interpreter::BuiltinModule(
     } else if (det == 0 && std::any_of(children.begin(), children.end(), [](const Node* c) {
                  return c->dim == 3 && !c->Background();
                })) {
-      Warning(loc, "Scaling a 3D object with 0 - removing object");
+      const Node* only = nullptr;
+      size_t solids = 0;
+      for (const Node* c : children)
+        if (c->dim == 3 && !c->Background()) ++solids, only = c;
+      if (solids != 1 || !IsPolySet(only))
+        Warning(loc, "Scaling a 3D object with 0 - removing object");
       dropChildren([](const Node* c) { return c->dim == 3; });
     }
     return make(NodeKind::kMultmatrix);
@@ -278,6 +337,21 @@ const Node* Interpreter::BuiltinModule(
     if (path.is_relative() && loc.file != kNoFile) {
       const std::string& dir = sources_.Dir(loc.file);
       if (!dir.empty()) path = std::filesystem::path(dir) / path;
+    }
+    if (!opts_.makeCommand.empty()) {
+      // -m CMD (OpenSCAD's make_cmd): CMD 'absolute path', quotes in the path escaped as the
+      // shell needs; then the file is looked for again.
+      std::error_code ec;
+      std::filesystem::path full = std::filesystem::absolute(path, ec);
+      std::string quoted = "'";
+      for (char ch : (ec ? path : full).string())
+        quoted += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+      quoted += "'";
+      std::fflush(nullptr);
+      if (std::system((opts_.makeCommand + " " + quoted).c_str()) != 0)
+        Warning(loc, "-m: '" + opts_.makeCommand + " " + quoted + "' failed");
+      if (std::optional<std::string> made = sources_.FindFile(written, loc.file))
+        return std::filesystem::path(*made);
     }
     return path;
   };
@@ -363,6 +437,8 @@ const Node* Interpreter::BuiltinModule(
       }
     }
     np.size = {s[0], s[1], s[2]};
+    if (opts_.checkParameterRanges && !(s[0] > 0 && s[1] > 0 && s[2] > 0))
+      Warning(loc, "cube(size=" + (size ? size->ToEcho() : std::string("1")) + ", ...)");
     const Value* c = p.Get("center");
     np.center = c && c->IsBool() && c->AsBool();
     return leaf(NodeKind::kCube);
@@ -377,6 +453,8 @@ const Node* Interpreter::BuiltinModule(
       r = d / 2;
     }
     np.r = r;
+    if (opts_.checkParameterRanges && !(r > 0))
+      Warning(loc, name + "(r=" + Value::Number(r).ToEcho() + ")");
     return leaf(name == "sphere" ? NodeKind::kSphere : NodeKind::kCircle);
   }
   if (name == "cylinder") {
@@ -399,6 +477,12 @@ const Node* Interpreter::BuiltinModule(
     np.h = h;
     np.r1 = r1;
     np.r2 = r2;
+    if (opts_.checkParameterRanges) {
+      if (!(h > 0)) Warning(loc, "cylinder(h=" + Value::Number(h).ToEcho() + ", ...)");
+      if (r1 < 0 || r2 < 0 || (r1 == 0 && r2 == 0))
+        Warning(loc, "cylinder(r1=" + Value::Number(r1).ToEcho() +
+                         ", r2=" + Value::Number(r2).ToEcho() + ", ...)");
+    }
     const Value* c = p.Get("center");
     np.center = c && c->IsBool() && c->AsBool();
     return leaf(NodeKind::kCylinder);
@@ -417,6 +501,8 @@ const Node* Interpreter::BuiltinModule(
       }
     }
     np.size = {s[0], s[1], 0};
+    if (opts_.checkParameterRanges && !(s[0] > 0 && s[1] > 0))
+      Warning(loc, "square(size=" + (size ? size->ToEcho() : std::string("1")) + ", ...)");
     const Value* c = p.Get("center");
     np.center = c && c->IsBool() && c->AsBool();
     return leaf(NodeKind::kSquare);
@@ -760,10 +846,44 @@ const Node* Interpreter::BuiltinModule(
       opt.fp = {np.frag.fn, np.frag.fs, np.frag.fa};
       return dxfNode("import", written, opt, NodeText(shown));
     }
+    if (ext == ".svg") {
+      // 2D: read now (OpenSCAD 2021.01: dpi below 0.001 warns and is 72), a polygon node
+      // printed as OpenSCAD's import(...) line with center and dpi.
+      geom::SvgOptions opt;
+      double dpi;
+      if (Num(p.Get("dpi"), &dpi)) {
+        if (dpi >= kMinSvgDpi)
+          opt.dpi = dpi;
+        else
+          Warning(loc, "Invalid dpi value giving, using default of 72 dpi. Value must be "
+                       "positive and >= 0.001");
+      }
+      const Value* c = p.Get("center");
+      opt.center = c && c->IsBool() && c->AsBool();
+      np.fileAsWritten = written;
+      Node shown;
+      shown.kind = NodeKind::kImport;
+      shown.params = np;
+      std::string text = NodeText(shown);
+      const size_t at = text.find(", scale = ");
+      if (at != std::string::npos)
+        text.insert(at, std::string(", center = ") + (opt.center ? "true" : "false") +
+                            ", dpi = " + CsgNumber(opt.dpi));
+      std::filesystem::path path = dataFile("import", written);
+      std::vector<std::string> warnings;
+      geom::Result<geom::Polygon2d> shape = geom::ReadSvg(path.string(), opt, &warnings);
+      if (!shape.Ok()) Fail(loc, "import(\"" + written + "\"): " + shape.error);
+      for (const std::string& w : warnings) Warning(loc, "import(\"" + written + "\"): " + w);
+      NodeParams poly;
+      poly.csgText = std::move(text);
+      if (shape.value.Empty()) return dag.Make(NodeKind::kGroup, std::move(poly), {}, kFlagNone, 0, loc);
+      ShapeToPolygon(shape.value, &poly);
+      return dag.Make(NodeKind::kPolygon, std::move(poly), {}, kFlagNone, 0, loc);
+    }
     if (ext != ".stl" && ext != ".off" && ext != ".obj" && ext != ".ply" && ext != ".3mf" &&
         ext != ".amf")
       Fail(loc, "import(\"" + written + "\"): unsupported file format '" + ext +
-                    "' (bspcsg imports STL, OFF, OBJ, PLY, 3MF, AMF and DXF)");
+                    "' (bspcsg imports STL, OFF, OBJ, PLY, 3MF, AMF, DXF and SVG)");
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
       Fail(loc, "import(\"" + written + "\"): cannot open file '" + path.string() + "'");

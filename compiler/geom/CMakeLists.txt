@@ -22,9 +22,12 @@ add_library(bspcsg_geom
   font_api.cpp
   surface.cpp
   dxf.cpp
+  svg_path.cpp
+  svg.cpp
 )
 target_include_directories(bspcsg_geom
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>)
-target_link_libraries(bspcsg_geom PUBLIC bspcsg_runtime PRIVATE PkgConfig::POLYCLIPPING
+# svg.cpp reads its XML with io's scanner (io/xml_scan.h).
+target_link_libraries(bspcsg_geom PUBLIC bspcsg_runtime PRIVATE bspcsg_io PkgConfig::POLYCLIPPING
                       Boost::headers ${CMAKE_DL_LIBS})
 target_include_directories(bspcsg_geom PRIVATE ${FONTS_INCLUDE_DIRS})
