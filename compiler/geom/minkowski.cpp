@@ -92,8 +92,31 @@ std::vector<std::vector<uint32_t>> ConvexPatches(const TriMesh& t) {
     // Convex (or straight) at b, on the way a → b → c, seen along n.
     auto convexAt = [&](uint32_t a, uint32_t b, uint32_t c) {
       Vec3 u = sub(t.vertices[b], t.vertices[a]), w = sub(t.vertices[c], t.vertices[b]);
-      // reflex by at most tol: c within tol of the line through a and b
+      const double turn = dot(cross(u, w), n);
+      if (turn >= 0) return true;
+      // Reflex by at most tol: c within tol of the line through a and b, and ahead of b. (A c
+      // just behind b turns the loop back on itself: a hook of a grid step that let the loop go
+      // on around a hole, and the piece's hull filled part of it.)
+      return turn >= -tol * std::sqrt(dot(u, u)) && dot(u, w) > 0;
+    };
+    // r on the inner side of the line p → q, or within tol of it.
+    auto inner = [&](uint32_t p, uint32_t q, uint32_t r) {
+      const Vec3 u = sub(t.vertices[q], t.vertices[p]), w = sub(t.vertices[r], t.vertices[p]);
       return dot(cross(u, w), n) >= -tol * std::sqrt(dot(u, u));
+    };
+    // The loop with c between loop[i] and loop[i + 1] is convex within tol: c inside every
+    // other edge's line, every vertex inside the two new edges' lines. (The three corners
+    // alone do not show it where a sliver makes an edge a grid step long: its direction is
+    // noise, and the loop turned back on itself around a hole.)
+    auto convexWith = [&](size_t i, uint32_t c) {
+      const size_t k = loop.size();
+      const uint32_t a = loop[i], b = loop[(i + 1) % k];
+      for (size_t j = 0; j < k; ++j) {
+        const uint32_t p = loop[j], q = loop[(j + 1) % k];
+        if (j != i && !inner(p, q, c)) return false;
+        if (p != a && p != b && (!inner(a, c, p) || !inner(c, b, p))) return false;
+      }
+      return true;
     };
     bool grew = normal[seed][0] != 0 || normal[seed][1] != 0 || normal[seed][2] != 0;
     while (grew) {
@@ -109,7 +132,9 @@ std::vector<std::vector<uint32_t>> ConvexPatches(const TriMesh& t) {
           continue;
         const uint32_t before = loop[(i + loop.size() - 1) % loop.size()];
         const uint32_t after = loop[(i + 2) % loop.size()];
-        if (!convexAt(before, a, c) || !convexAt(a, c, b) || !convexAt(c, b, after)) continue;
+        if (!convexAt(before, a, c) || !convexAt(a, c, b) || !convexAt(c, b, after) ||
+            !convexWith(i, c))
+          continue;
         loop.insert(loop.begin() + long(i) + 1, c);
         used[it->second] = true;
         grew = true;
