@@ -218,13 +218,13 @@ int RunBoolean(const std::vector<std::string>& args) {
   Kernel kernel(BoundsOf(inputs), kernelOptions);
   std::vector<Solid> solids;
   if (!BuildSolids(kernel, inputs, &solids)) return 1;
-  double tBuild = Seconds(t0);
 
   t0 = std::chrono::steady_clock::now();
   // Balanced: pairwise rounds keep both operands of each merge about the same size. Union,
   // intersection and xor are associative and commutative; difference is A − (B ∪ C ∪ …).
-  // The result is only meshed: its tree is merged only for --stats' sizes (or ToMesh's fallback).
-  const ResultTree last = stats ? ResultTree::kMerged : ResultTree::kOnDemand;
+  // The result is only meshed: its tree is merged only for --stats' sizes (after the output is
+  // written, so --stats does not change it) or ToMesh's fallback.
+  const ResultTree last = ResultTree::kOnDemand;
   auto balanced = [&](Op o, std::vector<Solid> v, ResultTree lastTree) {
     while (v.size() > 1) {
       std::vector<Solid> next;
@@ -246,7 +246,6 @@ int RunBoolean(const std::vector<std::string>& args) {
                                            ResultTree::kMerged),
                                   last))
           : balanced(op, solids, last);
-  double tMerge = Seconds(t0);
 
   t0 = std::chrono::steady_clock::now();
   TriMesh mesh = kernel.ToMesh(result);
@@ -280,7 +279,8 @@ int RunBoolean(const std::vector<std::string>& args) {
     std::fprintf(stderr,
                  "bspcsg: stats: kernel: %llu merge calls, %llu LP calls (%llu witness hits, "
                  "%llu solves), %llu pruned regions, %llu uncertified, %llu exact fallbacks, "
-                 "%llu fragments, %zu distinct nodes, %zu planes, grid step 2^%d\n",
+                 "%llu fragments, %llu trees built inside an overlap box, %zu distinct nodes, "
+                 "%zu planes, grid step 2^%d\n",
                  static_cast<unsigned long long>(k.mergeCalls),
                  static_cast<unsigned long long>(k.lpCalls),
                  static_cast<unsigned long long>(k.lpWitnessHits),
@@ -288,14 +288,16 @@ int RunBoolean(const std::vector<std::string>& args) {
                  static_cast<unsigned long long>(k.prunedRegions),
                  static_cast<unsigned long long>(k.uncertified),
                  static_cast<unsigned long long>(k.exactFallbacks),
-                 static_cast<unsigned long long>(k.fragments), kernel.DistinctNodes(),
+                 static_cast<unsigned long long>(k.fragments),
+                 static_cast<unsigned long long>(k.boxBuilds), kernel.DistinctNodes(),
                  kernel.PlaneCount(), kernel.GridExponent());
     std::fprintf(stderr, "bspcsg: stats: output: %zu triangles, %zu vertices\n",
                  mesh.triangles.size(), mesh.vertices.size());
     std::fprintf(stderr,
                  "bspcsg: stats: time: read %.3f s, build %.3f s, merge %.3f s, boundary %.3f s, "
                  "mesh %.3f s, write %.3f s, total %.3f s\n",
-                 tRead, tBuild, tMerge, k.secondsBoundary, tMesh, tWrite, Seconds(start));
+                 tRead, k.secondsBuild, k.secondsMerge, k.secondsBoundary, tMesh, tWrite,
+                 Seconds(start));
   }
   return 0;
 }

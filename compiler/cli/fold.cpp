@@ -181,7 +181,7 @@ void AddKernelStats(const KernelStats& s, KernelStats* t) {
   t->mergeCalls += s.mergeCalls, t->lpCalls += s.lpCalls, t->lpWitnessHits += s.lpWitnessHits;
   t->lpSolves += s.lpSolves, t->prunedRegions += s.prunedRegions, t->uncertified += s.uncertified;
   t->exactFallbacks += s.exactFallbacks, t->fragments += s.fragments;
-  t->separatedBooleans += s.separatedBooleans;
+  t->separatedBooleans += s.separatedBooleans, t->boxBuilds += s.boxBuilds;
   t->secondsBuild += s.secondsBuild, t->secondsMerge += s.secondsMerge;
   t->secondsBoundary += s.secondsBoundary, t->secondsMesh += s.secondsMesh;
 }

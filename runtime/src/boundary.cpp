@@ -84,21 +84,26 @@ struct Clipper {
 
 void ClipBoundary(Core& core, const std::vector<Poly>& faces, NodeId other, OpTable op,
                   bool facesAreA, std::vector<Poly>* out, const double* otherLo,
-                  const double* otherHi) {
+                  const double* otherHi, const BoxedTree* boxed) {
   Clipper c{core, op, facesAreA, out};
   const Fate away = c.AtLeaf(kOut, kOut);  // a face where the other solid is not
   for (const Poly& f : faces) {
-    bool apart = false;
-    if (otherLo) {  // the face's box misses the other solid's box (by a margin, so exactly)
+    bool apart = false, within = boxed != nullptr;
+    if (otherLo || boxed) {  // the face's box against the other's (by a margin, so exactly)
       double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
       for (VertexId v : f.v) {
         const double* x = core.verts.Exact(v).rounded;
         for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], x[k]), hi[k] = std::max(hi[k], x[k]);
       }
-      for (int k = 0; k < 3; ++k)
-        apart |= hi[k] < otherLo[k] - kBoxMargin || lo[k] > otherHi[k] + kBoxMargin;
+      for (int k = 0; k < 3; ++k) {
+        if (otherLo) apart |= hi[k] < otherLo[k] - kBoxMargin || lo[k] > otherHi[k] + kBoxMargin;
+        if (boxed)
+          within = within && lo[k] > double(boxed->lo[k]) + kBoxMargin &&
+                   hi[k] < double(boxed->hi[k]) - kBoxMargin;
+      }
     }
-    Fate fate = apart ? away : c.Clip(f, other, other);
+    const NodeId start = within ? boxed->inner : other;
+    Fate fate = apart ? away : c.Clip(f, start, start);
     if (fate == Fate::kKeep || fate == Fate::kKeepFlipped) c.Emit(Poly(f), fate);
   }
 }
@@ -114,7 +119,8 @@ bool BoundaryMatchesTree(Core& core, const std::vector<Poly>& faces, NodeId root
   return true;
 }
 
-bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId root) {
+bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId root,
+                        const int64_t* lo, const int64_t* hi) {
   for (const Poly& f : faces) {
     // 3 × the centroid of the first three vertices, when they are grid points: an integer
     // point (|x| < 3 · 2^25) on the face, exact against any plane in 128 bits.
@@ -124,6 +130,10 @@ bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId
     if (!A.isGrid || !B.isGrid || !C.isGrid) continue;
     exact::Int128 p[3];
     for (int k = 0; k < 3; ++k) p[k] = exact::Int128(A.grid[k]) + B.grid[k] + C.grid[k];
+    bool inBox = true;
+    for (int k = 0; lo && k < 3; ++k)
+      inBox = inBox && p[k] > 3 * exact::Int128(lo[k]) && p[k] < 3 * exact::Int128(hi[k]);
+    if (!inBox) continue;
     const double pf[3] = {double(p[0]), double(p[1]), double(p[2])};  // exact: |p| < 2^27
     NodeId nf = root, nb = root;
     bool known = true;

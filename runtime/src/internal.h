@@ -122,9 +122,15 @@ bool DescendTwoSided(Core& core, Poly f, NodeId nf, NodeId nb, Leaf& leaf) {
 // Fragments of ∂A kept in ∂(A op B) (asA) or of ∂B (B's faces, classified in A's tree).
 // With the other solid's box (grid units, from rounded vertex coordinates), faces whose box
 // misses it are decided without descending its tree.
+// A tree that is `inner` inside the box lo..hi (grid units) and OUT outside it, as six box
+// nodes over `inner`: a face well inside the box starts its descent at `inner`.
+struct BoxedTree {
+  NodeId inner;
+  int64_t lo[3], hi[3];
+};
 void ClipBoundary(Core& core, const std::vector<Poly>& faces, NodeId other, OpTable op,
                   bool facesAreA, std::vector<Poly>* out, const double* otherLo = nullptr,
-                  const double* otherHi = nullptr);
+                  const double* otherHi = nullptr, const BoxedTree* boxed = nullptr);
 
 // Margin (grid units) for deciding from rounded coordinates that boxes miss each other: far
 // above a correctly rounded coordinate's error (< 2^-27 at |x| < 2^25).
@@ -133,8 +139,10 @@ constexpr double kBoxMargin = 1e-3;
 // True when every piece of every face separates OUT (in front) from IN (behind) in `root`:
 // the faces are the tree's boundary, as booleans assume. False for a self-intersecting input.
 bool BoundaryMatchesTree(Core& core, const std::vector<Poly>& faces, NodeId root);
-// The cheap version: one point per face (its first three vertices' centroid), O(depth) each.
-bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId root);
+// The cheap version: one point per face (its first three vertices' centroid), O(depth) each;
+// with a box (grid units), only the faces whose point lies strictly inside it.
+bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId root,
+                        const int64_t* lo = nullptr, const int64_t* hi = nullptr);
 
 // The boundary of the IN cells of `root` from the tree alone (extract.cpp): always closed;
 // the fallback when the incremental boundary does not assemble to a closed mesh. Materials

@@ -38,15 +38,24 @@ struct Solid::Boundary {
   }
 };
 
-// A merge left for later by Boolean(..., ResultTree::kOnDemand): the operands' trees and boxes,
-// and the merged root once TreeOf did it.
+// Work on a solid's tree left for later; TreeOf does it once, when the tree is first needed.
+//  kBuild: FromMesh's build of a clean mesh. A boolean whose result is only meshed clips the
+//          other operand against a tree of this solid built only inside the operands' common
+//          box (Kernel::Boolean), so the full tree is often never built.
+//  kMerge: Boolean(..., ResultTree::kOnDemand)'s merge of its operands' trees.
+//  kJoin:  the node (plane, A, B) of two operands an axis plane separates.
 struct Solid::Pending {
-  OpTable table;
-  NodeId a, b;
-  bool haveBoxes;
-  double loA[3], hiA[3], loB[3], hiB[3];
-  bool merged = false;
+  enum class Kind : uint8_t { kBuild, kMerge, kJoin };
+  Kind kind = Kind::kMerge;
+  bool done = false;
   NodeId root = kOut;
+  // kBuild: the solid's own boundary; the full build's check may replace its faces in place.
+  std::shared_ptr<Solid::Boundary> boundary;
+  // kMerge, kJoin: the operands (their own pending work is done first).
+  std::shared_ptr<const Solid> a, b;
+  OpTable table;         // kMerge
+  HalfSpace plane = 0;  // kJoin: A lies behind it when aBelow
+  bool aBelow = true;
 };
 
 struct Kernel::Impl {
@@ -498,15 +507,29 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
   if (polys.empty()) return fail(Status::kEmptyMesh, "mesh has no faces with area");
   Solid s;
   auto boundary = std::make_shared<Solid::Boundary>();
-  boundary->faces = polys;
   boundary->bounded = true;
+  if (!snapChanged) {
+    // A clean mesh: its tree is built when first needed (TreeOf), or only in part by a boolean
+    // whose result is only meshed.
+    boundary->faces = std::move(polys);
+    boundary->SetBox(core);
+    auto pending = std::make_shared<Solid::Pending>();
+    pending->kind = Solid::Pending::Kind::kBuild;
+    pending->boundary = boundary;
+    s.pending_ = std::move(pending);
+    s.boundary_ = std::move(boundary);
+    *out = s;
+    impl_->stats.secondsBuild += Now() - t0;
+    return Status::kOk;
+  }
+  boundary->faces = polys;
   s.root_ = BuildBsp(core, std::move(polys), impl_->options.heuristic, impl_->options.seed);
   auto matches = [&] {
     return CentroidsMatchTree(core, boundary->faces, s.root_) &&
-           (!snapChanged || BoundaryMatchesTree(core, boundary->faces, s.root_));
+           BoundaryMatchesTree(core, boundary->faces, s.root_);
   };
   bool ok = matches();
-  if (!ok && snapChanged) {
+  if (!ok) {
     // Snapping crumpled faces across each other's planes. Build again, consuming the pieces
     // within kSplinterSteps of a face plane at its node: split on later, they label large
     // cells wrongly (a slab through the whole model, measured).
@@ -540,11 +563,9 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
     }
   }
   if (!ok) {
-    // The mesh self-intersects (as given, or once snapped): the tree is still a solid, but the
-    // faces are not its boundary. Booleans need them to be: take the tree's own. The full check
-    // (every piece of every face) costs about a third of a build, so it runs only when snapping
-    // changed the mesh; otherwise one point per face is tested, and whatever that misses is
-    // caught by ToMesh's own fallback.
+    // The mesh self-intersects once snapped: the tree is still a solid, but the faces are not
+    // its boundary. Booleans need them to be: take the tree's own. (A clean mesh gets the
+    // cheaper check of one point per face, in BuildChecked.)
     boundary->faces = ExtractBoundary(core, s.root_, boundary->faces);
     ++impl_->stats.boundaryFallbacks;
   }
@@ -579,16 +600,25 @@ bool SeparatingPlane(const double loA[3], const double hiA[3], const double loB[
 // or OUT for the four ops. Only inside O does the merge run, its region starting as the box
 // O, so neither tree is copied into the other's empty space far from the overlap (a row of
 // overlapping parts cost a merge over every cell of the other half's outside before).
+// O = [max(lo), min(hi)] per axis, widened to integers by a margin and kept within the
+// kernel's bounds; false when the boxes (nearly) miss each other on an axis.
+bool OverlapBox(const int64_t kLo[3], const int64_t kHi[3], const double loA[3],
+                const double hiA[3], const double loB[3], const double hiB[3], int64_t lo[3],
+                int64_t hi[3]) {
+  for (int k = 0; k < 3; ++k) {
+    lo[k] = std::max(kLo[k], int64_t(std::floor(std::max(loA[k], loB[k]) - kBoxMargin)));
+    hi[k] = std::min(kHi[k], int64_t(std::ceil(std::min(hiA[k], hiB[k]) + kBoxMargin)));
+    if (hi[k] - lo[k] < 2) return false;
+  }
+  return true;
+}
+
 NodeId MergeInOverlap(Core& core, const int64_t kLo[3], const int64_t kHi[3], OpTable t, NodeId a,
                       NodeId b, const double loA[3], const double hiA[3], const double loB[3],
                       const double hiB[3], KernelStats* stats) {
   int64_t lo[3], hi[3];
-  for (int k = 0; k < 3; ++k) {
-    lo[k] = std::max(kLo[k], int64_t(std::floor(std::max(loA[k], loB[k]) - kBoxMargin)));
-    hi[k] = std::min(kHi[k], int64_t(std::ceil(std::min(hiA[k], hiB[k]) + kBoxMargin)));
-    if (hi[k] - lo[k] < 2)  // (nearly) apart: plain
-      return MergeTrees(core, a, b, t, stats, nullptr, nullptr, Copies::kShare);
-  }
+  if (!OverlapBox(kLo, kHi, loA, hiA, loB, hiB, lo, hi))  // (nearly) apart: plain
+    return MergeTrees(core, a, b, t, stats, nullptr, nullptr, Copies::kShare);
   std::array<HalfSpace, 6> box;
   double center[3];
   BoxPlanes(core.planes, lo, hi, &box, center);
@@ -611,9 +641,98 @@ NodeId MergeInOverlap(Core& core, const int64_t kLo[3], const int64_t kHi[3], Op
 }
 }  // namespace
 
+namespace {
+bool HasBox(const Solid::Boundary* b) { return b && b->bounded && b->boxed; }
+
+// The tree of a mesh solid's faces, checked against them: one point per face must lie between
+// OUT in front and IN behind. Where it does not (the mesh self-intersects), the faces are
+// replaced in place by the tree's own boundary.
+NodeId BuildChecked(Kernel::Impl& k, Solid::Boundary* boundary) {
+  double t0 = Now();
+  Core& core = k.core;
+  NodeId root = BuildBsp(core, boundary->faces, k.options.heuristic, k.options.seed);
+  if (!CentroidsMatchTree(core, boundary->faces, root)) {
+    boundary->faces = ExtractBoundary(core, root, boundary->faces);
+    boundary->SetBox(core);
+    ++k.stats.boundaryFallbacks;
+  }
+  k.stats.secondsBuild += Now() - t0;
+  return root;
+}
+
+// A tree of the solid with boundary `faces` inside the box lo..hi only (OUT outside it): the
+// six box planes on top, then the autopartition of the faces' pieces inside the box. The
+// other operand's boundary lies in the box where it meets this solid, so it is clipped against
+// this tree exactly as against the whole one. False (no tree) when no face reaches into the
+// box (the box is then all inside or all outside: only the whole tree knows) or when a face's
+// centroid inside the box disagrees with the tree (a self-intersecting mesh).
+bool BuildInBox(Kernel::Impl& k, const std::vector<Poly>& faces, const int64_t lo[3],
+                const int64_t hi[3], NodeId* out, BoxedTree* boxed) {
+  double t0 = Now();
+  Core& core = k.core;
+  std::array<HalfSpace, 6> box;
+  double center[3];
+  BoxPlanes(core.planes, lo, hi, &box, center);
+  std::vector<Poly> pieces;
+  Poly piece, back, front;
+  for (const Poly& f : faces) {
+    // A face a grid step clear of the box is skipped (positions within far less than a step
+    // of the exact ones); the others are clipped to it exactly.
+    bool apart = false, within = true;
+    for (int a = 0; a < 3 && !apart; ++a) {
+      double fl = INFINITY, fh = -INFINITY;
+      for (VertexId v : f.v) {
+        const double x = core.verts.Get(v).x[a];
+        fl = std::min(fl, x), fh = std::max(fh, x);
+      }
+      apart = fh < double(lo[a]) - 1 || fl > double(hi[a]) + 1;
+      within = within && fl > double(lo[a]) + 1 && fh < double(hi[a]) - 1;
+    }
+    if (apart) continue;
+    if (within) {
+      pieces.push_back(f);
+      continue;
+    }
+    piece = f;
+    bool inside = true;
+    for (HalfSpace h : box) {  // behind every box plane is inside
+      const PolySide side = SplitPoly(piece, h, core.verts, &back, &front);
+      if (side == PolySide::kFront) {
+        inside = false;
+        break;
+      }
+      if (side == PolySide::kSpanning) std::swap(piece, back);
+    }
+    if (inside) pieces.push_back(piece);
+  }
+  bool ok = !pieces.empty();
+  if (ok) {
+    NodeId root = BuildBsp(core, std::move(pieces), k.options.heuristic, k.options.seed);
+    boxed->inner = root;
+    for (int a = 0; a < 3; ++a) boxed->lo[a] = lo[a], boxed->hi[a] = hi[a];
+    for (int a = 2; a >= 0; --a) {
+      root = core.nodes.MakeNode(box[2 * a], root, kOut);
+      root = core.nodes.MakeNode(box[2 * a + 1], root, kOut);
+    }
+    ok = CentroidsMatchTree(core, faces, root, lo, hi);
+    if (ok) *out = root, ++k.stats.boxBuilds;
+  }
+  k.stats.secondsBuild += Now() - t0;
+  return ok;
+}
+}  // namespace
+
 Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b, ResultTree tree) {
   Core& core = impl_->core;
-  const NodeId rootA = TreeOf(a), rootB = TreeOf(b);
+  using Kind = Solid::Pending::Kind;
+  // An operand whose build is pending stays unbuilt when the result is only meshed (below).
+  auto unbuilt = [&](const Solid& s) {
+    return tree == ResultTree::kOnDemand && s.pending_ && !s.pending_->done &&
+           s.pending_->kind == Kind::kBuild;
+  };
+  const bool lazyA = unbuilt(a), lazyB = unbuilt(b);
+  constexpr NodeId kNotBuilt = ~NodeId(0);  // not a leaf: an unbuilt solid has faces
+  const NodeId rootA = lazyA ? kNotBuilt : TreeOf(a), rootB = lazyB ? kNotBuilt : TreeOf(b);
   OpTable t = TableOf(op);
   double t0 = Now();
   Solid r;
@@ -625,9 +744,8 @@ Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b, ResultTree tree) {
   int axis = 0;
   int64_t c = 0;
   bool aBelow = true;
-  const bool haveBoxes = !IsLeaf(rootA) && !IsLeaf(rootB) && a.boundary_ &&
-                         a.boundary_->bounded && a.boundary_->boxed && b.boundary_ &&
-                         b.boundary_->bounded && b.boundary_->boxed;
+  const bool haveBoxes =
+      !IsLeaf(rootA) && !IsLeaf(rootB) && HasBox(a.boundary_.get()) && HasBox(b.boundary_.get());
   const double* loA = haveBoxes ? a.boundary_->lo : nullptr;
   const double* hiA = haveBoxes ? a.boundary_->hi : nullptr;
   const double* loB = haveBoxes ? b.boundary_->lo : nullptr;
@@ -644,7 +762,15 @@ Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b, ResultTree tree) {
     int64_t n[3] = {0, 0, 0};
     n[axis] = 1;
     HalfSpace h = core.planes.Intern(n, -exact::Int128(c));  // x_axis <= c
-    r.root_ = core.nodes.MakeNode(h, aBelow ? rootA : rootB, aBelow ? rootB : rootA);
+    if (lazyA || lazyB) {
+      auto pending = std::make_shared<Solid::Pending>();
+      pending->kind = Kind::kJoin;
+      pending->a = std::make_shared<const Solid>(a), pending->b = std::make_shared<const Solid>(b);
+      pending->plane = h, pending->aBelow = aBelow;
+      r.pending_ = std::move(pending);
+    } else {
+      r.root_ = core.nodes.MakeNode(h, aBelow ? rootA : rootB, aBelow ? rootB : rootA);
+    }
     boundary->faces.reserve(fa.size() + fb.size());
     boundary->faces.insert(boundary->faces.end(), fa.begin(), fa.end());
     boundary->faces.insert(boundary->faces.end(), fb.begin(), fb.end());
@@ -655,12 +781,26 @@ Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b, ResultTree tree) {
     impl_->stats.secondsMerge += Now() - t0;
     return r;
   }
-  auto pending = std::make_shared<Solid::Pending>();
-  pending->table = t, pending->a = rootA, pending->b = rootB, pending->haveBoxes = haveBoxes;
-  for (int k = 0; haveBoxes && k < 3; ++k) {
-    pending->loA[k] = loA[k], pending->hiA[k] = hiA[k];
-    pending->loB[k] = loB[k], pending->hiB[k] = hiB[k];
+  // The trees each boundary is clipped against. An unbuilt operand (the result is only meshed)
+  // gets a tree of its part inside the boxes' overlap O only: the other boundary meets it
+  // nowhere else. Without that tree (no boxes, no face in O, a face that disagrees), both
+  // operands are built whole and the boolean starts again.
+  NodeId clipA = rootA, clipB = rootB;
+  BoxedTree boxedA, boxedB;
+  if (lazyA || lazyB) {
+    int64_t lo[3], hi[3];
+    bool ok = haveBoxes && OverlapBox(impl_->lo, impl_->hi, loA, hiA, loB, hiB, lo, hi);
+    ok = ok && (!lazyA || BuildInBox(*impl_, fa, lo, hi, &clipA, &boxedA));
+    ok = ok && (!lazyB || BuildInBox(*impl_, fb, lo, hi, &clipB, &boxedB));
+    if (!ok) {
+      TreeOf(a), TreeOf(b);
+      return Boolean(op, a, b, tree);
+    }
   }
+  auto pending = std::make_shared<Solid::Pending>();
+  pending->kind = Kind::kMerge;
+  pending->table = t;
+  pending->a = std::make_shared<const Solid>(a), pending->b = std::make_shared<const Solid>(b);
   r.pending_ = std::move(pending);
   if (tree == ResultTree::kMerged) r.root_ = TreeOf(r), r.pending_.reset();
   double t1 = Now();
@@ -669,8 +809,8 @@ Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b, ResultTree tree) {
   // union and xor B too; intersection needs either).
   bool ba = a.boundary_ && a.boundary_->bounded, bb = b.boundary_ && b.boundary_->bounded;
   boundary->bounded = op == Op::kIntersection ? (ba || bb) : op == Op::kDifference ? ba : ba && bb;
-  ClipBoundary(core, fa, rootB, t, true, &boundary->faces, loB, hiB);
-  ClipBoundary(core, fb, rootA, t, false, &boundary->faces, loA, hiA);
+  ClipBoundary(core, fa, clipB, t, true, &boundary->faces, loB, hiB, lazyB ? &boxedB : nullptr);
+  ClipBoundary(core, fb, clipA, t, false, &boundary->faces, loA, hiA, lazyA ? &boxedA : nullptr);
   boundary->SetBox(core);
   impl_->stats.fragments += boundary->faces.size();
   r.boundary_ = std::move(boundary);
@@ -681,15 +821,29 @@ Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b, ResultTree tree) {
 uint32_t Kernel::TreeOf(const Solid& s) const {
   if (!s.pending_) return s.root_;
   Solid::Pending& p = *s.pending_;
-  if (!p.merged) {
+  if (p.done) return p.root;
+  using Kind = Solid::Pending::Kind;
+  if (p.kind == Kind::kBuild) {
+    p.root = BuildChecked(*impl_, p.boundary.get());
+    p.boundary.reset();
+  } else {
+    const NodeId a = TreeOf(*p.a), b = TreeOf(*p.b);  // may replace their faces (and boxes)
     double t0 = Now();
-    p.root = p.haveBoxes ? MergeInOverlap(impl_->core, impl_->lo, impl_->hi, p.table, p.a, p.b,
-                                          p.loA, p.hiA, p.loB, p.hiB, &impl_->stats)
-                         : MergeTrees(impl_->core, p.a, p.b, p.table, &impl_->stats, nullptr,
-                                      nullptr, Copies::kShare);
-    p.merged = true;
+    Core& core = impl_->core;
+    if (p.kind == Kind::kJoin) {
+      p.root = core.nodes.MakeNode(p.plane, p.aBelow ? a : b, p.aBelow ? b : a);
+    } else {
+      const Solid::Boundary *ba = p.a->boundary_.get(), *bb = p.b->boundary_.get();
+      p.root = !IsLeaf(a) && !IsLeaf(b) && HasBox(ba) && HasBox(bb)
+                   ? MergeInOverlap(core, impl_->lo, impl_->hi, p.table, a, b, ba->lo, ba->hi,
+                                    bb->lo, bb->hi, &impl_->stats)
+                   : MergeTrees(core, a, b, p.table, &impl_->stats, nullptr, nullptr,
+                                Copies::kShare);
+    }
+    p.a.reset(), p.b.reset();
     impl_->stats.secondsMerge += Now() - t0;
   }
+  p.done = true;
   return p.root;
 }
 
@@ -857,6 +1011,9 @@ TriMesh Kernel::ToMesh(const Solid& s) {
   double t0 = Now();
   TriMesh m;
   if (!s.pending_ && s.root_ == kOut) return m;  // empty, whatever fragments a boolean left
+  // A mesh solid meshed as it is: its faces are checked against its tree first (and replaced
+  // by the tree's own boundary where the mesh self-intersects).
+  if (s.pending_ && s.pending_->kind == Solid::Pending::Kind::kBuild) TreeOf(s);
   if (s.boundary_) m = AssembleMesh(impl_->core, s.boundary_->faces, impl_->step);
   // A tree left pending is merged only here, when its boundary does not close.
   const bool closed = CheckEdges(m).ClosedManifold();

@@ -360,8 +360,8 @@ TreeSolid BuildTakingTreeBoundary(const PolyMesh& m) {
   TreeSolid r{std::make_unique<Kernel>(BoundsOf({&m})), {}, 0};
   std::string msg;
   EXPECT_EQ(r.k->FromMesh(m, 0, &r.s, &msg), Status::kOk) << msg;
+  TriMesh t = r.k->ToMesh(r.s);  // builds the tree (a clean mesh's is built on first use)
   EXPECT_EQ(r.k->Stats().boundaryFallbacks, 1u);
-  TriMesh t = r.k->ToMesh(r.s);
   ExpectClosedManifold(t);
   r.volume = SignedVolume(t);
   return r;
@@ -645,4 +645,155 @@ TEST(Boolean, PendingTreeMeshesClassifiesAndMergesLikeAMergedOne) {
   Solid none = p.k->Boolean(Op::kDifference, p.a, p.a, ResultTree::kOnDemand);
   EXPECT_EQ(p.k->ToMesh(none).triangles.size(), 0u);
   EXPECT_EQ(p.k->Classify(none, {0.5, 0.5, 0.5}), Membership::kOutside);
+}
+
+namespace {
+// A UV sphere: `slices` around z, `stacks` from pole to pole, outward.
+PolyMesh UvSphere(Vec3 c, double r, int slices, int stacks) {
+  PolyMesh m;
+  m.vertices.push_back({c[0], c[1], c[2] + r});
+  for (int i = 1; i < stacks; ++i)
+    for (int j = 0; j < slices; ++j) {
+      const double t = M_PI * i / stacks, p = 2 * M_PI * j / slices;
+      m.vertices.push_back({c[0] + r * std::sin(t) * std::cos(p),
+                            c[1] + r * std::sin(t) * std::sin(p), c[2] + r * std::cos(t)});
+    }
+  m.vertices.push_back({c[0], c[1], c[2] - r});
+  const uint32_t s = uint32_t(slices), south = uint32_t(m.vertices.size() - 1);
+  auto ring = [&](int i, int j) { return 1 + uint32_t(i - 1) * s + uint32_t(j % slices); };
+  for (int j = 0; j < slices; ++j) {
+    m.faces.push_back({0, ring(1, j), ring(1, j + 1)});
+    m.faces.push_back({south, ring(stacks - 1, j + 1), ring(stacks - 1, j)});
+    for (int i = 1; i + 1 < stacks; ++i)
+      m.faces.push_back({ring(i, j), ring(i + 1, j), ring(i + 1, j + 1), ring(i, j + 1)});
+  }
+  return m;
+}
+
+// A torus around the z axis through c: `slices` around z, `sides` around the tube, outward.
+PolyMesh Torus(Vec3 c, double big, double small, int slices, int sides) {
+  PolyMesh m;
+  for (int i = 0; i < slices; ++i)
+    for (int j = 0; j < sides; ++j) {
+      const double p = 2 * M_PI * i / slices, t = 2 * M_PI * j / sides;
+      const double r = big + small * std::cos(t);
+      m.vertices.push_back({c[0] + r * std::cos(p), c[1] + r * std::sin(p), c[2] + small * std::sin(t)});
+    }
+  auto at = [&](int i, int j) { return uint32_t((i % slices) * sides + j % sides); };
+  for (int i = 0; i < slices; ++i)
+    for (int j = 0; j < sides; ++j)
+      m.faces.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+  return m;
+}
+
+Membership ApplyOp(Op op, bool a, bool b) {
+  bool in = op == Op::kUnion          ? a || b
+            : op == Op::kIntersection ? a && b
+            : op == Op::kDifference   ? a && !b
+                                      : a != b;
+  return in ? Membership::kInside : Membership::kOutside;
+}
+}  // namespace
+
+// A boolean whose result is only meshed clips each unbuilt mesh operand's boundary against the
+// other's tree built inside the boxes' overlap only: same solid as with the whole trees, and the
+// result's tree (built and merged when asked for) has the same points inside.
+TEST(Boolean, UnbuiltMeshOperandsAreClippedAgainstTreesOfTheOverlapOnly) {
+  const PolyMesh ma = UvSphere({0, 0, 0}, 1.0, 24, 12);
+  const PolyMesh mb = BoxMesh({0.3, -0.4, -0.5}, {2, 0.7, 0.6});
+  for (Op op : {Op::kUnion, Op::kIntersection, Op::kDifference, Op::kXor}) {
+    SCOPED_TRACE(int(op));
+    Pair lazy = MakePair(ma, mb), eager = MakePair(ma, mb);
+    eager.k->Sizes(eager.a), eager.k->Sizes(eager.b);  // the whole trees, built first
+    const Solid rl = lazy.k->Boolean(op, lazy.a, lazy.b, ResultTree::kOnDemand);
+    const Solid re = eager.k->Boolean(op, eager.a, eager.b, ResultTree::kOnDemand);
+    const TriMesh tl = lazy.k->ToMesh(rl), te = eager.k->ToMesh(re);
+    EXPECT_EQ(lazy.k->Stats().boxBuilds, 2u);
+    EXPECT_EQ(eager.k->Stats().boxBuilds, 0u);
+    ExpectClosedManifold(tl);
+    EXPECT_GT(SignedVolume(tl), 0.1);
+    EXPECT_NEAR(SignedVolume(tl), SignedVolume(te), 1e-12);
+    int checked = 0;
+    for (double x = -1.05; x < 2.1; x += 0.1)
+      for (double y = -1.05; y < 1.1; y += 0.1)
+        for (double z = -1.05; z < 1.1; z += 0.25) {
+          const Membership a = lazy.k->Classify(lazy.a, {x, y, z});
+          const Membership b = lazy.k->Classify(lazy.b, {x, y, z});
+          if (a == Membership::kOnBoundary || b == Membership::kOnBoundary) continue;
+          ++checked;
+          ASSERT_EQ(lazy.k->Classify(rl, {x, y, z}),
+                    ApplyOp(op, a == Membership::kInside, b == Membership::kInside))
+              << x << " " << y << " " << z;
+        }
+    EXPECT_GT(checked, 5000);
+  }
+}
+
+// The same for non-convex operands that reach out of the overlap box: tori, a torus and a
+// box, crossing and side by side (a tree of the faces in the box alone, not closed by the box
+// planes, calls cells beyond it IN; faces left whole instead of cut to the box label cells
+// in it by faces outside it).
+TEST(Boolean, UnbuiltNonConvexOperandsGiveTheWholeTreesSolid) {
+  const PolyMesh torus = Torus({0, 0, 0}, 1.0, 0.35, 24, 10);
+  const std::vector<std::pair<PolyMesh, PolyMesh>> pairs = {
+      {torus, Torus({1.2, 0.3, 0.1}, 1.0, 0.35, 20, 9)},
+      {torus, BoxMesh({0.5, -0.3, -1}, {3, 0.25, 1})},
+      {BoxMesh({-0.2, -2, -0.1}, {0.3, 2, 0.2}), torus},
+      {torus, UvSphere({1.1, 0.2, 0.3}, 0.5, 16, 8)},
+  };
+  int lazyBuilds = 0;
+  for (size_t i = 0; i < pairs.size(); ++i)
+    for (Op op : {Op::kUnion, Op::kIntersection, Op::kDifference, Op::kXor}) {
+      SCOPED_TRACE(std::to_string(i) + " " + std::to_string(int(op)));
+      Pair lazy = MakePair(pairs[i].first, pairs[i].second);
+      Pair eager = MakePair(pairs[i].first, pairs[i].second);
+      eager.k->Sizes(eager.a), eager.k->Sizes(eager.b);
+      const TriMesh tl =
+          lazy.k->ToMesh(lazy.k->Boolean(op, lazy.a, lazy.b, ResultTree::kOnDemand));
+      const TriMesh te =
+          eager.k->ToMesh(eager.k->Boolean(op, eager.a, eager.b, ResultTree::kOnDemand));
+      lazyBuilds += int(lazy.k->Stats().boxBuilds);
+      ExpectClosedManifold(tl);
+      EXPECT_EQ(lazy.k->Stats().boundaryFallbacks, 0u);
+      EXPECT_NEAR(SignedVolume(tl), SignedVolume(te), 1e-12);
+    }
+  EXPECT_EQ(lazyBuilds, 2 * 16);
+}
+
+// Where no face of an unbuilt operand reaches into the overlap box, the box is all inside it or
+// all outside: only the whole tree tells, so both are built whole.
+TEST(Boolean, UnbuiltOperandWithoutFacesInTheOverlapIsBuiltWhole) {
+  Pair p = MakePair(BoxMesh({0, 0, 0}, {4, 4, 4}), OctaMesh({2, 2, 2}, {1, 1, 1}));
+  const TriMesh t =
+      p.k->ToMesh(p.k->Boolean(Op::kDifference, p.a, p.b, ResultTree::kOnDemand));
+  ExpectClosedManifold(t);
+  EXPECT_NEAR(SignedVolume(t), 64 - 4.0 / 3, 1e-12);
+  EXPECT_EQ(p.k->Stats().boxBuilds, 0u);
+}
+
+// A self-intersection inside the overlap box shows in the centroid check of the box's tree:
+// the operand is then built and checked whole, and takes its tree's boundary, as when its tree
+// is built first. (One away from the other operand's box is not looked for: the faces there
+// are passed through as they are.)
+TEST(Boolean, SelfIntersectionInsideTheOverlapBoxFallsBackToTheWholeCheckedTree) {
+  PolyMesh m = BoxMesh({0, 0, 0}, {2, 2, 2});
+  const PolyMesh b = BoxMesh({1, 1, 1}, {3, 3, 3});
+  const uint32_t n = uint32_t(m.vertices.size());
+  for (const Vec3& v : b.vertices) m.vertices.push_back(v);
+  for (auto f : b.faces) {
+    for (uint32_t& i : f) i += n;
+    m.faces.push_back(f);
+  }
+  const PolyMesh c = BoxMesh({-1, -1, -1}, {2.5, 2.5, 1.5});  // meets [1, 2]^3, where they cross
+  Pair lazy = MakePair(m, c), eager = MakePair(m, c);
+  eager.k->ToMesh(eager.a);  // checked whole first: takes the tree's boundary
+  ASSERT_EQ(eager.k->Stats().boundaryFallbacks, 1u);
+  const TriMesh tl =
+      lazy.k->ToMesh(lazy.k->Boolean(Op::kUnion, lazy.a, lazy.b, ResultTree::kOnDemand));
+  const TriMesh te =
+      eager.k->ToMesh(eager.k->Boolean(Op::kUnion, eager.a, eager.b, ResultTree::kOnDemand));
+  ExpectClosedManifold(tl);
+  EXPECT_EQ(lazy.k->Stats().boundaryFallbacks, 1u);
+  EXPECT_EQ(lazy.k->Stats().boxBuilds, 0u);
+  EXPECT_NEAR(SignedVolume(tl), SignedVolume(te), 1e-12);
 }

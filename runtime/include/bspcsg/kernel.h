@@ -53,6 +53,7 @@ struct KernelStats {
   uint64_t fragments = 0;        // boundary fragments produced by clipping
   uint64_t boundaryFallbacks = 0;  // ToMesh took the boundary from the tree (see extract.cpp)
   uint64_t separatedBooleans = 0;  // operands an axis plane separates: no merge (Boolean)
+  uint64_t boxBuilds = 0;  // mesh solids' trees built only inside a boolean's overlap box
   double secondsBuild = 0, secondsMerge = 0, secondsBoundary = 0, secondsMesh = 0;
 };
 
@@ -73,15 +74,18 @@ enum class ResultTree : uint8_t {
 class Solid {
  public:
   Solid() = default;
-  // Node 0 is OUT, node 1 is IN; a tree not merged yet (ResultTree::kOnDemand) is neither.
+  // Node 0 is OUT, node 1 is IN; a tree not built or merged yet (a mesh solid's, or a
+  // ResultTree::kOnDemand result's) is neither.
   bool IsEmpty() const { return !pending_ && root_ == 0; }
   bool IsFull() const { return !pending_ && root_ == 1; }
-  uint32_t Root() const { return root_; }  // of a merged tree
+  uint32_t Root() const { return root_; }  // of a built tree
+
+  // Defined in the kernel only.
+  struct Boundary;  // the boundary polygons and their box
+  struct Pending;   // a build or merge of the tree not done yet, and its result once done
 
  private:
   friend class Kernel;
-  struct Boundary;
-  struct Pending;  // the operands of a merge not done yet, and its result once done
   uint32_t root_ = 0;
   std::shared_ptr<const Boundary> boundary_;
   std::shared_ptr<Pending> pending_;
