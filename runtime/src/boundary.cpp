@@ -19,8 +19,19 @@ namespace {
 // pieces with different fates (those already emitted).
 enum class Fate : uint8_t { kDrop, kKeep, kKeepFlipped, kMixed };
 
+// The other solid's tree: the arena's, or one built on demand (LazyBsp).
+struct ArenaTree {
+  const NodeArena& nodes;
+  Node Get(NodeId n) const { return nodes.Get(n); }
+  const Node* Peek(NodeId n) const { return &nodes.Get(n); }
+  NodeId Behind(NodeId n, HalfSpace h) const { return nodes.Behind(n, h); }
+  NodeId InFront(NodeId n, HalfSpace h) const { return nodes.InFront(n, h); }
+};
+
+template <class Tree>
 struct Clipper {
   Core& core;
+  Tree& tree;
   OpTable op;
   bool facesAreA;
   std::vector<Poly>* out;
@@ -54,10 +65,10 @@ struct Clipper {
     for (;;) {
       NodeId n = !IsLeaf(nf) ? nf : nb;
       if (IsLeaf(n)) return AtLeaf(nf, nb);
-      const Node N = core.nodes.Get(n);
+      const Node N = tree.Get(n);
       if (PlaneOf(f.support) == N.plane) {  // coplanar: the two sides part here
-        if (nf == n) nf = core.nodes.InFront(n, f.support);
-        if (nb == n) nb = core.nodes.Behind(n, f.support);
+        if (nf == n) nf = IsFlipped(f.support) ? N.below : N.above;
+        if (nb == n) nb = IsFlipped(f.support) ? N.above : N.below;
         continue;
       }
       Poly back, front;
@@ -82,10 +93,12 @@ struct Clipper {
 };
 }  // namespace
 
-void ClipBoundary(Core& core, const std::vector<Poly>& faces, NodeId other, OpTable op,
-                  bool facesAreA, std::vector<Poly>* out, const double* otherLo,
-                  const double* otherHi, const BoxedTree* boxed) {
-  Clipper c{core, op, facesAreA, out};
+namespace {
+template <class Tree>
+void Clip(Core& core, const std::vector<Poly>& faces, Tree& tree, NodeId other, OpTable op,
+          bool facesAreA, std::vector<Poly>* out, const double* otherLo, const double* otherHi,
+          const BoxedTree* boxed) {
+  Clipper<Tree> c{core, tree, op, facesAreA, out};
   const Fate away = c.AtLeaf(kOut, kOut);  // a face where the other solid is not
   for (const Poly& f : faces) {
     bool apart = false, within = boxed != nullptr;
@@ -107,6 +120,20 @@ void ClipBoundary(Core& core, const std::vector<Poly>& faces, NodeId other, OpTa
     if (fate == Fate::kKeep || fate == Fate::kKeepFlipped) c.Emit(Poly(f), fate);
   }
 }
+}  // namespace
+
+void ClipBoundary(Core& core, const std::vector<Poly>& faces, NodeId other, OpTable op,
+                  bool facesAreA, std::vector<Poly>* out, const double* otherLo,
+                  const double* otherHi, const BoxedTree* boxed) {
+  ArenaTree tree{core.nodes};
+  Clip(core, faces, tree, other, op, facesAreA, out, otherLo, otherHi, boxed);
+}
+
+void ClipBoundary(Core& core, const std::vector<Poly>& faces, LazyBsp& tree, NodeId other,
+                  OpTable op, bool facesAreA, std::vector<Poly>* out, const double* otherLo,
+                  const double* otherHi, const BoxedTree* boxed) {
+  Clip(core, faces, tree, other, op, facesAreA, out, otherLo, otherHi, boxed);
+}
 
 bool BoundaryMatchesTree(Core& core, const std::vector<Poly>& faces, NodeId root) {
   // Same descent, no output: false as soon as a piece of a face does not separate OUT in front
@@ -119,8 +146,12 @@ bool BoundaryMatchesTree(Core& core, const std::vector<Poly>& faces, NodeId root
   return true;
 }
 
-bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId root,
-                        const int64_t* lo, const int64_t* hi) {
+namespace {
+// The centroid check over any tree: a descent that reaches a node Peek does not know (a
+// pending node of a LazyBsp) gives no verdict.
+template <class Tree>
+bool CentroidsMatch(const Core& core, const std::vector<Poly>& faces, const Tree& tree,
+                    NodeId root, const int64_t* lo, const int64_t* hi) {
   for (const Poly& f : faces) {
     // 3 × the centroid of the first three vertices, when they are grid points: an integer
     // point (|x| < 3 · 2^25) on the face, exact against any plane in 128 bits.
@@ -140,10 +171,12 @@ bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId
     while (known) {
       NodeId n = !IsLeaf(nf) ? nf : nb;
       if (IsLeaf(n)) break;
-      const Node& N = core.nodes.Get(n);
+      const Node* node = tree.Peek(n);
+      if (!node) break;
+      const Node& N = *node;
       if (PlaneOf(f.support) == N.plane) {
-        if (nf == n) nf = core.nodes.InFront(n, f.support);
-        if (nb == n) nb = core.nodes.Behind(n, f.support);
+        if (nf == n) nf = IsFlipped(f.support) ? N.below : N.above;
+        if (nb == n) nb = IsFlipped(f.support) ? N.above : N.below;
         continue;
       }
       const Plane& P = core.planes.Get(N.plane);
@@ -168,9 +201,20 @@ bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId
       if (nf == n) nf = child;
       if (nb == n) nb = child;
     }
-    if (known && !(nf == kOut && nb == kIn)) return false;
+    if (known && IsLeaf(nf) && IsLeaf(nb) && !(nf == kOut && nb == kIn)) return false;
   }
   return true;
+}
+}  // namespace
+
+bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId root,
+                        const int64_t* lo, const int64_t* hi) {
+  return CentroidsMatch(core, faces, ArenaTree{core.nodes}, root, lo, hi);
+}
+
+bool ConsumedMatchTree(const Core& core, const LazyBsp& tree, const int64_t lo[3],
+                       const int64_t hi[3]) {
+  return CentroidsMatch(core, tree.Consumed(), tree, tree.Root(), lo, hi);
 }
 
 }  // namespace bspcsg::kernel

@@ -173,9 +173,16 @@ struct Builder {
     return best;
   }
 
-  NodeId BuildFace(std::vector<Poly>& polys, int depth) { return Build(polys, depth, false); }
-
-  NodeId Build(std::vector<Poly>& polys, int depth, bool allowAxis = true) {
+  // One node's step: its plane h, the faces behind and in front of it, and whether the empty
+  // half-cell in front is OUT. `consumed` (if given) receives the faces lying on h the same way
+  // round (the ones the node stands for).
+  struct Step {
+    HalfSpace h;
+    std::vector<Poly> backs, fronts;
+    bool frontIsOut;
+  };
+  void Partition(std::vector<Poly>& polys, int depth, bool allowAxis, Step* st,
+                 std::vector<Poly>* consumed) {
     HalfSpace h;
     bool axis = false;
     if (allowAxis && heuristic == Heuristic::kAxisBalanced && depth < kAxisMaxDepth &&
@@ -225,6 +232,7 @@ struct Builder {
             (same ? backs : fronts).push_back(std::move(p));
           } else if (same) {  // consumed by the node; votes (by area) for its solid's side
             vote += Area(p);
+            if (consumed) consumed->push_back(std::move(p));
           } else if (splinter > 0) {
             vote -= Area(p);  // snapped: an opposite face may be an artefact too; outvoted
           } else {
@@ -239,18 +247,28 @@ struct Builder {
     if (axis && (backs.empty() || fronts.empty())) {
       // The sampled score missed: both sides must keep faces. Fall back to a face plane.
       polys = std::move(backs.empty() ? fronts : backs);
-      return BuildFace(polys, depth);
+      Give(std::move(backs.empty() ? backs : fronts));
+      Partition(polys, depth, false, st, consumed);
+      return;
     }
     Give(std::move(polys));
     // An empty half-cell touches the faces consumed on h from their inside (back); snapped
     // slivers that flipped are outvoted by area.
-    const bool frontIsOut = vote >= 0;
-    NodeId in = frontIsOut ? kIn : kOut, out = frontIsOut ? kOut : kIn;
-    if (backs.empty()) Give(std::move(backs));
-    else in = Build(backs, depth + 1);
-    if (fronts.empty()) Give(std::move(fronts));
-    else out = Build(fronts, depth + 1);
-    return core.nodes.MakeNode(h, in, out);
+    st->h = h;
+    st->frontIsOut = vote >= 0;
+    st->backs = std::move(backs);
+    st->fronts = std::move(fronts);
+  }
+
+  NodeId Build(std::vector<Poly>& polys, int depth) {
+    Step st;
+    Partition(polys, depth, true, &st, nullptr);
+    NodeId in = st.frontIsOut ? kIn : kOut, out = st.frontIsOut ? kOut : kIn;
+    if (st.backs.empty()) Give(std::move(st.backs));
+    else in = Build(st.backs, depth + 1);
+    if (st.fronts.empty()) Give(std::move(st.fronts));
+    else out = Build(st.fronts, depth + 1);
+    return core.nodes.MakeNode(st.h, in, out);
   }
 };
 }  // namespace
@@ -261,5 +279,80 @@ NodeId BuildBsp(Core& core, std::vector<Poly> polys, Heuristic heuristic, uint64
   Builder b(core, heuristic, seed | 1, splinter);
   return b.Build(polys, 0);
 }
+
+// LazyBsp: nodes_[n] is final once pending_[n].open is false. A node's random stream is its
+// own (a mix of its parent's state and its side), so the tree does not depend on the order in
+// which the clipping asks for nodes.
+struct LazyBsp::Impl {
+  struct Open {
+    std::vector<Poly> polys;
+    int depth = 0;
+    uint64_t rng = 0;
+    bool open = false;
+  };
+  Impl(Core& c, Heuristic h, uint64_t seed) : builder(c, h, seed | 1, 0) {}
+  Builder builder;
+  std::vector<Node> nodes = std::vector<Node>(2);  // 0, 1: the leaves (unused entries)
+  std::vector<Open> pending = std::vector<Open>(2);
+  std::vector<Poly> consumed;
+  NodeId root = kOut;
+  size_t expanded = 0;
+
+  static uint64_t Mix(uint64_t x, uint64_t side) {
+    x += 0x9E3779B97F4A7C15ull * (side + 1);
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    return (x ^ (x >> 31)) | 1;
+  }
+  NodeId Add(std::vector<Poly>&& polys, int depth, uint64_t rng) {
+    const NodeId id = NodeId(nodes.size());
+    nodes.push_back({0, kOut, kOut, 0});
+    pending.push_back({std::move(polys), depth, rng, true});
+    return id;
+  }
+  void Expand(NodeId n) {
+    Open o = std::move(pending[n]);
+    pending[n].open = false;
+    builder.rng = o.rng;
+    Builder::Step st;
+    builder.Partition(o.polys, o.depth, true, &st, &consumed);
+    const uint64_t after = builder.rng;
+    auto child = [&](std::vector<Poly>& polys, NodeId leaf, uint64_t side) {
+      if (polys.empty()) {
+        builder.Give(std::move(polys));
+        return leaf;
+      }
+      return Add(std::move(polys), o.depth + 1, Mix(after, side));
+    };
+    const NodeId in = child(st.backs, st.frontIsOut ? kIn : kOut, 0);
+    const NodeId out = child(st.fronts, st.frontIsOut ? kOut : kIn, 1);
+    const bool flip = IsFlipped(st.h);
+    nodes[n] = {PlaneOf(st.h), flip ? out : in, flip ? in : out, 0};
+    ++expanded;
+  }
+};
+
+LazyBsp::LazyBsp(Core& core, std::vector<Poly> polys, Heuristic heuristic, uint64_t seed)
+    : impl_(std::make_unique<Impl>(core, heuristic, seed)) {
+  if (!polys.empty()) impl_->root = impl_->Add(std::move(polys), 0, seed | 1);
+}
+LazyBsp::~LazyBsp() = default;
+NodeId LazyBsp::Root() const { return impl_->root; }
+NodeId LazyBsp::Wrap(HalfSpace h, NodeId in, NodeId out) {
+  const NodeId id = NodeId(impl_->nodes.size());
+  const bool flip = IsFlipped(h);
+  impl_->nodes.push_back({PlaneOf(h), flip ? out : in, flip ? in : out, 0});
+  impl_->pending.emplace_back();
+  return id;
+}
+Node LazyBsp::Get(NodeId n) {
+  if (impl_->pending[n].open) impl_->Expand(n);
+  return impl_->nodes[n];
+}
+const Node* LazyBsp::Peek(NodeId n) const {
+  return impl_->pending[n].open ? nullptr : &impl_->nodes[n];
+}
+const std::vector<Poly>& LazyBsp::Consumed() const { return impl_->consumed; }
+size_t LazyBsp::Expanded() const { return impl_->expanded; }
 
 }  // namespace bspcsg::kernel

@@ -69,6 +69,36 @@ std::vector<Poly> FacePolygons(Core& core, const std::vector<std::vector<VertexI
 // such splinters would be split on later and label large empty cells.
 NodeId BuildBsp(Core& core, std::vector<Poly> polys, Heuristic heuristic, uint64_t seed,
                 double splinter = 0);
+// A BSP of faces built on demand (same construction as BuildBsp, its own random stream per
+// node): node n >= 2 is partitioned the first time Get asks for it; leaves are kOut and kIn.
+// Its ids are its own, not the NodeArena's. A boundary clipped against it expands only the
+// cells it reaches.
+class LazyBsp {
+ public:
+  LazyBsp(Core& core, std::vector<Poly> polys, Heuristic heuristic, uint64_t seed);
+  ~LazyBsp();
+  LazyBsp(const LazyBsp&) = delete;
+  LazyBsp& operator=(const LazyBsp&) = delete;
+  NodeId Root() const;
+  NodeId Wrap(HalfSpace h, NodeId in, NodeId out);  // a node above others (in: behind h)
+  Node Get(NodeId n);                                // expands n first if it is pending
+  const Node* Peek(NodeId n) const;                  // nullptr while n is pending
+  NodeId Behind(NodeId n, HalfSpace h) {
+    const Node N = Get(n);
+    return IsFlipped(h) ? N.above : N.below;
+  }
+  NodeId InFront(NodeId n, HalfSpace h) {
+    const Node N = Get(n);
+    return IsFlipped(h) ? N.below : N.above;
+  }
+  // The faces the expanded nodes stand for (on the node's plane, the same way round).
+  const std::vector<Poly>& Consumed() const;
+  size_t Expanded() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 // Where one operand is a leaf that does not dominate, the result is the other operand's subtree
 // or its complement: kPrune restricts it to the region R node by node (Alg. 2 as the paper has
 // it: the smallest tree), kShare returns it as it is (the same set on R, no LP tests; nodes
@@ -131,6 +161,10 @@ struct BoxedTree {
 void ClipBoundary(Core& core, const std::vector<Poly>& faces, NodeId other, OpTable op,
                   bool facesAreA, std::vector<Poly>* out, const double* otherLo = nullptr,
                   const double* otherHi = nullptr, const BoxedTree* boxed = nullptr);
+// The same against a tree built on demand (`other` and boxed->inner are its ids).
+void ClipBoundary(Core& core, const std::vector<Poly>& faces, LazyBsp& tree, NodeId other,
+                  OpTable op, bool facesAreA, std::vector<Poly>* out, const double* otherLo,
+                  const double* otherHi, const BoxedTree* boxed);
 
 // Margin (grid units) for deciding from rounded coordinates that boxes miss each other: far
 // above a correctly rounded coordinate's error (< 2^-27 at |x| < 2^25).
@@ -143,6 +177,10 @@ bool BoundaryMatchesTree(Core& core, const std::vector<Poly>& faces, NodeId root
 // with a box (grid units), only the faces whose point lies strictly inside it.
 bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId root,
                         const int64_t* lo = nullptr, const int64_t* hi = nullptr);
+// For a tree built on demand: its consumed faces inside the box, as far as the expanded nodes
+// tell (a point whose descent reaches a pending node is not judged).
+bool ConsumedMatchTree(const Core& core, const LazyBsp& tree, const int64_t lo[3],
+                       const int64_t hi[3]);
 
 // The boundary of the IN cells of `root` from the tree alone (extract.cpp): always closed;
 // the fallback when the incremental boundary does not assemble to a closed mesh. Materials

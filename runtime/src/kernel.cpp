@@ -661,14 +661,14 @@ NodeId BuildChecked(Kernel::Impl& k, Solid::Boundary* boundary) {
 }
 
 // A tree of the solid with boundary `faces` inside the box lo..hi only (OUT outside it): the
-// six box planes on top, then the autopartition of the faces' pieces inside the box. The
-// other operand's boundary lies in the box where it meets this solid, so it is clipped against
-// this tree exactly as against the whole one. False (no tree) when no face reaches into the
-// box (the box is then all inside or all outside: only the whole tree knows) or when a face's
-// centroid inside the box disagrees with the tree (a self-intersecting mesh).
-bool BuildInBox(Kernel::Impl& k, const std::vector<Poly>& faces, const int64_t lo[3],
-                const int64_t hi[3], NodeId* out, BoxedTree* boxed) {
-  double t0 = Now();
+// six box planes on top, then the autopartition of the faces' pieces inside the box, built on
+// demand as the other operand's boundary is clipped against it. That boundary lies in the box
+// where it meets this solid, so it is clipped exactly as against the whole tree. None when no
+// face reaches into the box (the box is then all inside or all outside: only the whole tree
+// knows).
+std::unique_ptr<LazyBsp> TreeInBox(Kernel::Impl& k, const std::vector<Poly>& faces,
+                                   const int64_t lo[3], const int64_t hi[3], NodeId* root,
+                                   BoxedTree* boxed) {
   Core& core = k.core;
   std::array<HalfSpace, 6> box;
   double center[3];
@@ -677,7 +677,7 @@ bool BuildInBox(Kernel::Impl& k, const std::vector<Poly>& faces, const int64_t l
   Poly piece, back, front;
   for (const Poly& f : faces) {
     // A face a grid step clear of the box is skipped (positions within far less than a step
-    // of the exact ones); the others are clipped to it exactly.
+    // of the exact ones), one a step inside it taken whole; the others are cut to it exactly.
     bool apart = false, within = true;
     for (int a = 0; a < 3 && !apart; ++a) {
       double fl = INFINITY, fh = -INFINITY;
@@ -705,20 +705,18 @@ bool BuildInBox(Kernel::Impl& k, const std::vector<Poly>& faces, const int64_t l
     }
     if (inside) pieces.push_back(piece);
   }
-  bool ok = !pieces.empty();
-  if (ok) {
-    NodeId root = BuildBsp(core, std::move(pieces), k.options.heuristic, k.options.seed);
-    boxed->inner = root;
-    for (int a = 0; a < 3; ++a) boxed->lo[a] = lo[a], boxed->hi[a] = hi[a];
-    for (int a = 2; a >= 0; --a) {
-      root = core.nodes.MakeNode(box[2 * a], root, kOut);
-      root = core.nodes.MakeNode(box[2 * a + 1], root, kOut);
-    }
-    ok = CentroidsMatchTree(core, faces, root, lo, hi);
-    if (ok) *out = root, ++k.stats.boxBuilds;
+  if (pieces.empty()) return nullptr;
+  auto tree = std::make_unique<LazyBsp>(core, std::move(pieces), k.options.heuristic,
+                                        k.options.seed);
+  NodeId r = tree->Root();
+  boxed->inner = r;
+  for (int a = 0; a < 3; ++a) boxed->lo[a] = lo[a], boxed->hi[a] = hi[a];
+  for (int a = 2; a >= 0; --a) {
+    r = tree->Wrap(box[2 * a], r, kOut);
+    r = tree->Wrap(box[2 * a + 1], r, kOut);
   }
-  k.stats.secondsBuild += Now() - t0;
-  return ok;
+  *root = r;
+  return tree;
 }
 }  // namespace
 
@@ -787,11 +785,14 @@ Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b, ResultTree tree) {
   // operands are built whole and the boolean starts again.
   NodeId clipA = rootA, clipB = rootB;
   BoxedTree boxedA, boxedB;
+  std::unique_ptr<LazyBsp> treeA, treeB;
+  int64_t lo[3], hi[3];
   if (lazyA || lazyB) {
-    int64_t lo[3], hi[3];
+    const double t2 = Now();
     bool ok = haveBoxes && OverlapBox(impl_->lo, impl_->hi, loA, hiA, loB, hiB, lo, hi);
-    ok = ok && (!lazyA || BuildInBox(*impl_, fa, lo, hi, &clipA, &boxedA));
-    ok = ok && (!lazyB || BuildInBox(*impl_, fb, lo, hi, &clipB, &boxedB));
+    if (ok && lazyA) ok = (treeA = TreeInBox(*impl_, fa, lo, hi, &clipA, &boxedA)) != nullptr;
+    if (ok && lazyB) ok = (treeB = TreeInBox(*impl_, fb, lo, hi, &clipB, &boxedB)) != nullptr;
+    impl_->stats.secondsBuild += Now() - t2;
     if (!ok) {
       TreeOf(a), TreeOf(b);
       return Boolean(op, a, b, tree);
@@ -809,8 +810,19 @@ Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b, ResultTree tree) {
   // union and xor B too; intersection needs either).
   bool ba = a.boundary_ && a.boundary_->bounded, bb = b.boundary_ && b.boundary_->bounded;
   boundary->bounded = op == Op::kIntersection ? (ba || bb) : op == Op::kDifference ? ba : ba && bb;
-  ClipBoundary(core, fa, clipB, t, true, &boundary->faces, loB, hiB, lazyB ? &boxedB : nullptr);
-  ClipBoundary(core, fb, clipA, t, false, &boundary->faces, loA, hiA, lazyA ? &boxedA : nullptr);
+  if (treeB) ClipBoundary(core, fa, *treeB, clipB, t, true, &boundary->faces, loB, hiB, &boxedB);
+  else ClipBoundary(core, fa, clipB, t, true, &boundary->faces, loB, hiB);
+  if (treeA) ClipBoundary(core, fb, *treeA, clipA, t, false, &boundary->faces, loA, hiA, &boxedA);
+  else ClipBoundary(core, fb, clipA, t, false, &boundary->faces, loA, hiA);
+  // The faces the clipping made the trees stand for must bound them (as FromMesh's check of the
+  // whole tree): otherwise a mesh crosses itself where the other boundary met it, and both are
+  // built and checked whole.
+  if ((treeA && !ConsumedMatchTree(core, *treeA, lo, hi)) ||
+      (treeB && !ConsumedMatchTree(core, *treeB, lo, hi))) {
+    TreeOf(a), TreeOf(b);
+    return Boolean(op, a, b, tree);
+  }
+  impl_->stats.boxBuilds += (treeA != nullptr) + (treeB != nullptr);
   boundary->SetBox(core);
   impl_->stats.fragments += boundary->faces.size();
   r.boundary_ = std::move(boundary);
