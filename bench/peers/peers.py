@@ -349,7 +349,8 @@ def run_tool(tool, op, inputs, out, a, scad=None):
     libraries (Manifold, csg.js, JSCAD) their own CPU time from parsed arrays to the output mesh
     (no interpreter start-up, no file parsing); for the CLIs the process time again."""
     if tool == "bspcsg":
-        cmd = [a.bspcsg, "boolean", op] + inputs + ["-o", out, "--stats"]
+        # No --stats: it builds and merges the whole trees after the output, for their sizes.
+        cmd = [a.bspcsg, "boolean", op] + inputs + ["-o", out]
     elif tool == "openscad":
         scad = out[:-4] + ".scad"
         # Absolute paths: OpenSCAD resolves import() against the script's folder.
@@ -362,7 +363,7 @@ def run_tool(tool, op, inputs, out, a, scad=None):
         script = out[:-4] + ".scad"
         with open(script, "w") as f:
             f.write(scad)
-        cmd = ([a.bspcsg, script, "-o", out, "--stats"] if tool == "bspcsg-scad"
+        cmd = ([a.bspcsg, script, "-o", out] if tool == "bspcsg-scad"
                else ["openscad", "-o", out, script])
     elif tool == "manifold":
         cmd = [os.path.join(a.cache, "venv", "bin", "python"), os.path.join(HERE, "run_manifold.py"),
