@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <array>
-#include <unordered_map>
 
 #include "mesh_io.h"
 
@@ -12,11 +11,17 @@ namespace bspcsg::io {
 ClosedMeshReport CheckClosedMesh(const PolyMesh& mesh) {
   ClosedMeshReport r;
   r.faces = mesh.faces.size();
-  // key (min, max) vertex; value: uses forward (min→max) and backward.
-  std::unordered_map<uint64_t, std::array<uint32_t, 2>> uses;
+  // Every edge use as (key, backward): key (min, max) vertex, backward when it runs max→min;
+  // sorted, each key's run counts its uses both ways (a sort beats a hash map here).
+  struct Use {
+    uint64_t key;
+    uint32_t backward;
+    bool operator<(const Use& o) const { return key < o.key; }
+  };
+  std::vector<Use> useList;
   size_t corners = 0;
   for (const auto& f : mesh.faces) corners += f.size();
-  uses.reserve(corners);
+  useList.reserve(corners);
   double volume6 = 0;
   for (const auto& f : mesh.faces) {
     for (size_t i = 0; i < f.size(); ++i) {
@@ -24,7 +29,7 @@ ClosedMeshReport CheckClosedMesh(const PolyMesh& mesh) {
       if (a == b) continue;
       bool forward = a < b;
       uint64_t key = forward ? (uint64_t(a) << 32 | b) : (uint64_t(b) << 32 | a);
-      ++uses[key][forward ? 0 : 1];
+      useList.push_back({key, forward ? 0u : 1u});
     }
     bool valid = f.size() >= 3;
     for (uint32_t v : f) valid = valid && v < mesh.vertices.size();
@@ -38,11 +43,16 @@ ClosedMeshReport CheckClosedMesh(const PolyMesh& mesh) {
     }
   }
   r.signedVolume = volume6 / 6.0;
-  r.edges = uses.size();
+  std::sort(useList.begin(), useList.end());
   // The example is the smallest offending edge of the worst kind, so messages are deterministic.
   uint64_t best[3] = {UINT64_MAX, UINT64_MAX, UINT64_MAX};  // non-manifold, boundary, misoriented
   uint32_t bestUses = 0;
-  for (const auto& [key, c] : uses) {
+  r.edges = 0;
+  for (size_t i = 0, j; i < useList.size(); i = j) {
+    const uint64_t key = useList[i].key;
+    uint32_t c[2] = {0, 0};
+    for (j = i; j < useList.size() && useList[j].key == key; ++j) ++c[useList[j].backward];
+    ++r.edges;
     uint32_t total = c[0] + c[1];
     if (total > 2 && c[0] == c[1]) {
       ++r.singularEdges;  // as many uses each way: closed solids touching along the edge

@@ -427,6 +427,7 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
   std::vector<uint32_t> outOfId(core.verts.Size(), UINT32_MAX);
   for (const Poly& f : faces) {
     OutPoly p{f.support, f.tag, {}, {}};
+    p.v.reserve(f.v.size()), p.e.reserve(f.v.size());
     for (size_t i = 0; i < f.v.size(); ++i) {
       uint32_t id = outOfId[f.v[i]];
       if (id == UINT32_MAX) {
