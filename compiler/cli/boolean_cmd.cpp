@@ -245,7 +245,8 @@ int RunBoolean(const std::vector<std::string>& args) {
                                            std::vector<Solid>(solids.begin() + 1, solids.end()),
                                            ResultTree::kMerged),
                                   last))
-          : balanced(op, solids, last);
+          : op == Op::kXor ? balanced(op, solids, last)
+                           : kernel.BooleanN(op, solids);  // (two: one Boolean, on demand)
 
   t0 = std::chrono::steady_clock::now();
   TriMesh mesh = kernel.ToMesh(result);

@@ -105,8 +105,9 @@ void Clip(Core& core, const std::vector<Poly>& faces, Tree& tree, NodeId other, 
     if (otherLo || boxed) {  // the face's box against the other's (by a margin, so exactly)
       double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
       for (VertexId v : f.v) {
-        const double* x = core.verts.Exact(v).rounded;
-        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], x[k]), hi[k] = std::max(hi[k], x[k]);
+        double l[3], h[3];
+        core.verts.Enclose(v, l, h);
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], l[k]), hi[k] = std::max(hi[k], h[k]);
       }
       for (int k = 0; k < 3; ++k) {
         if (otherLo) apart |= hi[k] < otherLo[k] - kBoxMargin || lo[k] > otherHi[k] + kBoxMargin;
@@ -212,8 +213,8 @@ bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId
   return CentroidsMatch(core, faces, ArenaTree{core.nodes}, root, lo, hi);
 }
 
-bool ConsumedMatchTree(const Core& core, const LazyBsp& tree, const int64_t lo[3],
-                       const int64_t hi[3]) {
+bool ConsumedMatchTree(const Core& core, const LazyBsp& tree, const int64_t* lo,
+                       const int64_t* hi) {
   return CentroidsMatch(core, tree.Consumed(), tree, tree.Root(), lo, hi);
 }
 

@@ -129,6 +129,28 @@ class VertexTable {
   }
   // The exact point (computed on first use) and its correctly rounded coordinates.
   const ExactPoint& Exact(VertexId v) const;
+  // An interval per coordinate that holds the exact point, from the float filter's bounds (no
+  // exact arithmetic; within ~1e-15 relative of it): enough for box tests with a margin.
+  void Enclose(VertexId v, double lo[3], double hi[3]) const {
+    const Vertex& V = verts_[v];
+    if (V.isGrid) {
+      for (int k = 0; k < 3; ++k) lo[k] = hi[k] = V.x[k];
+      return;
+    }
+    const double wLo = V.fX[3] - V.eX[3], wHi = V.fX[3] + V.eX[3];
+    if (!(wLo > 0)) {  // W's sign not certain in floats: the exact point
+      const double* r = Exact(v).rounded;
+      for (int k = 0; k < 3; ++k) lo[k] = hi[k] = r[k];
+      return;
+    }
+    constexpr double kWiden = 4 * exact::kUnitRoundoff;  // the division's rounding, and more
+    for (int k = 0; k < 3; ++k) {
+      const double xLo = V.fX[k] - V.eX[k], xHi = V.fX[k] + V.eX[k];
+      const double l = xLo / (xLo >= 0 ? wHi : wLo), h = xHi / (xHi >= 0 ? wLo : wHi);
+      lo[k] = l - std::fabs(l) * kWiden - 1e-300;
+      hi[k] = h + std::fabs(h) * kWiden + 1e-300;
+    }
+  }
   mutable uint64_t exactFallbacks = 0;
 
  private:

@@ -179,8 +179,8 @@ bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId
                         const int64_t* lo = nullptr, const int64_t* hi = nullptr);
 // For a tree built on demand: its consumed faces inside the box, as far as the expanded nodes
 // tell (a point whose descent reaches a pending node is not judged).
-bool ConsumedMatchTree(const Core& core, const LazyBsp& tree, const int64_t lo[3],
-                       const int64_t hi[3]);
+bool ConsumedMatchTree(const Core& core, const LazyBsp& tree, const int64_t* lo,
+                       const int64_t* hi);
 
 // The boundary of the IN cells of `root` from the tree alone (extract.cpp): always closed;
 // the fallback when the incremental boundary does not assemble to a closed mesh. Materials

@@ -830,6 +830,102 @@ Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b, ResultTree tree) {
   return r;
 }
 
+Solid Kernel::BooleanN(Op op, const std::vector<Solid>& operands) {
+  using Kind = Solid::Pending::Kind;
+  const OpTable t = TableOf(op);
+  // The tree of the result, on demand: balanced pairs of pending merges (nothing done now).
+  auto pendingTree = [&](std::vector<Solid> v) {
+    while (v.size() > 1) {
+      std::vector<Solid> next;
+      for (size_t i = 0; i + 1 < v.size(); i += 2) {
+        Solid r;
+        auto p = std::make_shared<Solid::Pending>();
+        p->kind = Kind::kMerge, p->table = t;
+        p->a = std::make_shared<const Solid>(v[i]), p->b = std::make_shared<const Solid>(v[i + 1]);
+        r.pending_ = std::move(p);
+        next.push_back(std::move(r));
+      }
+      if (v.size() % 2) next.push_back(v.back());
+      v.swap(next);
+    }
+    return v.empty() ? Solid() : v[0];
+  };
+  auto pairs = [&] {  // balanced pairs of Boolean, the last one on demand
+    std::vector<Solid> v = operands;
+    while (v.size() > 1) {
+      std::vector<Solid> next;
+      for (size_t i = 0; i + 1 < v.size(); i += 2)
+        next.push_back(Boolean(op, v[i], v[i + 1],
+                               v.size() == 2 ? ResultTree::kOnDemand : ResultTree::kMerged));
+      if (v.size() % 2) next.push_back(v.back());
+      v.swap(next);
+    }
+    return v.empty() ? Solid() : v[0];
+  };
+  bool usable = (op == Op::kUnion || op == Op::kIntersection) && operands.size() > 2;
+  for (const Solid& s : operands)
+    usable = usable && HasBox(s.boundary_.get()) && !s.boundary_->faces.empty();
+  if (!usable) return pairs();
+  Core& core = impl_->core;
+  const double t0 = Now();
+  const size_t n = operands.size();
+  // Each operand's tree: built already, or built on demand over all its faces.
+  std::vector<std::unique_ptr<LazyBsp>> lazy(n);
+  std::vector<NodeId> roots(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Solid& s = operands[i];
+    if (s.pending_ && !s.pending_->done && s.pending_->kind == Kind::kBuild) {
+      lazy[i] = std::make_unique<LazyBsp>(core, s.boundary_->faces, impl_->options.heuristic,
+                                          impl_->options.seed);
+      roots[i] = lazy[i]->Root();
+    } else {
+      roots[i] = TreeOf(s);
+    }
+  }
+  impl_->stats.secondsBuild += Now() - t0;
+  const double t1 = Now();
+  auto boundary = std::make_shared<Solid::Boundary>();
+  boundary->bounded = true;
+  auto overlap = [&](size_t i, size_t j) {
+    const Solid::Boundary &A = *operands[i].boundary_, &B = *operands[j].boundary_;
+    for (int k = 0; k < 3; ++k)
+      if (A.hi[k] < B.lo[k] - kBoxMargin || A.lo[k] > B.hi[k] + kBoxMargin) return false;
+    return true;
+  };
+  std::vector<Poly> frags, next;
+  for (size_t i = 0; i < n; ++i) {
+    frags = operands[i].boundary_->faces;
+    // Against every other operand in turn; coincident faces: the lowest operand's is kept (it
+    // plays A against the later ones, B against the earlier), as in a chain of booleans.
+    for (size_t j = 0; j < n && !frags.empty(); ++j) {
+      if (j == i) continue;
+      if (!overlap(i, j)) {
+        if (op == Op::kIntersection) frags.clear();  // nothing of S_i lies in S_j
+        continue;
+      }
+      next.clear();
+      const double *lo = operands[j].boundary_->lo, *hi = operands[j].boundary_->hi;
+      if (lazy[j]) ClipBoundary(core, frags, *lazy[j], roots[j], t, i < j, &next, lo, hi, nullptr);
+      else ClipBoundary(core, frags, roots[j], t, i < j, &next, lo, hi);
+      frags.swap(next);
+    }
+    boundary->faces.insert(boundary->faces.end(), frags.begin(), frags.end());
+  }
+  // The faces the expanded nodes stand for must bound their trees (else: pairs, built whole).
+  for (size_t i = 0; i < n; ++i)
+    if (lazy[i] && !ConsumedMatchTree(core, *lazy[i], nullptr, nullptr)) {
+      for (const Solid& s : operands) TreeOf(s);
+      return pairs();
+    }
+  for (size_t i = 0; i < n; ++i) impl_->stats.boxBuilds += lazy[i] != nullptr;
+  boundary->SetBox(core);
+  impl_->stats.fragments += boundary->faces.size();
+  Solid r = pendingTree(operands);
+  r.boundary_ = std::move(boundary);
+  impl_->stats.secondsBoundary += Now() - t1;
+  return r;
+}
+
 uint32_t Kernel::TreeOf(const Solid& s) const {
   if (!s.pending_) return s.root_;
   Solid::Pending& p = *s.pending_;

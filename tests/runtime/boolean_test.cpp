@@ -797,3 +797,47 @@ TEST(Boolean, SelfIntersectionInsideTheOverlapBoxFallsBackToTheWholeCheckedTree)
   EXPECT_EQ(lazy.k->Stats().boxBuilds, 0u);
   EXPECT_NEAR(SignedVolume(tl), SignedVolume(te), 1e-12);
 }
+
+// The n-ary union and intersection clip each operand's boundary against the others' trees in
+// turn: the same solid as a chain of booleans, one copy of faces several operands share (three
+// equal boxes, boxes sharing a face, a box touching another from outside), and the result's
+// tree, merged on demand, has the same points inside.
+TEST(Boolean, ManyOperandsClippedInTurnGiveTheChainsSolid) {
+  const std::vector<PolyMesh> meshes = {
+      UvSphere({0, 0, 0}, 1.0, 16, 8),        BoxMesh({0, 0, 0}, {1.5, 1, 1}),
+      BoxMesh({0, 0, 0}, {1.5, 1, 1}),        BoxMesh({0, 0, 0}, {1.5, 1, 1}),
+      BoxMesh({1.5, 0, 0}, {2.5, 1, 1}),      BoxMesh({-1.5, -0.5, -0.5}, {-0.2, 0.5, 0.5}),
+      Torus({0.5, 0.2, 0.1}, 0.8, 0.25, 16, 8), OctaMesh({0.3, 0.3, 0.3}, {0.9, 0.7, 1.2})};
+  for (Op op : {Op::kUnion, Op::kIntersection}) {
+    for (size_t count : {3, 5, 8}) {
+      SCOPED_TRACE(std::to_string(int(op)) + " " + std::to_string(count));
+      std::vector<const PolyMesh*> all;
+      for (size_t i = 0; i < count; ++i) all.push_back(&meshes[i]);
+      Kernel kn(BoundsOf(all)), kc(BoundsOf(all));
+      std::vector<Solid> sn, sc;
+      std::string msg;
+      for (size_t i = 0; i < count; ++i) {
+        Solid x;
+        ASSERT_EQ(kn.FromMesh(meshes[i], 0, &x, &msg), Status::kOk) << msg;
+        sn.push_back(x);
+        ASSERT_EQ(kc.FromMesh(meshes[i], 0, &x, &msg), Status::kOk) << msg;
+        sc.push_back(x);
+      }
+      const Solid rn = kn.BooleanN(op, sn);
+      Solid rc = sc[0];
+      for (size_t i = 1; i < count; ++i) rc = kc.Boolean(op, rc, sc[i]);
+      const TriMesh tn = kn.ToMesh(rn), tc = kc.ToMesh(rc);
+      EXPECT_EQ(kn.Stats().boundaryFallbacks, 0u);
+      EXPECT_EQ(kn.Stats().boxBuilds, count);  // every operand's tree built on demand
+      ExpectClosedManifold(tn);
+      EXPECT_NEAR(SignedVolume(tn), SignedVolume(tc), 1e-12);
+      for (double x = -1.05; x < 2.6; x += 0.15)
+        for (double y = -1.05; y < 1.1; y += 0.15)
+          for (double z = -1.05; z < 1.1; z += 0.3) {
+            const Membership c = kc.Classify(rc, {x, y, z});
+            if (c == Membership::kOnBoundary) continue;
+            ASSERT_EQ(kn.Classify(rn, {x, y, z}), c) << x << " " << y << " " << z;
+          }
+    }
+  }
+}

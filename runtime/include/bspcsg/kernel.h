@@ -115,6 +115,11 @@ class Kernel {
   Status FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std::string* message);
 
   Solid Boolean(Op op, const Solid& a, const Solid& b, ResultTree tree = ResultTree::kMerged);
+  // The union or intersection of several solids, for a result that is only meshed (its tree is
+  // merged on demand, in balanced pairs): each operand's boundary is clipped against the
+  // others' trees in turn, the unbuilt ones built only where it reaches them. Other ops, or
+  // operands without a box, take balanced pairs of Boolean.
+  Solid BooleanN(Op op, const std::vector<Solid>& operands);
   Solid Complement(const Solid& a);  // within the kernel's bounding region
 
   // Copies a solid made by another kernel into this one (planes, vertices and nodes
