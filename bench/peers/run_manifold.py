@@ -1,11 +1,17 @@
 #!/usr/bin/env python3
 """bench/peers/run_manifold.py — one boolean with Manifold (PyPI manifold3d).
 Usage: run_manifold.py union|intersection|difference OUT.off IN.off... (folded left to right;
-an n-ary union goes through Manifold.batch_boolean)."""
+an n-ary union goes through Manifold.batch_boolean). One thread: the module's oneTBB sizes its
+pool from the CPU affinity mask, so the process is pinned to one CPU before the import (as
+bench/manifold_csg.py does); PEERS_MANIFOLD_THREADS=0 leaves it all of them."""
+import os
 import sys
 
-import numpy as np
-from manifold3d import Manifold, OpType
+if os.environ.get("PEERS_MANIFOLD_THREADS", "1") != "0":
+    os.sched_setaffinity(0, sorted(os.sched_getaffinity(0))[:1])
+
+import numpy as np  # noqa: E402
+from manifold3d import Manifold, OpType  # noqa: E402
 
 sys.path.insert(0, __import__("os").path.dirname(__file__))
 from peers import read_mesh, triangulate  # noqa: E402
