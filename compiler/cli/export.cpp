@@ -34,7 +34,8 @@ void PrintStats(const FoldResult& r) {
                        ? 100.0 * (1.0 - double(s.sizes.collapsedSize) / double(s.sizes.treeSize))
                        : 0.0;
   std::fprintf(stderr,
-               "stats: grid step %g, %zu leaves, %zu booleans (%llu of separated operands)\n"
+               "stats: grid step %g, %zu leaves, %zu booleans (%llu of separated operands, "
+               "%zu parts in the output's n-ary one)\n"
                "stats: BSP uncollapsed %llu, collapsed %llu (%.1f%% reduced), height %u\n"
                "stats: LP calls %llu (witness %llu, solves %llu), pruned %llu, uncertified %llu\n"
                "stats: output %zu triangles, %zu vertices\n"
@@ -42,6 +43,7 @@ void PrintStats(const FoldResult& r) {
                "stats: %zu tasks (%zu instances as exact grid images), task time %.3fs, critical "
                "path %.3fs, fold %.3fs\n",
                s.gridStep, s.leaves, s.booleans, (unsigned long long)k.separatedBooleans,
+               s.naryParts,
                (unsigned long long)s.sizes.treeSize,
                (unsigned long long)s.sizes.collapsedSize, reduced, s.sizes.height,
                (unsigned long long)k.lpCalls, (unsigned long long)k.lpWitnessHits,

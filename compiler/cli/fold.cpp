@@ -159,9 +159,19 @@ constexpr size_t kMaxReuseCandidates = 64;
 // operation inside each kernel depend only on the plan, never on the number of threads or on
 // timing, so the output is byte-identical for every -j.
 struct Task {
-  enum Kind : uint8_t { kBuild, kBoolean, kTransform } kind = kBuild;
+  // kBooleanN: the fold's output when it is a union or intersection of 3+ parts: Kernel::BooleanN
+  // clips each part's boundary against the others' trees, with no merge.
+  enum Kind : uint8_t { kBuild, kBoolean, kTransform, kBooleanN } kind = kBuild;
   Op op = Op::kUnion;
   int a = -1, b = -1;  // operand tasks (kTransform: a is the source)
+  std::vector<int> parts;  // kBooleanN's operand tasks
+  std::vector<int> Operands() const {
+    if (kind == kBooleanN) return parts;
+    std::vector<int> r;
+    for (int o : {a, b})
+      if (o >= 0) r.push_back(o);
+    return r;
+  }
   int leaf = -1;       // kBuild
   int plan = -1;       // kTransform: the plan node to build when the image leaves the grid
   GridMap map;
@@ -229,8 +239,7 @@ class Executor {
     pending_.assign(n, 0);
     dependents_.assign(n, {});
     for (size_t t = 0; t < n; ++t) {
-      for (int o : {tasks_[t].a, tasks_[t].b})
-        if (o >= 0) ++pending_[t], dependents_[o].push_back(int(t));
+      for (int o : tasks_[t].Operands()) ++pending_[t], dependents_[o].push_back(int(t));
       if (!pending_[t]) ready_.push(int(t));
     }
     std::vector<std::thread> workers;
@@ -353,8 +362,7 @@ class Executor {
     Value& v = values_[t];
     v.seconds = Now() - t0;
     v.chain = v.seconds;
-    for (int o : {tasks_[t].a, tasks_[t].b})
-      if (o >= 0) v.chain = std::max(v.chain, v.seconds + values_[o].chain);
+    for (int o : tasks_[t].Operands()) v.chain = std::max(v.chain, v.seconds + values_[o].chain);
     return ok;
   }
 
@@ -390,6 +398,25 @@ class Executor {
       }
       ++out.counts.fallbacks;  // the image leaves the grid: build this instance itself
       return inline_(*out.kernel, T.plan, &out.solid, &out.error, &out.counts);
+    }
+    if (T.kind == Task::kBooleanN) {
+      // Every part in one kernel: that of the largest part this task alone uses.
+      int keep = -1;
+      for (int o : T.parts)
+        if (Owns(o) && (keep < 0 || tasks_[o].cost > tasks_[keep].cost)) keep = o;
+      out.kernel = KernelFor(keep);
+      std::vector<Solid> solids(T.parts.size());
+      bool ok = true;
+      for (size_t i = 0; i < T.parts.size(); ++i)
+        ok = Bring(*out.kernel, T.parts[i], T.parts[i] == keep, &solids[i]) && ok;
+      for (int o : T.parts) Release(o);
+      if (!ok) {
+        out.error = "internal error: a solid could not be imported";
+        return false;
+      }
+      out.solid = out.kernel->BooleanN(T.op, solids);
+      out.counts.booleans += T.parts.size() - 1;
+      return true;
     }
     // A boolean: keep the kernel of the larger operand this task alone uses.
     int keep = -1;
@@ -905,9 +932,10 @@ class Folder {
   }
 
   int NewTask(Task t) {
-    for (int o : {t.a, t.b})
-      if (o >= 0) ++tasks[o].users;
+    for (int o : t.Operands()) ++tasks[o].users;
     if (t.kind == Task::kBoolean) t.cost = tasks[t.a].cost + tasks[t.b].cost;
+    if (t.kind == Task::kBooleanN)
+      for (int o : t.parts) t.cost += tasks[o].cost;
     tasks.push_back(t);
     return int(tasks.size() - 1);
   }
@@ -1088,7 +1116,22 @@ class Folder {
     PlanCosts();
     tasks.clear();
     taskOf.assign(plan.size(), -1);
-    int top = TaskOf(root);
+    int top = -1;
+    {
+      // The output as one n-ary union or intersection of its parts (no merge), when it is one.
+      const PlanNode& n = plan[root];
+      const std::vector<int> parts = Distinct(n.children);
+      if ((n.kind == PlanNode::kUnion || n.kind == PlanNode::kIntersection) && parts.size() > 2 &&
+          reuseSource[root] < 0) {
+        Task t;
+        t.kind = Task::kBooleanN;
+        t.op = n.kind == PlanNode::kUnion ? Op::kUnion : Op::kIntersection;
+        for (int c : parts) t.parts.push_back(TaskOf(c));
+        top = taskOf[root] = NewTask(t);
+      } else {
+        top = TaskOf(root);
+      }
+    }
     ++tasks[top].users;  // the output
     tasks[top].meshOnly = tasks[top].users == 1;
     Executor exec(tasks, leaves, box,
@@ -1127,6 +1170,7 @@ class Folder {
     TaskCounts counts = exec.Counts();
     stats.leaves = counts.leaves;
     stats.booleans = counts.booleans;
+    if (tasks[size_t(top)].kind == Task::kBooleanN) stats.naryParts = tasks[size_t(top)].parts.size();
     stats.transformReuses = counts.reuses;
     stats.transformFallbacks = counts.fallbacks;
     stats.tasks = tasks.size();

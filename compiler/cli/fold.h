@@ -24,6 +24,7 @@ namespace bspcsg::cli {
 
 struct FoldStats {
   size_t leaves = 0, booleans = 0;  // leaf meshes built into BSPs, binary booleans run
+  size_t naryParts = 0;  // parts of the output's n-ary union or intersection (Kernel::BooleanN)
   size_t transformReuses = 0;       // instances made as exact grid images of an earlier one
   size_t transformFallbacks = 0;    // images that left the grid (those instances were built)
   size_t tasks = 0;                 // units of work (builds, booleans, images): progress total

@@ -264,3 +264,37 @@ TEST(Fold2Warnings, NoWarningWhenEveryLeafSurvives) {
 
 }  // namespace
 }  // namespace bspcsg::cli
+
+namespace bspcsg::cli {
+namespace {
+// The model's top-level union of many parts is one n-ary boolean (Kernel::BooleanN: each part's
+// boundary clipped against the others', no merge): the same solid as the binary fold of the
+// union as an operand (here minus a small cube inside it, same bounds so the same grid), with
+// one copy of the face two equal cubes share, the same bytes for every -j.
+TEST(Fold2Nary, TopLevelUnionOfManyPartsIsTheSameSolidAsTheBinaryFold) {
+  const std::string parts =
+      "for (i = [0:6]) rotate([0, 0, i * 360 / 7]) translate([1, 0, 0]) sphere(0.6, $fn = 20);\n"
+      "cube([1, 1, 1]); cube([1, 1, 1]); translate([1, 0, 0]) cube([1, 1, 1]);\n";
+  const std::string minus =
+      "difference() { union() {\n" + parts + "} translate([1, 0.25, 0.25]) cube(0.125); }\n";
+  FoldOptions o;
+  o.treeSizes = true;  // the n-ary result's tree, merged on demand, as well
+  Folded n = FoldScript(parts, o), b = FoldScript(minus, o);
+  ASSERT_EQ(n.result.error, "");
+  ASSERT_EQ(b.result.error, "");
+  ASSERT_TRUE(CheckEdges(n.result.mesh).ClosedManifold());
+  ASSERT_TRUE(CheckEdges(b.result.mesh).ClosedManifold());
+  EXPECT_EQ(n.result.stats.naryParts, 3u);  // the loop's union, the cube (twice: one), the other
+  EXPECT_EQ(b.result.stats.naryParts, 0u);
+  EXPECT_EQ(n.result.stats.gridStep, b.result.stats.gridStep);
+  EXPECT_NEAR(Volume(n.result.mesh) - Volume(b.result.mesh), 0.125 * 0.125 * 0.125, 1e-12);
+  EXPECT_GT(n.result.stats.sizes.collapsedSize, 100u);
+  for (int jobs : {1, 2}) {
+    FoldOptions oj;
+    oj.jobs = jobs;
+    Folded j = FoldScript(parts, oj);
+    EXPECT_EQ(Encode(j.result.mesh, "x.off"), Encode(n.result.mesh, "x.off")) << jobs;
+  }
+}
+}  // namespace
+}  // namespace bspcsg::cli
