@@ -240,13 +240,13 @@ int RunBoolean(const std::vector<std::string>& args) {
       op == Op::kDifference
           ? (solids.size() == 1
                  ? solids[0]
-                 : kernel.Boolean(op, solids[0],
-                                  balanced(Op::kUnion,
-                                           std::vector<Solid>(solids.begin() + 1, solids.end()),
-                                           ResultTree::kMerged),
-                                  last))
-          : op == Op::kXor ? balanced(op, solids, last)
-                           : kernel.BooleanN(op, solids);  // (two: one Boolean, on demand)
+                 : kernel.Boolean(
+                       op, solids[0],
+                       balanced(Op::kUnion, std::vector<Solid>(solids.begin() + 1, solids.end()),
+                                ResultTree::kMerged),
+                       last))
+      : op == Op::kXor ? balanced(op, solids, last)
+                       : kernel.BooleanN(op, solids);  // (two: one Boolean, on demand)
 
   t0 = std::chrono::steady_clock::now();
   TriMesh mesh = kernel.ToMesh(result);
@@ -277,21 +277,20 @@ int RunBoolean(const std::vector<std::string>& args) {
       PrintSizes(kernel, "input " + inputs[i].path, solids[i]);
     PrintSizes(kernel, "result", result);
     const KernelStats& k = kernel.Stats();
-    std::fprintf(stderr,
-                 "bspcsg: stats: kernel: %llu merge calls, %llu LP calls (%llu witness hits, "
-                 "%llu solves), %llu pruned regions, %llu uncertified, %llu exact fallbacks, "
-                 "%llu fragments, %llu trees built inside an overlap box, %zu distinct nodes, "
-                 "%zu planes, grid step 2^%d\n",
-                 static_cast<unsigned long long>(k.mergeCalls),
-                 static_cast<unsigned long long>(k.lpCalls),
-                 static_cast<unsigned long long>(k.lpWitnessHits),
-                 static_cast<unsigned long long>(k.lpSolves),
-                 static_cast<unsigned long long>(k.prunedRegions),
-                 static_cast<unsigned long long>(k.uncertified),
-                 static_cast<unsigned long long>(k.exactFallbacks),
-                 static_cast<unsigned long long>(k.fragments),
-                 static_cast<unsigned long long>(k.boxBuilds), kernel.DistinctNodes(),
-                 kernel.PlaneCount(), kernel.GridExponent());
+    std::fprintf(
+        stderr,
+        "bspcsg: stats: kernel: %llu merge calls, %llu LP calls (%llu witness hits, "
+        "%llu solves), %llu pruned regions, %llu uncertified, %llu exact fallbacks, "
+        "%llu fragments, %llu trees built inside an overlap box, %zu distinct nodes, "
+        "%zu planes, grid step 2^%d\n",
+        static_cast<unsigned long long>(k.mergeCalls), static_cast<unsigned long long>(k.lpCalls),
+        static_cast<unsigned long long>(k.lpWitnessHits),
+        static_cast<unsigned long long>(k.lpSolves),
+        static_cast<unsigned long long>(k.prunedRegions),
+        static_cast<unsigned long long>(k.uncertified),
+        static_cast<unsigned long long>(k.exactFallbacks),
+        static_cast<unsigned long long>(k.fragments), static_cast<unsigned long long>(k.boxBuilds),
+        kernel.DistinctNodes(), kernel.PlaneCount(), kernel.GridExponent());
     std::fprintf(stderr, "bspcsg: stats: output: %zu triangles, %zu vertices\n",
                  mesh.triangles.size(), mesh.vertices.size());
     std::fprintf(stderr,

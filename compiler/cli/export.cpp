@@ -43,8 +43,7 @@ void PrintStats(const FoldResult& r) {
                "stats: %zu tasks (%zu instances as exact grid images), task time %.3fs, critical "
                "path %.3fs, fold %.3fs\n",
                s.gridStep, s.leaves, s.booleans, (unsigned long long)k.separatedBooleans,
-               s.naryParts,
-               (unsigned long long)s.sizes.treeSize,
+               s.naryParts, (unsigned long long)s.sizes.treeSize,
                (unsigned long long)s.sizes.collapsedSize, reduced, s.sizes.height,
                (unsigned long long)k.lpCalls, (unsigned long long)k.lpWitnessHits,
                (unsigned long long)k.lpSolves, (unsigned long long)k.prunedRegions,

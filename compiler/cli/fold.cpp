@@ -1170,7 +1170,8 @@ class Folder {
     TaskCounts counts = exec.Counts();
     stats.leaves = counts.leaves;
     stats.booleans = counts.booleans;
-    if (tasks[size_t(top)].kind == Task::kBooleanN) stats.naryParts = tasks[size_t(top)].parts.size();
+    if (tasks[size_t(top)].kind == Task::kBooleanN)
+      stats.naryParts = tasks[size_t(top)].parts.size();
     stats.transformReuses = counts.reuses;
     stats.transformFallbacks = counts.fallbacks;
     stats.tasks = tasks.size();

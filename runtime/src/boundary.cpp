@@ -151,8 +151,8 @@ namespace {
 // The centroid check over any tree: a descent that reaches a node Peek does not know (a
 // pending node of a LazyBsp) gives no verdict.
 template <class Tree>
-bool CentroidsMatch(const Core& core, const std::vector<Poly>& faces, const Tree& tree,
-                    NodeId root, const int64_t* lo, const int64_t* hi) {
+bool CentroidsMatch(const Core& core, const std::vector<Poly>& faces, const Tree& tree, NodeId root,
+                    const int64_t* lo, const int64_t* hi) {
   for (const Poly& f : faces) {
     // 3 × the centroid of the first three vertices, when they are grid points: an integer
     // point (|x| < 3 · 2^25) on the face, exact against any plane in 128 bits.

@@ -264,10 +264,14 @@ struct Builder {
     Step st;
     Partition(polys, depth, true, &st, nullptr);
     NodeId in = st.frontIsOut ? kIn : kOut, out = st.frontIsOut ? kOut : kIn;
-    if (st.backs.empty()) Give(std::move(st.backs));
-    else in = Build(st.backs, depth + 1);
-    if (st.fronts.empty()) Give(std::move(st.fronts));
-    else out = Build(st.fronts, depth + 1);
+    if (st.backs.empty())
+      Give(std::move(st.backs));
+    else
+      in = Build(st.backs, depth + 1);
+    if (st.fronts.empty())
+      Give(std::move(st.fronts));
+    else
+      out = Build(st.fronts, depth + 1);
     return core.nodes.MakeNode(st.h, in, out);
   }
 };

@@ -81,8 +81,8 @@ class LazyBsp {
   LazyBsp& operator=(const LazyBsp&) = delete;
   NodeId Root() const;
   NodeId Wrap(HalfSpace h, NodeId in, NodeId out);  // a node above others (in: behind h)
-  Node Get(NodeId n);                                // expands n first if it is pending
-  const Node* Peek(NodeId n) const;                  // nullptr while n is pending
+  Node Get(NodeId n);                               // expands n first if it is pending
+  const Node* Peek(NodeId n) const;                 // nullptr while n is pending
   NodeId Behind(NodeId n, HalfSpace h) {
     const Node N = Get(n);
     return IsFlipped(h) ? N.above : N.below;
@@ -179,8 +179,7 @@ bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId
                         const int64_t* lo = nullptr, const int64_t* hi = nullptr);
 // For a tree built on demand: its consumed faces inside the box, as far as the expanded nodes
 // tell (a point whose descent reaches a pending node is not judged).
-bool ConsumedMatchTree(const Core& core, const LazyBsp& tree, const int64_t* lo,
-                       const int64_t* hi);
+bool ConsumedMatchTree(const Core& core, const LazyBsp& tree, const int64_t* lo, const int64_t* hi);
 
 // The boundary of the IN cells of `root` from the tree alone (extract.cpp): always closed;
 // the fallback when the incremental boundary does not assemble to a closed mesh. Materials

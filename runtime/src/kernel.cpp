@@ -53,7 +53,7 @@ struct Solid::Pending {
   std::shared_ptr<Solid::Boundary> boundary;
   // kMerge, kJoin: the operands (their own pending work is done first).
   std::shared_ptr<const Solid> a, b;
-  OpTable table;         // kMerge
+  OpTable table;        // kMerge
   HalfSpace plane = 0;  // kJoin: A lies behind it when aBelow
   bool aBelow = true;
 };
@@ -706,8 +706,8 @@ std::unique_ptr<LazyBsp> TreeInBox(Kernel::Impl& k, const std::vector<Poly>& fac
     if (inside) pieces.push_back(piece);
   }
   if (pieces.empty()) return nullptr;
-  auto tree = std::make_unique<LazyBsp>(core, std::move(pieces), k.options.heuristic,
-                                        k.options.seed);
+  auto tree =
+      std::make_unique<LazyBsp>(core, std::move(pieces), k.options.heuristic, k.options.seed);
   NodeId r = tree->Root();
   boxed->inner = r;
   for (int a = 0; a < 3; ++a) boxed->lo[a] = lo[a], boxed->hi[a] = hi[a];
@@ -810,10 +810,14 @@ Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b, ResultTree tree) {
   // union and xor B too; intersection needs either).
   bool ba = a.boundary_ && a.boundary_->bounded, bb = b.boundary_ && b.boundary_->bounded;
   boundary->bounded = op == Op::kIntersection ? (ba || bb) : op == Op::kDifference ? ba : ba && bb;
-  if (treeB) ClipBoundary(core, fa, *treeB, clipB, t, true, &boundary->faces, loB, hiB, &boxedB);
-  else ClipBoundary(core, fa, clipB, t, true, &boundary->faces, loB, hiB);
-  if (treeA) ClipBoundary(core, fb, *treeA, clipA, t, false, &boundary->faces, loA, hiA, &boxedA);
-  else ClipBoundary(core, fb, clipA, t, false, &boundary->faces, loA, hiA);
+  if (treeB)
+    ClipBoundary(core, fa, *treeB, clipB, t, true, &boundary->faces, loB, hiB, &boxedB);
+  else
+    ClipBoundary(core, fa, clipB, t, true, &boundary->faces, loB, hiB);
+  if (treeA)
+    ClipBoundary(core, fb, *treeA, clipA, t, false, &boundary->faces, loA, hiA, &boxedA);
+  else
+    ClipBoundary(core, fb, clipA, t, false, &boundary->faces, loA, hiA);
   // The faces the clipping made the trees stand for must bound them (as FromMesh's check of the
   // whole tree): otherwise a mesh crosses itself where the other boundary met it, and both are
   // built and checked whole.
@@ -892,21 +896,41 @@ Solid Kernel::BooleanN(Op op, const std::vector<Solid>& operands) {
       if (A.hi[k] < B.lo[k] - kBoxMargin || A.lo[k] > B.hi[k] + kBoxMargin) return false;
     return true;
   };
+  // The volume of two operands' boxes' overlap (0: apart).
+  auto shared = [&](size_t i, size_t j) {
+    const Solid::Boundary &A = *operands[i].boundary_, &B = *operands[j].boundary_;
+    double v = 1;
+    for (int k = 0; k < 3; ++k)
+      v *= std::max(0.0, std::min(A.hi[k], B.hi[k]) - std::max(A.lo[k], B.lo[k]));
+    return v;
+  };
   std::vector<Poly> frags, next;
+  std::vector<size_t> order;
   for (size_t i = 0; i < n; ++i) {
     frags = operands[i].boundary_->faces;
-    // Against every other operand in turn; coincident faces: the lowest operand's is kept (it
-    // plays A against the later ones, B against the earlier), as in a chain of booleans.
-    for (size_t j = 0; j < n && !frags.empty(); ++j) {
-      if (j == i) continue;
+    // Against every other operand in turn, those whose boxes share the most with S_i's first
+    // (they drop the most fragments, which then reach no later tree); coincident faces: the
+    // lowest operand's is kept (it plays A against the later ones, B against the earlier), as
+    // in a chain of booleans.
+    order.clear();
+    for (size_t j = 0; j < n; ++j)
+      if (j != i) order.push_back(j);
+    std::vector<double> vol(n, 0);
+    for (size_t j : order) vol[j] = shared(i, j);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t x, size_t y) { return vol[x] > vol[y]; });
+    for (size_t j : order) {
+      if (frags.empty()) break;
       if (!overlap(i, j)) {
         if (op == Op::kIntersection) frags.clear();  // nothing of S_i lies in S_j
         continue;
       }
       next.clear();
       const double *lo = operands[j].boundary_->lo, *hi = operands[j].boundary_->hi;
-      if (lazy[j]) ClipBoundary(core, frags, *lazy[j], roots[j], t, i < j, &next, lo, hi, nullptr);
-      else ClipBoundary(core, frags, roots[j], t, i < j, &next, lo, hi);
+      if (lazy[j])
+        ClipBoundary(core, frags, *lazy[j], roots[j], t, i < j, &next, lo, hi, nullptr);
+      else
+        ClipBoundary(core, frags, roots[j], t, i < j, &next, lo, hi);
       frags.swap(next);
     }
     boundary->faces.insert(boundary->faces.end(), frags.begin(), frags.end());
@@ -942,11 +966,11 @@ uint32_t Kernel::TreeOf(const Solid& s) const {
       p.root = core.nodes.MakeNode(p.plane, p.aBelow ? a : b, p.aBelow ? b : a);
     } else {
       const Solid::Boundary *ba = p.a->boundary_.get(), *bb = p.b->boundary_.get();
-      p.root = !IsLeaf(a) && !IsLeaf(b) && HasBox(ba) && HasBox(bb)
-                   ? MergeInOverlap(core, impl_->lo, impl_->hi, p.table, a, b, ba->lo, ba->hi,
-                                    bb->lo, bb->hi, &impl_->stats)
-                   : MergeTrees(core, a, b, p.table, &impl_->stats, nullptr, nullptr,
-                                Copies::kShare);
+      p.root =
+          !IsLeaf(a) && !IsLeaf(b) && HasBox(ba) && HasBox(bb)
+              ? MergeInOverlap(core, impl_->lo, impl_->hi, p.table, a, b, ba->lo, ba->hi, bb->lo,
+                               bb->hi, &impl_->stats)
+              : MergeTrees(core, a, b, p.table, &impl_->stats, nullptr, nullptr, Copies::kShare);
     }
     p.a.reset(), p.b.reset();
     impl_->stats.secondsMerge += Now() - t0;

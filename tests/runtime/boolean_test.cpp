@@ -677,7 +677,8 @@ PolyMesh Torus(Vec3 c, double big, double small, int slices, int sides) {
     for (int j = 0; j < sides; ++j) {
       const double p = 2 * M_PI * i / slices, t = 2 * M_PI * j / sides;
       const double r = big + small * std::cos(t);
-      m.vertices.push_back({c[0] + r * std::cos(p), c[1] + r * std::sin(p), c[2] + small * std::sin(t)});
+      m.vertices.push_back(
+          {c[0] + r * std::cos(p), c[1] + r * std::sin(p), c[2] + small * std::sin(t)});
     }
   auto at = [&](int i, int j) { return uint32_t((i % slices) * sides + j % sides); };
   for (int i = 0; i < slices; ++i)
@@ -748,8 +749,7 @@ TEST(Boolean, UnbuiltNonConvexOperandsGiveTheWholeTreesSolid) {
       Pair lazy = MakePair(pairs[i].first, pairs[i].second);
       Pair eager = MakePair(pairs[i].first, pairs[i].second);
       eager.k->Sizes(eager.a), eager.k->Sizes(eager.b);
-      const TriMesh tl =
-          lazy.k->ToMesh(lazy.k->Boolean(op, lazy.a, lazy.b, ResultTree::kOnDemand));
+      const TriMesh tl = lazy.k->ToMesh(lazy.k->Boolean(op, lazy.a, lazy.b, ResultTree::kOnDemand));
       const TriMesh te =
           eager.k->ToMesh(eager.k->Boolean(op, eager.a, eager.b, ResultTree::kOnDemand));
       lazyBuilds += int(lazy.k->Stats().boxBuilds);
@@ -764,8 +764,7 @@ TEST(Boolean, UnbuiltNonConvexOperandsGiveTheWholeTreesSolid) {
 // all outside: only the whole tree tells, so both are built whole.
 TEST(Boolean, UnbuiltOperandWithoutFacesInTheOverlapIsBuiltWhole) {
   Pair p = MakePair(BoxMesh({0, 0, 0}, {4, 4, 4}), OctaMesh({2, 2, 2}, {1, 1, 1}));
-  const TriMesh t =
-      p.k->ToMesh(p.k->Boolean(Op::kDifference, p.a, p.b, ResultTree::kOnDemand));
+  const TriMesh t = p.k->ToMesh(p.k->Boolean(Op::kDifference, p.a, p.b, ResultTree::kOnDemand));
   ExpectClosedManifold(t);
   EXPECT_NEAR(SignedVolume(t), 64 - 4.0 / 3, 1e-12);
   EXPECT_EQ(p.k->Stats().boxBuilds, 0u);
@@ -804,9 +803,9 @@ TEST(Boolean, SelfIntersectionInsideTheOverlapBoxFallsBackToTheWholeCheckedTree)
 // tree, merged on demand, has the same points inside.
 TEST(Boolean, ManyOperandsClippedInTurnGiveTheChainsSolid) {
   const std::vector<PolyMesh> meshes = {
-      UvSphere({0, 0, 0}, 1.0, 16, 8),        BoxMesh({0, 0, 0}, {1.5, 1, 1}),
-      BoxMesh({0, 0, 0}, {1.5, 1, 1}),        BoxMesh({0, 0, 0}, {1.5, 1, 1}),
-      BoxMesh({1.5, 0, 0}, {2.5, 1, 1}),      BoxMesh({-1.5, -0.5, -0.5}, {-0.2, 0.5, 0.5}),
+      UvSphere({0, 0, 0}, 1.0, 16, 8),          BoxMesh({0, 0, 0}, {1.5, 1, 1}),
+      BoxMesh({0, 0, 0}, {1.5, 1, 1}),          BoxMesh({0, 0, 0}, {1.5, 1, 1}),
+      BoxMesh({1.5, 0, 0}, {2.5, 1, 1}),        BoxMesh({-1.5, -0.5, -0.5}, {-0.2, 0.5, 0.5}),
       Torus({0.5, 0.2, 0.1}, 0.8, 0.25, 16, 8), OctaMesh({0.3, 0.3, 0.3}, {0.9, 0.7, 1.2})};
   for (Op op : {Op::kUnion, Op::kIntersection}) {
     for (size_t count : {3, 5, 8}) {
