@@ -1122,7 +1122,7 @@ class Folder {
       const PlanNode& n = plan[root];
       const std::vector<int> parts = Distinct(n.children);
       if ((n.kind == PlanNode::kUnion || n.kind == PlanNode::kIntersection) && parts.size() > 2 &&
-          reuseSource[root] < 0) {
+          parts.size() <= Kernel::kMaxNaryOperands && reuseSource[root] < 0) {
         Task t;
         t.kind = Task::kBooleanN;
         t.op = n.kind == PlanNode::kUnion ? Op::kUnion : Op::kIntersection;

@@ -866,7 +866,8 @@ Solid Kernel::BooleanN(Op op, const std::vector<Solid>& operands) {
     }
     return v.empty() ? Solid() : v[0];
   };
-  bool usable = (op == Op::kUnion || op == Op::kIntersection) && operands.size() > 2;
+  bool usable = (op == Op::kUnion || op == Op::kIntersection) && operands.size() > 2 &&
+                operands.size() <= Kernel::kMaxNaryOperands;
   for (const Solid& s : operands)
     usable = usable && HasBox(s.boundary_.get()) && !s.boundary_->faces.empty();
   if (!usable) return pairs();

@@ -296,5 +296,19 @@ TEST(Fold2Nary, TopLevelUnionOfManyPartsIsTheSameSolidAsTheBinaryFold) {
     EXPECT_EQ(Encode(j.result.mesh, "x.off"), Encode(n.result.mesh, "x.off")) << jobs;
   }
 }
+
+// More parts than Kernel::kMaxNaryOperands (BooleanN pairs every two boxes) take the balanced
+// binary fold; up to it, the n-ary one. A row of overlapping unit cubes, 0.5 apart.
+TEST(Fold2Nary, MorePartsThanTheLimitTakeTheBinaryFold) {
+  for (size_t count : {Kernel::kMaxNaryOperands, Kernel::kMaxNaryOperands + 1}) {
+    SCOPED_TRACE(count);
+    Folded f = FoldScript("for (i = [0:" + std::to_string(count - 1) +
+                          "]) translate([i * 0.5, 0, 0]) cube(1);\n");
+    ASSERT_EQ(f.result.error, "");
+    ASSERT_TRUE(CheckEdges(f.result.mesh).ClosedManifold());
+    EXPECT_NEAR(Volume(f.result.mesh), 0.5 * double(count - 1) + 1, 1e-9);
+    EXPECT_EQ(f.result.stats.naryParts, count <= Kernel::kMaxNaryOperands ? count : 0u);
+  }
+}
 }  // namespace
 }  // namespace bspcsg::cli

@@ -100,6 +100,9 @@ struct SolidSizes {
 class Kernel {
  public:
   static constexpr int kGridBits = 26;  // |coordinate| < 2^25 grid steps; see exact.h budgets
+  // BooleanN pairs every operand's box with every other's (quadratic): with more operands than
+  // this it takes balanced pairs of Boolean.
+  static constexpr size_t kMaxNaryOperands = 256;
 
   explicit Kernel(const Box& modelBounds, KernelOptions options = {});
   ~Kernel();
@@ -117,8 +120,8 @@ class Kernel {
   Solid Boolean(Op op, const Solid& a, const Solid& b, ResultTree tree = ResultTree::kMerged);
   // The union or intersection of several solids, for a result that is only meshed (its tree is
   // merged on demand, in balanced pairs): each operand's boundary is clipped against the
-  // others' trees in turn, the unbuilt ones built only where it reaches them. Other ops, or
-  // operands without a box, take balanced pairs of Boolean.
+  // others' trees in turn, the unbuilt ones built only where it reaches them. Other ops,
+  // operands without a box, or more than kMaxNaryOperands take balanced pairs of Boolean.
   Solid BooleanN(Op op, const std::vector<Solid>& operands);
   Solid Complement(const Solid& a);  // within the kernel's bounding region
 
