@@ -26,13 +26,15 @@ struct Solid::Boundary {
   bool boxed = false;
   double lo[3], hi[3];
 
-  // Sets the box from the faces' correctly rounded vertex coordinates; none without faces.
+  // Sets the box around the faces' exact vertices (from the float filter's bounds: a hair
+  // larger than the rounded coordinates' box, which every use allows); none without faces.
   void SetBox(const kernel::Core& core) {
     for (int k = 0; k < 3; ++k) lo[k] = INFINITY, hi[k] = -INFINITY;
     for (const kernel::Poly& f : faces)
       for (kernel::VertexId v : f.v) {
-        const double* x = core.verts.Exact(v).rounded;
-        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], x[k]), hi[k] = std::max(hi[k], x[k]);
+        double l[3], h[3];
+        core.verts.Enclose(v, l, h);  // a box around the exact points: no exact arithmetic
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], l[k]), hi[k] = std::max(hi[k], h[k]);
       }
     boxed = !faces.empty();
   }
