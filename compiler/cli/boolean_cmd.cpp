@@ -220,17 +220,16 @@ int RunBoolean(const std::vector<std::string>& args) {
   if (!BuildSolids(kernel, inputs, &solids)) return 1;
 
   t0 = std::chrono::steady_clock::now();
-  // Balanced: pairwise rounds keep both operands of each merge about the same size. Union,
-  // intersection and xor are associative and commutative; difference is A − (B ∪ C ∪ …).
-  // The result is only meshed: its tree is merged only for --stats' sizes (after the output is
-  // written, so --stats does not change it) or ToMesh's fallback.
-  const ResultTree last = ResultTree::kOnDemand;
-  auto balanced = [&](Op o, std::vector<Solid> v, ResultTree lastTree) {
+  // Union, intersection and xor: Kernel::BooleanN (balanced pairs where it cannot clip every
+  // operand in turn). Difference is A − (B ∪ C ∪ …), the union in balanced pairwise rounds
+  // (operands of each merge about the same size). The result is only meshed: its tree is
+  // merged only for --stats' sizes (after the output is written, so --stats does not change
+  // it) or ToMesh's fallback.
+  auto unionOf = [&](std::vector<Solid> v) {
     while (v.size() > 1) {
       std::vector<Solid> next;
       for (size_t i = 0; i + 1 < v.size(); i += 2)
-        next.push_back(kernel.Boolean(o, v[i], v[i + 1],
-                                      v.size() == 2 ? lastTree : ResultTree::kMerged));
+        next.push_back(kernel.Boolean(Op::kUnion, v[i], v[i + 1], ResultTree::kMerged));
       if (v.size() % 2) next.push_back(v.back());
       v.swap(next);
     }
@@ -240,13 +239,10 @@ int RunBoolean(const std::vector<std::string>& args) {
       op == Op::kDifference
           ? (solids.size() == 1
                  ? solids[0]
-                 : kernel.Boolean(
-                       op, solids[0],
-                       balanced(Op::kUnion, std::vector<Solid>(solids.begin() + 1, solids.end()),
-                                ResultTree::kMerged),
-                       last))
-      : op == Op::kXor ? balanced(op, solids, last)
-                       : kernel.BooleanN(op, solids);  // (two: one Boolean, on demand)
+                 : kernel.Boolean(op, solids[0],
+                                  unionOf(std::vector<Solid>(solids.begin() + 1, solids.end())),
+                                  ResultTree::kOnDemand))
+          : kernel.BooleanN(op, solids);
 
   t0 = std::chrono::steady_clock::now();
   TriMesh mesh = kernel.ToMesh(result);
@@ -281,7 +277,7 @@ int RunBoolean(const std::vector<std::string>& args) {
         stderr,
         "bspcsg: stats: kernel: %llu merge calls, %llu LP calls (%llu witness hits, "
         "%llu solves), %llu pruned regions, %llu uncertified, %llu exact fallbacks, "
-        "%llu fragments, %llu trees built inside an overlap box, %zu distinct nodes, "
+        "%llu fragments, %llu trees built on demand, %zu distinct nodes, "
         "%zu planes, grid step 2^%d\n",
         static_cast<unsigned long long>(k.mergeCalls), static_cast<unsigned long long>(k.lpCalls),
         static_cast<unsigned long long>(k.lpWitnessHits),
@@ -289,7 +285,7 @@ int RunBoolean(const std::vector<std::string>& args) {
         static_cast<unsigned long long>(k.prunedRegions),
         static_cast<unsigned long long>(k.uncertified),
         static_cast<unsigned long long>(k.exactFallbacks),
-        static_cast<unsigned long long>(k.fragments), static_cast<unsigned long long>(k.boxBuilds),
+        static_cast<unsigned long long>(k.fragments), static_cast<unsigned long long>(k.lazyTrees),
         kernel.DistinctNodes(), kernel.PlaneCount(), kernel.GridExponent());
     std::fprintf(stderr, "bspcsg: stats: output: %zu triangles, %zu vertices\n",
                  mesh.triangles.size(), mesh.vertices.size());

@@ -191,7 +191,7 @@ void AddKernelStats(const KernelStats& s, KernelStats* t) {
   t->mergeCalls += s.mergeCalls, t->lpCalls += s.lpCalls, t->lpWitnessHits += s.lpWitnessHits;
   t->lpSolves += s.lpSolves, t->prunedRegions += s.prunedRegions, t->uncertified += s.uncertified;
   t->exactFallbacks += s.exactFallbacks, t->fragments += s.fragments;
-  t->separatedBooleans += s.separatedBooleans, t->boxBuilds += s.boxBuilds;
+  t->separatedBooleans += s.separatedBooleans, t->lazyTrees += s.lazyTrees;
   t->secondsBuild += s.secondsBuild, t->secondsMerge += s.secondsMerge;
   t->secondsBoundary += s.secondsBoundary, t->secondsMesh += s.secondsMesh;
 }
@@ -327,6 +327,14 @@ class Executor {
 
   // The operand's kernel, when this task is its only user: the task keeps building in it.
   bool Owns(int operand) const { return tasks_[operand].users == 1; }
+  // The operand whose kernel task T keeps: the largest (the first of equals) it alone uses;
+  // -1 for none. (An operand used twice by T is not owned.)
+  int Kept(const Task& T) const {
+    int keep = -1;
+    for (int o : T.Operands())
+      if (Owns(o) && (keep < 0 || tasks_[o].cost > tasks_[keep].cost)) keep = o;
+    return keep;
+  }
 
   // Operand o's solid inside kernel k (k is o's own kernel when `owned`).
   bool Bring(Kernel& k, int o, bool owned, Solid* out) {
@@ -401,9 +409,7 @@ class Executor {
     }
     if (T.kind == Task::kBooleanN) {
       // Every part in one kernel: that of the largest part this task alone uses.
-      int keep = -1;
-      for (int o : T.parts)
-        if (Owns(o) && (keep < 0 || tasks_[o].cost > tasks_[keep].cost)) keep = o;
+      const int keep = Kept(T);
       out.kernel = KernelFor(keep);
       std::vector<Solid> solids(T.parts.size());
       bool ok = true;
@@ -419,14 +425,7 @@ class Executor {
       return true;
     }
     // A boolean: keep the kernel of the larger operand this task alone uses.
-    int keep = -1;
-    if (T.a != T.b) {
-      bool ownA = Owns(T.a), ownB = Owns(T.b);
-      if (ownA && (!ownB || tasks_[T.a].cost >= tasks_[T.b].cost))
-        keep = T.a;
-      else if (ownB)
-        keep = T.b;
-    }
+    const int keep = Kept(T);
     out.kernel = KernelFor(keep);
     Solid sa, sb;
     bool ok = Bring(*out.kernel, T.a, keep == T.a, &sa);

@@ -24,8 +24,6 @@ struct ArenaTree {
   const NodeArena& nodes;
   Node Get(NodeId n) const { return nodes.Get(n); }
   const Node* Peek(NodeId n) const { return &nodes.Get(n); }
-  NodeId Behind(NodeId n, HalfSpace h) const { return nodes.Behind(n, h); }
-  NodeId InFront(NodeId n, HalfSpace h) const { return nodes.InFront(n, h); }
 };
 
 template <class Tree>
@@ -208,9 +206,8 @@ bool CentroidsMatch(const Core& core, const std::vector<Poly>& faces, const Tree
 }
 }  // namespace
 
-bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId root,
-                        const int64_t* lo, const int64_t* hi) {
-  return CentroidsMatch(core, faces, ArenaTree{core.nodes}, root, lo, hi);
+bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId root) {
+  return CentroidsMatch(core, faces, ArenaTree{core.nodes}, root, nullptr, nullptr);
 }
 
 bool ConsumedMatchTree(const Core& core, const LazyBsp& tree, const int64_t* lo,

@@ -284,7 +284,7 @@ NodeId BuildBsp(Core& core, std::vector<Poly> polys, Heuristic heuristic, uint64
   return b.Build(polys, 0);
 }
 
-// LazyBsp: nodes_[n] is final once pending_[n].open is false. A node's random stream is its
+// LazyBsp: nodes[n] is final once pending[n].open is false. A node's random stream is its
 // own (a mix of its parent's state and its side), so the tree does not depend on the order in
 // which the clipping asks for nodes.
 struct LazyBsp::Impl {
@@ -300,7 +300,12 @@ struct LazyBsp::Impl {
   std::vector<Open> pending = std::vector<Open>(2);
   std::vector<Poly> consumed;
   NodeId root = kOut;
-  size_t expanded = 0;
+
+  // The node (h, in behind h, out in front) in NodeArena's canonical form (its unflipped plane).
+  static Node Canonical(HalfSpace h, NodeId in, NodeId out) {
+    const bool flip = IsFlipped(h);
+    return {PlaneOf(h), flip ? out : in, flip ? in : out, 0};
+  }
 
   static uint64_t Mix(uint64_t x, uint64_t side) {
     x += 0x9E3779B97F4A7C15ull * (side + 1);
@@ -330,9 +335,7 @@ struct LazyBsp::Impl {
     };
     const NodeId in = child(st.backs, st.frontIsOut ? kIn : kOut, 0);
     const NodeId out = child(st.fronts, st.frontIsOut ? kOut : kIn, 1);
-    const bool flip = IsFlipped(st.h);
-    nodes[n] = {PlaneOf(st.h), flip ? out : in, flip ? in : out, 0};
-    ++expanded;
+    nodes[n] = Canonical(st.h, in, out);
   }
 };
 
@@ -344,8 +347,7 @@ LazyBsp::~LazyBsp() = default;
 NodeId LazyBsp::Root() const { return impl_->root; }
 NodeId LazyBsp::Wrap(HalfSpace h, NodeId in, NodeId out) {
   const NodeId id = NodeId(impl_->nodes.size());
-  const bool flip = IsFlipped(h);
-  impl_->nodes.push_back({PlaneOf(h), flip ? out : in, flip ? in : out, 0});
+  impl_->nodes.push_back(Impl::Canonical(h, in, out));
   impl_->pending.emplace_back();
   return id;
 }
@@ -357,6 +359,5 @@ const Node* LazyBsp::Peek(NodeId n) const {
   return impl_->pending[n].open ? nullptr : &impl_->nodes[n];
 }
 const std::vector<Poly>& LazyBsp::Consumed() const { return impl_->consumed; }
-size_t LazyBsp::Expanded() const { return impl_->expanded; }
 
 }  // namespace bspcsg::kernel

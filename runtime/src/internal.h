@@ -83,17 +83,8 @@ class LazyBsp {
   NodeId Wrap(HalfSpace h, NodeId in, NodeId out);  // a node above others (in: behind h)
   Node Get(NodeId n);                               // expands n first if it is pending
   const Node* Peek(NodeId n) const;                 // nullptr while n is pending
-  NodeId Behind(NodeId n, HalfSpace h) {
-    const Node N = Get(n);
-    return IsFlipped(h) ? N.above : N.below;
-  }
-  NodeId InFront(NodeId n, HalfSpace h) {
-    const Node N = Get(n);
-    return IsFlipped(h) ? N.below : N.above;
-  }
   // The faces the expanded nodes stand for (on the node's plane, the same way round).
   const std::vector<Poly>& Consumed() const;
-  size_t Expanded() const;
 
  private:
   struct Impl;
@@ -149,15 +140,15 @@ bool DescendTwoSided(Core& core, Poly f, NodeId nf, NodeId nb, Leaf& leaf) {
   }
 }
 
-// Fragments of ∂A kept in ∂(A op B) (asA) or of ∂B (B's faces, classified in A's tree).
-// With the other solid's box (grid units, from rounded vertex coordinates), faces whose box
-// misses it are decided without descending its tree.
 // A tree that is `inner` inside the box lo..hi (grid units) and OUT outside it, as six box
 // nodes over `inner`: a face well inside the box starts its descent at `inner`.
 struct BoxedTree {
   NodeId inner;
   int64_t lo[3], hi[3];
 };
+// Fragments of ∂A kept in ∂(A op B) (asA) or of ∂B (B's faces, classified in A's tree).
+// With the other solid's box (grid units, from enclosures of the vertices), faces whose box
+// misses it are decided without descending its tree.
 void ClipBoundary(Core& core, const std::vector<Poly>& faces, NodeId other, OpTable op,
                   bool facesAreA, std::vector<Poly>* out, const double* otherLo = nullptr,
                   const double* otherHi = nullptr, const BoxedTree* boxed = nullptr);
@@ -173,12 +164,11 @@ constexpr double kBoxMargin = 1e-3;
 // True when every piece of every face separates OUT (in front) from IN (behind) in `root`:
 // the faces are the tree's boundary, as booleans assume. False for a self-intersecting input.
 bool BoundaryMatchesTree(Core& core, const std::vector<Poly>& faces, NodeId root);
-// The cheap version: one point per face (its first three vertices' centroid), O(depth) each;
-// with a box (grid units), only the faces whose point lies strictly inside it.
-bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId root,
-                        const int64_t* lo = nullptr, const int64_t* hi = nullptr);
-// For a tree built on demand: its consumed faces inside the box, as far as the expanded nodes
-// tell (a point whose descent reaches a pending node is not judged).
+// The cheap version: one point per face (its first three vertices' centroid), O(depth) each.
+bool CentroidsMatchTree(const Core& core, const std::vector<Poly>& faces, NodeId root);
+// For a tree built on demand: its consumed faces whose point lies strictly inside the box (none:
+// all of them), as far as the expanded nodes tell (a point whose descent reaches a pending
+// node is not judged).
 bool ConsumedMatchTree(const Core& core, const LazyBsp& tree, const int64_t* lo, const int64_t* hi);
 
 // The boundary of the IN cells of `root` from the tree alone (extract.cpp): always closed;

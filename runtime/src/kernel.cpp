@@ -828,7 +828,7 @@ Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b, ResultTree tree) {
     TreeOf(a), TreeOf(b);
     return Boolean(op, a, b, tree);
   }
-  impl_->stats.boxBuilds += (treeA != nullptr) + (treeB != nullptr);
+  impl_->stats.lazyTrees += (treeA != nullptr) + (treeB != nullptr);
   boundary->SetBox(core);
   impl_->stats.fragments += boundary->faces.size();
   r.boundary_ = std::move(boundary);
@@ -944,7 +944,7 @@ Solid Kernel::BooleanN(Op op, const std::vector<Solid>& operands) {
       for (const Solid& s : operands) TreeOf(s);
       return pairs();
     }
-  for (size_t i = 0; i < n; ++i) impl_->stats.boxBuilds += lazy[i] != nullptr;
+  for (size_t i = 0; i < n; ++i) impl_->stats.lazyTrees += lazy[i] != nullptr;
   boundary->SetBox(core);
   impl_->stats.fragments += boundary->faces.size();
   Solid r = pendingTree(operands);

@@ -709,8 +709,8 @@ TEST(Boolean, UnbuiltMeshOperandsAreClippedAgainstTreesOfTheOverlapOnly) {
     const Solid rl = lazy.k->Boolean(op, lazy.a, lazy.b, ResultTree::kOnDemand);
     const Solid re = eager.k->Boolean(op, eager.a, eager.b, ResultTree::kOnDemand);
     const TriMesh tl = lazy.k->ToMesh(rl), te = eager.k->ToMesh(re);
-    EXPECT_EQ(lazy.k->Stats().boxBuilds, 2u);
-    EXPECT_EQ(eager.k->Stats().boxBuilds, 0u);
+    EXPECT_EQ(lazy.k->Stats().lazyTrees, 2u);
+    EXPECT_EQ(eager.k->Stats().lazyTrees, 0u);
     ExpectClosedManifold(tl);
     EXPECT_GT(SignedVolume(tl), 0.1);
     EXPECT_NEAR(SignedVolume(tl), SignedVolume(te), 1e-12);
@@ -752,7 +752,7 @@ TEST(Boolean, UnbuiltNonConvexOperandsGiveTheWholeTreesSolid) {
       const TriMesh tl = lazy.k->ToMesh(lazy.k->Boolean(op, lazy.a, lazy.b, ResultTree::kOnDemand));
       const TriMesh te =
           eager.k->ToMesh(eager.k->Boolean(op, eager.a, eager.b, ResultTree::kOnDemand));
-      lazyBuilds += int(lazy.k->Stats().boxBuilds);
+      lazyBuilds += int(lazy.k->Stats().lazyTrees);
       ExpectClosedManifold(tl);
       EXPECT_EQ(lazy.k->Stats().boundaryFallbacks, 0u);
       EXPECT_NEAR(SignedVolume(tl), SignedVolume(te), 1e-12);
@@ -767,7 +767,7 @@ TEST(Boolean, UnbuiltOperandWithoutFacesInTheOverlapIsBuiltWhole) {
   const TriMesh t = p.k->ToMesh(p.k->Boolean(Op::kDifference, p.a, p.b, ResultTree::kOnDemand));
   ExpectClosedManifold(t);
   EXPECT_NEAR(SignedVolume(t), 64 - 4.0 / 3, 1e-12);
-  EXPECT_EQ(p.k->Stats().boxBuilds, 0u);
+  EXPECT_EQ(p.k->Stats().lazyTrees, 0u);
 }
 
 // A self-intersection inside the overlap box shows in the centroid check of the box's tree:
@@ -793,7 +793,7 @@ TEST(Boolean, SelfIntersectionInsideTheOverlapBoxFallsBackToTheWholeCheckedTree)
       eager.k->ToMesh(eager.k->Boolean(Op::kUnion, eager.a, eager.b, ResultTree::kOnDemand));
   ExpectClosedManifold(tl);
   EXPECT_EQ(lazy.k->Stats().boundaryFallbacks, 1u);
-  EXPECT_EQ(lazy.k->Stats().boxBuilds, 0u);
+  EXPECT_EQ(lazy.k->Stats().lazyTrees, 0u);
   EXPECT_NEAR(SignedVolume(tl), SignedVolume(te), 1e-12);
 }
 
@@ -827,7 +827,7 @@ TEST(Boolean, ManyOperandsClippedInTurnGiveTheChainsSolid) {
       for (size_t i = 1; i < count; ++i) rc = kc.Boolean(op, rc, sc[i]);
       const TriMesh tn = kn.ToMesh(rn), tc = kc.ToMesh(rc);
       EXPECT_EQ(kn.Stats().boundaryFallbacks, 0u);
-      EXPECT_EQ(kn.Stats().boxBuilds, count);  // every operand's tree built on demand
+      EXPECT_EQ(kn.Stats().lazyTrees, count);  // every operand's tree built on demand
       ExpectClosedManifold(tn);
       EXPECT_NEAR(SignedVolume(tn), SignedVolume(tc), 1e-12);
       for (double x = -1.05; x < 2.6; x += 0.15)

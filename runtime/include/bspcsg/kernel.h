@@ -53,7 +53,7 @@ struct KernelStats {
   uint64_t fragments = 0;        // boundary fragments produced by clipping
   uint64_t boundaryFallbacks = 0;  // ToMesh took the boundary from the tree (see extract.cpp)
   uint64_t separatedBooleans = 0;  // operands an axis plane separates: no merge (Boolean)
-  uint64_t boxBuilds = 0;          // mesh solids' trees built only inside a boolean's overlap box
+  uint64_t lazyTrees = 0;          // mesh solids' trees built on demand (LazyBsp) by a boolean
   double secondsBuild = 0, secondsMerge = 0, secondsBoundary = 0, secondsMesh = 0;
 };
 
