@@ -45,7 +45,7 @@ class NodeArena {
 
  private:
   void Grow();
-  std::vector<Node> nodes_;
+  PodVector<Node> nodes_;
   std::vector<uint32_t> slots_;  // open addressing: node id + 1, 0 = empty
   size_t mask_ = 0;
 };

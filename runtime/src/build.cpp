@@ -108,19 +108,22 @@ struct Builder {
   // Sides of vertices against the current node's plane: a vertex is shared by ~6 faces of a
   // cell, so each is classified once per node. Entry (stamp << 2) | (side + 1); a new stamp
   // per node invalidates every entry at once.
-  std::vector<uint32_t> sideCache;
-  uint32_t stamp = 0;
+  // The cache is the core's (Core::sideCache), shared by every builder on it: a lazy tree per
+  // operand each with its own vertex-indexed cache cost 4 bytes x vertices x trees.
   std::vector<int8_t> sideBuf;
 
   void NextStamp() {
-    if (++stamp == (1u << 30)) std::fill(sideCache.begin(), sideCache.end(), 0), stamp = 1;
+    uint32_t& stamp = core.sideStamp;
+    if (++stamp == (1u << 30)) std::fill(core.sideCache.begin(), core.sideCache.end(), 0), stamp = 1;
   }
   const int8_t* Sides(const Poly& p, HalfSpace h) {
     const size_t n = p.v.size();
     if (sideBuf.size() < n) sideBuf.resize(n);
-    if (sideCache.size() < core.verts.Size()) sideCache.resize(core.verts.Size() * 3 / 2 + 64, 0);
+    std::vector<uint32_t>& cache = core.sideCache;
+    if (cache.size() < core.verts.Size()) cache.resize(core.verts.Size() * 3 / 2 + 64, 0);
+    const uint32_t stamp = core.sideStamp;
     for (size_t i = 0; i < n; ++i) {
-      uint32_t& c = sideCache[p.v[i]];
+      uint32_t& c = cache[p.v[i]];
       if ((c >> 2) != stamp) c = (stamp << 2) | uint32_t(core.verts.Side(h, p.v[i]) + 1);
       sideBuf[i] = int8_t(int(c & 3) - 1);
     }
@@ -316,6 +319,15 @@ struct LazyBsp::Impl {
   NodeId Add(std::vector<Poly>&& polys, int depth, uint64_t rng) {
     const NodeId id = NodeId(nodes.size());
     nodes.push_back({0, kOut, kOut, 0});
+    // A side's list is reserved at its parent's face count; a pending node may wait for the
+    // whole clipping, so it keeps a list of its own size (an open frontier of reserved lists
+    // held 13x its faces on a sphere union) and the big one goes back to the pool.
+    if (polys.capacity() > 2 * polys.size() + 16) {
+      std::vector<Poly> fitted(std::make_move_iterator(polys.begin()),
+                               std::make_move_iterator(polys.end()));
+      builder.Give(std::move(polys));
+      polys = std::move(fitted);
+    }
     pending.push_back({std::move(polys), depth, rng, true});
     return id;
   }

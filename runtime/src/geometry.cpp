@@ -109,31 +109,34 @@ bool PlaneTable::FromPoints(const GridPoint& a, const GridPoint& b, const GridPo
   return true;
 }
 
-VertexId VertexTable::Insert(const Vertex& v, size_t slot) {
+VertexId VertexTable::Insert(const Vertex& v, size_t slot, uint64_t hash) {
   VertexId id = VertexId(verts_.size());
   verts_.push_back(v);
-  slots_[slot] = id + 1;
+  slots_[slot] = Slot(id, hash);
   if (verts_.size() * 2 > slots_.size()) Grow();
   return id;
 }
 
 void VertexTable::Grow() {
-  slots_.assign(slots_.size() * 2, 0);
+  std::vector<uint64_t> old(slots_.size() * 2, 0);
+  old.swap(slots_);
   mask_ = slots_.size() - 1;
-  for (VertexId id = 0; id < verts_.size(); ++id) {
-    const Vertex& V = verts_[id];
-    size_t i = (V.isGrid ? HashGrid(V.grid)
-                         : HashTriple({V.planes[0], V.planes[1], V.planes[2]})) & mask_;
+  for (uint64_t s : old) {
+    if (!s) continue;
+    size_t i = (s >> 32) & mask_;  // the stored hash: mask_ < 2^32 slots
     while (slots_[i]) i = (i + 1) & mask_;
-    slots_[i] = id + 1;
+    slots_[i] = s;
   }
 }
 
 VertexId VertexTable::AddGrid(const GridPoint& g) {
-  size_t i = HashGrid(g) & mask_;
-  while (uint32_t s = slots_[i]) {
-    const Vertex& V = verts_[s - 1];
-    if (V.isGrid && V.grid == g) return s - 1;
+  const uint64_t hash = HashGrid(g);
+  size_t i = hash & mask_;
+  while (uint64_t s = slots_[i]) {
+    if (Tagged(s, hash)) {
+      const Vertex& V = verts_[uint32_t(s) - 1];
+      if (V.isGrid && V.grid == g) return uint32_t(s) - 1;
+    }
     i = (i + 1) & mask_;
   }
   Vertex V;
@@ -142,7 +145,7 @@ VertexId VertexTable::AddGrid(const GridPoint& g) {
   for (int k = 0; k < 3; ++k) V.x[k] = V.fX[k] = double(g[k]), V.eX[k] = 0;
   V.fX[3] = 1, V.eX[3] = 0;
   V.planes[0] = V.planes[1] = V.planes[2] = 0;
-  return Insert(V, i);
+  return Insert(V, i, hash);
 }
 
 namespace {
@@ -166,11 +169,14 @@ VertexId VertexTable::AddIntersection(uint32_t p0, uint32_t p1, uint32_t p2) {
   if (key[0] > key[1]) std::swap(key[0], key[1]);
   if (key[1] > key[2]) std::swap(key[1], key[2]);
   if (key[0] > key[1]) std::swap(key[0], key[1]);
-  size_t slot = HashTriple(key) & mask_;
-  while (uint32_t s = slots_[slot]) {
-    const Vertex& V = verts_[s - 1];
-    if (!V.isGrid && V.planes[0] == key[0] && V.planes[1] == key[1] && V.planes[2] == key[2])
-      return s - 1;
+  const uint64_t hash = HashTriple(key);
+  size_t slot = hash & mask_;
+  while (uint64_t s = slots_[slot]) {
+    if (Tagged(s, hash)) {
+      const Vertex& V = verts_[uint32_t(s) - 1];
+      if (!V.isGrid && V.planes[0] == key[0] && V.planes[1] == key[1] && V.planes[2] == key[2])
+        return uint32_t(s) - 1;
+    }
     slot = (slot + 1) & mask_;
   }
   const Plane* rows[3] = {&planes_->Get(key[0]), &planes_->Get(key[1]), &planes_->Get(key[2])};
@@ -187,7 +193,7 @@ VertexId VertexTable::AddIntersection(uint32_t p0, uint32_t p1, uint32_t p2) {
     for (double& v : V.fX) v = -v;
   for (int i = 0; i < 3; ++i) V.x[i] = V.fX[i] / V.fX[3];
   V.planes[0] = key[0], V.planes[1] = key[1], V.planes[2] = key[2];
-  return Insert(V, slot);
+  return Insert(V, slot, hash);
 }
 
 const ExactPoint& VertexTable::Exact(VertexId vid) const {

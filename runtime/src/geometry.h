@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "exact.h"
+#include "pod_vector.h"
 
 namespace bspcsg::kernel {
 
@@ -168,14 +169,18 @@ class VertexTable {
     return size_t(x ^ (x >> 29));
   }
   int SideExact(uint32_t plane, VertexId v) const;  // sign of n·X + d·W, 256-bit
-  VertexId Insert(const Vertex& v, size_t slot);  // appends v, indexes it at slot
+  VertexId Insert(const Vertex& v, size_t slot, uint64_t hash);  // appends v, indexes it at slot
   void Grow();
   const PlaneTable* planes_;
-  std::vector<Vertex> verts_;
+  PodVector<Vertex> verts_;
   mutable std::vector<ExactPoint> exact_;
   // One open-addressing index of every vertex by its key (grid point or sorted plane triple):
-  // vertex id + 1, 0 = empty; at most half full.
-  std::vector<uint32_t> slots_ = std::vector<uint32_t>(1 << 12, 0);
+  // low 32 bits vertex id + 1 (0 = empty), high 32 bits the key's hash (its low half), so a
+  // probe reads a vertex only when the hashes agree and growing reads no vertex; at most half
+  // full.
+  static uint64_t Slot(VertexId id, uint64_t hash) { return hash << 32 | (id + 1); }
+  static bool Tagged(uint64_t slot, uint64_t hash) { return (slot >> 32) == uint32_t(hash); }
+  std::vector<uint64_t> slots_ = std::vector<uint64_t>(1 << 12, 0);
   size_t mask_ = (1 << 12) - 1;
 };
 

@@ -59,6 +59,10 @@ struct Core {
   double boxCenter[3] = {0, 0, 0};
   double scale = 1;
   std::unordered_map<NodeId, NodeId> complementMemo;
+  // BSP construction's per-node vertex sides (build.cpp): entry (stamp << 2) | (side + 1), one
+  // stamp per partition step, shared by every builder on this core (one thread per core).
+  std::vector<uint32_t> sideCache;
+  uint32_t sideStamp = 0;
 };
 
 // Polygons of convex planar faces on grid vertices; faces without area are left out.
