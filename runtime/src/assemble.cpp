@@ -37,8 +37,8 @@ uint64_t RoundedKey(const double r[3]) {
 struct OutPoly {
   HalfSpace support;
   uint32_t tag;
-  std::vector<uint32_t> v;   // output vertex ids
-  std::vector<HalfSpace> e;  // e[i]: edge plane of v[i] → v[i+1]
+  SmallVec<uint32_t, 8> v;   // output vertex ids (inline: no allocation per fragment)
+  SmallVec<HalfSpace, 8> e;  // e[i]: edge plane of v[i] → v[i+1]
 };
 
 inline uint64_t EdgeKey(uint32_t a, uint32_t b) { return uint64_t(a) << 32 | b; }
@@ -186,53 +186,58 @@ void DropStraightVertices(const VertexTable& verts, const std::vector<VertexId>&
   };
   std::vector<uint8_t> count(rep.size(), 0);
   std::vector<std::array<Use, 2>> uses(rep.size());
-  std::vector<std::vector<uint8_t>> straight(polys.size());
-  std::vector<uint8_t> enoughCorners(polys.size(), 0);
+  // Per corner flags in one array: polygon i's corners are at first[i] .. first[i + 1).
+  std::vector<uint32_t> first(polys.size() + 1, 0);
+  for (uint32_t i = 0; i < polys.size(); ++i) first[i + 1] = first[i] + uint32_t(polys[i].v.size());
+  std::vector<uint8_t> straight(first.back(), 0), drop(first.back(), 0);
+  std::vector<uint8_t> enoughCorners(polys.size(), 0), dropsAny(polys.size(), 0);
   for (uint32_t i = 0; i < polys.size(); ++i) {
     const OutPoly& P = polys[i];
     const size_t n = P.v.size();
-    straight[i].assign(n, 0);
+    uint8_t* st = &straight[first[i]];
     size_t corners = 0;
     for (uint32_t k = 0; k < n; ++k) {
       uint32_t v = P.v[k];
       if (count[v] < 2) uses[v][count[v]] = {i, k};
       if (count[v] < 255) ++count[v];
       size_t prev = (k + n - 1) % n, next = (k + 1) % n;
-      straight[i][k] = P.e[prev] == P.e[k] || verts.Side(P.e[prev], rep[P.v[next]]) == 0;
-      corners += !straight[i][k];
+      st[k] = P.e[prev] == P.e[k] || verts.Side(P.e[prev], rep[P.v[next]]) == 0;
+      corners += !st[k];
     }
     enoughCorners[i] = corners >= 3;
   }
-  std::vector<std::vector<uint8_t>> drop(polys.size());
   bool any = false;
   for (uint32_t v = 0; v < rep.size(); ++v) {
     if (count[v] != 2) continue;
     auto [p, k] = uses[v][0];
     auto [q, l] = uses[v][1];
-    if (p == q || !enoughCorners[p] || !enoughCorners[q] || !straight[p][k] || !straight[q][l])
+    if (p == q || !enoughCorners[p] || !enoughCorners[q] || !straight[first[p] + k] ||
+        !straight[first[q] + l])
       continue;
     const OutPoly& P = polys[p];
     const OutPoly& Q = polys[q];
     size_t np = P.v.size(), nq = Q.v.size();
     uint32_t u = P.v[(k + np - 1) % np], w = P.v[(k + 1) % np];
     if (Q.v[(l + nq - 1) % nq] != w || Q.v[(l + 1) % nq] != u) continue;
-    if (drop[p].empty()) drop[p].assign(np, 0);
-    if (drop[q].empty()) drop[q].assign(nq, 0);
-    drop[p][k] = drop[q][l] = 1;
+    drop[first[p] + k] = drop[first[q] + l] = 1;
+    dropsAny[p] = dropsAny[q] = 1;
     any = true;
   }
   if (!any) return;
+  SmallVec<uint32_t, 8> v;
+  SmallVec<HalfSpace, 8> e;
   for (uint32_t i = 0; i < polys.size(); ++i) {
-    if (drop[i].empty()) continue;
+    if (!dropsAny[i]) continue;
     OutPoly& P = polys[i];
-    std::vector<uint32_t> v;
-    std::vector<HalfSpace> e;
+    const uint8_t* dr = &drop[first[i]];
     const size_t n = P.v.size();
     size_t start = 0;  // begin at a kept vertex, so each kept edge plane starts its run
-    while (drop[i][start]) ++start;
+    while (dr[start]) ++start;
+    v.clear();
+    e.clear();
     for (size_t c = 0; c < n; ++c) {
       size_t k = (start + c) % n;
-      if (drop[i][k]) continue;
+      if (dr[k]) continue;
       v.push_back(P.v[k]);
       e.push_back(P.e[k]);
     }
@@ -500,8 +505,9 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
           }
         }
     }
-    std::vector<uint32_t> stack, found, nv;
-    std::vector<HalfSpace> ne;
+    std::vector<uint32_t> stack, found;
+    SmallVec<uint32_t, 8> nv;
+    SmallVec<HalfSpace, 8> ne;
     std::vector<uint32_t> seenAt(rep.size(), 0);  // the walk that last saw each vertex
     uint32_t walk = 0;
     for (OutPoly& p : polys) {
@@ -578,8 +584,8 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
   std::vector<uint32_t> v;
   std::vector<HalfSpace> e;
   for (OutPoly& p : polys) {
-    v = p.v;
-    e = p.e;
+    v.assign(p.v.begin(), p.v.end());
+    e.assign(p.e.begin(), p.e.end());
     // Consecutive edges on one line but on different planes (a 180-degree "corner"): give them
     // one plane id, so the ear rule below sees the middle vertex as lying on an edge. Exact:
     // v[i+1] lies on e[i-1]'s plane (and on the support), so on the line of edge i-1.
