@@ -92,13 +92,15 @@ struct NaylorMerger {
     return f.support == h ? kBehindOnly : kFrontOnly;  // the facet lies on h's plane
   }
 
-  // *size receives the size of the result tree built without collapse (Alg. 1 off).
-  NodeId Merge(NodeId a, NodeId b, OpTable op, double* size) {
+  // *size receives the size of the result tree built without collapse (Alg. 1 off). Store:
+  // the kernel's arena (MakeNode collapses) or PlainTrees (nodes appended as made).
+  template <class Store>
+  NodeId Merge(Store& store, NodeId a, NodeId b, OpTable op, double* size) {
     ++stats.mergeCalls;
     *size = 1;
     if (IsLeaf(a) && IsLeaf(b)) return Apply(op, a, b);  // leaf op leaf
     // Insert B into A, splitting by the taller tree first (the kernel's heuristic_swap).
-    if (IsLeaf(a) || (!IsLeaf(b) && core.nodes.Height(b) > core.nodes.Height(a))) {
+    if (IsLeaf(a) || (!IsLeaf(b) && store.Height(b) > store.Height(a))) {
       std::swap(a, b);
       op = Transpose(op);
     }
@@ -106,30 +108,39 @@ struct NaylorMerger {
       NodeId r0 = Apply(op, kOut, b), r1 = Apply(op, kIn, b);
       if (r0 == r1) return r0;  // dominance: OUT ∩ X = OUT, IN ∪ X = IN, ...
     }
-    const Node& N = core.nodes.Get(a);
+    const Node N = store.Get(a);
     const HalfSpace h = N.plane << 1;  // behind h = N.below
     const NodeId below = N.below, above = N.above;
     Poly cut;
     Sides sides = Test(h, &cut);
     // A one-sided cell: R ∩ h = R (or R ∩ h^C = R), so R and F stay as they are.
-    if (sides == kBehindOnly) return Merge(below, b, op, size);
-    if (sides == kFrontOnly) return Merge(above, b, op, size);
+    if (sides == kBehindOnly) return Merge(store, below, b, op, size);
+    if (sides == kFrontOnly) return Merge(store, above, b, op, size);
     region.push_back(h);
     facets.push_back(cut);
     double sizeIn, sizeOut;
-    NodeId tIn = Merge(below, b, op, &sizeIn);
+    NodeId tIn = Merge(store, below, b, op, &sizeIn);
     region.back() = Flip(h);
     FlipPoly(&facets.back());
-    NodeId tOut = Merge(above, b, op, &sizeOut);
+    NodeId tOut = Merge(store, above, b, op, &sizeOut);
     region.pop_back();
     facets.pop_back();
     *size = 1 + sizeIn + sizeOut;
-    return core.nodes.MakeNode(h, tIn, tOut);
+    return store.Make(h, tIn, tOut);
   }
 };
 }  // namespace
 
-NodeId NaylorMerge(Core& core, NodeId a, NodeId b, OpTable op, NaylorStats* stats) {
+namespace {
+struct ArenaStore {  // the kernel's hash-consed arena: Alg. 1 on
+  NodeArena& nodes;
+  Node Get(NodeId n) const { return nodes.Get(n); }
+  uint32_t Height(NodeId n) const { return nodes.Height(n); }
+  NodeId Make(HalfSpace h, NodeId in, NodeId out) { return nodes.MakeNode(h, in, out); }
+};
+
+template <class Store>
+NodeId Run(Core& core, Store& store, NodeId a, NodeId b, OpTable op, NaylorStats* stats) {
   NaylorMerger m{core, {core.box.begin(), core.box.end()}, {}, {}};
   // F starts with the box face on box[0]: the seed polygon of box[0] clipped by the others.
   Poly face = m.Seed(core.box[0]), back, front;
@@ -138,7 +149,7 @@ NodeId NaylorMerge(Core& core, NodeId a, NodeId b, OpTable op, NaylorStats* stat
       std::swap(face, back);
   m.facets.push_back(std::move(face));
   double size;
-  NodeId r = m.Merge(a, b, op, &size);
+  NodeId r = m.Merge(store, a, b, op, &size);
   if (stats) {
     stats->uncollapsedSize = size;
     stats->mergeCalls += m.stats.mergeCalls;
@@ -147,6 +158,37 @@ NodeId NaylorMerge(Core& core, NodeId a, NodeId b, OpTable op, NaylorStats* stat
     stats->oneSided += m.stats.oneSided;
   }
   return r;
+}
+}  // namespace
+
+NodeId NaylorMerge(Core& core, NodeId a, NodeId b, OpTable op, NaylorStats* stats) {
+  ArenaStore store{core.nodes};
+  return Run(core, store, a, b, op, stats);
+}
+
+NodeId PlainTrees::Make(HalfSpace h, NodeId in, NodeId out) {
+  const bool flip = IsFlipped(h);
+  const NodeId below = flip ? out : in, above = flip ? in : out;
+  nodes_.push_back(
+      {PlaneOf(h), below, above, 1 + std::max(nodes_[below].height, nodes_[above].height)});
+  return NodeId(nodes_.size() - 1);
+}
+
+NodeId PlainTrees::Expand(const NodeArena& arena, NodeId n) {
+  if (IsLeaf(n)) return n;
+  const Node& N = arena.Get(n);
+  const NodeId below = Expand(arena, N.below), above = Expand(arena, N.above);
+  return Make(N.plane << 1, below, above);
+}
+
+double PlainTrees::Size(NodeId n) const {
+  if (IsLeaf(n)) return 1;
+  return 1 + Size(nodes_[n].below) + Size(nodes_[n].above);
+}
+
+NodeId NaylorMergePlain(Core& core, PlainTrees& trees, NodeId a, NodeId b, OpTable op,
+                        NaylorStats* stats) {
+  return Run(core, trees, a, b, op, stats);
 }
 
 }  // namespace bspcsg::bench

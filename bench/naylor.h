@@ -13,6 +13,7 @@
 // |R| clips of a polygon (the paper's O(d h^(1 + floor((d-1)/2))) for Naylor's partitioning).
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include "internal.h"
 
@@ -29,5 +30,26 @@ struct NaylorStats {
 // A op B on the kernel's core, exact. The result is a collapsed tree in core.nodes.
 kernel::NodeId NaylorMerge(kernel::Core& core, kernel::NodeId a, kernel::NodeId b,
                            kernel::OpTable op, NaylorStats* stats = nullptr);
+
+// Trees with Alg. 1 off, for Table 1's "No Collapse" of a repeated operation: nodes are
+// appended as they are made (no sharing, make(h, X, X) kept), so an operation's uncollapsed
+// result feeds the next one as it is. Ids 0 and 1 are OUT and IN.
+class PlainTrees {
+ public:
+  kernel::Node Get(kernel::NodeId n) const { return nodes_[n]; }
+  uint32_t Height(kernel::NodeId n) const { return nodes_[n].height; }
+  kernel::NodeId Make(kernel::HalfSpace h, kernel::NodeId in, kernel::NodeId out);
+  // A copy of a collapsed tree with every shared subtree expanded.
+  kernel::NodeId Expand(const kernel::NodeArena& arena, kernel::NodeId n);
+  double Size(kernel::NodeId n) const;  // nodes, leaves included (each occurrence)
+
+ private:
+  std::vector<kernel::Node> nodes_{{0, kernel::kOut, kernel::kOut, 0},
+                                   {0, kernel::kIn, kernel::kIn, 0}};
+};
+
+// The same merge with its result built in `trees` (operands are ids of `trees`).
+kernel::NodeId NaylorMergePlain(kernel::Core& core, PlainTrees& trees, kernel::NodeId a,
+                                kernel::NodeId b, kernel::OpTable op, NaylorStats* stats = nullptr);
 
 }  // namespace bspcsg::bench

@@ -115,6 +115,10 @@ struct Row {
   Op op;
   std::vector<const PolyMesh*> meshes;  // for the bounding box
   std::function<std::pair<NodeId, NodeId>(BenchCore&)> build;
+  // A repeated operation: the result's size with Alg. 1 off in every operation (each
+  // uncollapsed result feeding the next); empty for one operation, where the baseline's count
+  // of its own merge is that size.
+  std::function<double(BenchCore&)> plainSize = nullptr;
 };
 
 Box BoundsOf(const std::vector<const PolyMesh*>& ms) {
@@ -169,6 +173,10 @@ Result RunRow(const Row& row, const Options& o) {
       if (rep == 0)
         r.naylor = TreeSizes(c.Core(), res), r.clip = st, r.uncollapsed = st.uncollapsedSize;
     }
+  }
+  if (row.plainSize) {
+    BenchCore c(box);
+    r.uncollapsed = row.plainSize(c);
   }
   r.alg2Seconds = Median(ta);
   r.naylorSeconds = Median(tn);
@@ -288,6 +296,15 @@ int main(int argc, char** argv) {
          NodeId pig = c.Build(m.pig, kBal), mush = c.Build(mushroomP, kBal);
          NodeId u = kernel::MergeTrees(c.Core(), pig, mush, kernel::TableOf(Op::kUnion), nullptr);
          return std::make_pair(u, c.Build(beethovenP, kBal));
+       },
+       [&](BenchCore& c) {
+         PlainTrees t;
+         const kernel::NodeArena& arena = c.Core().nodes;
+         NodeId pig = t.Expand(arena, c.Build(m.pig, kBal));
+         NodeId mush = t.Expand(arena, c.Build(mushroomP, kBal));
+         NodeId u = NaylorMergePlain(c.Core(), t, pig, mush, kernel::TableOf(Op::kUnion));
+         NodeId bee = t.Expand(arena, c.Build(beethovenP, kBal));
+         return t.Size(NaylorMergePlain(c.Core(), t, u, bee, kernel::TableOf(Op::kIntersection)));
        }},
   };
 
@@ -337,8 +354,10 @@ int main(int argc, char** argv) {
   std::printf(
       "\nPartition (non-leaf) nodes. No Collapse: for a single mesh, the built tree with "
       "every shared subtree expanded; for an operation, the merge result built without "
-      "Alg. 1 (no make(h, X, X) = X, no sharing), counted during the baseline merge. "
-      "Collapsed: distinct partition nodes of Alg. 2's result.\n\n");
+      "Alg. 1 (no make(h, X, X) = X, no sharing), counted during the baseline merge; for the "
+      "repeated operation, Alg. 1 is off in both operations (the union's uncollapsed result is "
+      "the intersection's operand). Collapsed: distinct partition nodes of Alg. 2's "
+      "result.\n\n");
 
   std::printf("## Table 2: Alg. 2 vs the Naylor et al. 1990 merge (merge time only)\n\n");
   std::printf(

@@ -1,6 +1,7 @@
 // tests/bench/naylor_test.cpp — the Naylor et al. 1990 baseline merge (bench/naylor.h) against
 // Alg. 2 (kernel::MergeTrees) and against the exact membership of the operands: random boxes
-// and octahedra combined by random chains of operations, plus coplanar and checkerboard cases.
+// and octahedra combined by random chains of operations (also with Alg. 1 off throughout, as
+// Table 1 counts a repeated operation), plus coplanar and checkerboard cases.
 #include "naylor.h"
 
 #include <gtest/gtest.h>
@@ -30,6 +31,15 @@ PolyMesh OctaMesh(Vec3 c, Vec3 r) {
 int Member(const kernel::Core& core, NodeId root, const kernel::GridPoint& g) {
   Membership m = ClassifyGrid(core, root, g);
   return m == Membership::kInside ? 1 : m == Membership::kOutside ? 0 : -1;
+}
+
+// A tree with Alg. 1 off, collapsed into the kernel's arena (the same set), so that membership
+// is read by the kernel's exact point classification.
+NodeId Collapsed(kernel::Core& core, const PlainTrees& t, NodeId n) {
+  if (kernel::IsLeaf(n)) return n;
+  const kernel::Node N = t.Get(n);
+  return core.nodes.MakeNode(N.plane << 1, Collapsed(core, t, N.below),
+                             Collapsed(core, t, N.above));
 }
 
 // Random points in the unit box, a quarter of them with a coordinate on a shape's grid value
@@ -72,16 +82,28 @@ void CheckChain(const std::vector<PolyMesh>& shapes, const std::vector<Op>& ops,
   std::vector<int> ref(pts.size());
   for (size_t i = 0; i < pts.size(); ++i) ref[i] = Member(c.Core(), leaves[0], pts[i]);
   NodeId naylor = leaves[0], alg2 = leaves[0];
+  // The same chain with Alg. 1 off in every operation (Table 1's "No Collapse" of a repeated
+  // operation): each uncollapsed result is the next operand.
+  PlainTrees plainTrees;
+  NodeId plain = plainTrees.Expand(c.Core().nodes, leaves[0]);
   for (size_t k = 0; k < ops.size(); ++k) {
     OpTable t = kernel::TableOf(ops[k]);
     NodeId b = leaves[k + 1];
     NaylorStats st;
     naylor = NaylorMerge(c.Core(), naylor, b, t, &st);
     alg2 = kernel::MergeTrees(c.Core(), alg2, b, t, nullptr);
+    plain = NaylorMergePlain(c.Core(), plainTrees, plain, plainTrees.Expand(c.Core().nodes, b), t);
     EXPECT_GE(st.uncollapsedSize, double(TreeSizes(c.Core(), naylor).collapsedSize) - 2);
+    // One operation: its uncollapsed size is the baseline's count over the collapsed inputs;
+    // later ones start from a bigger (uncollapsed) operand.
+    if (k == 0)
+      EXPECT_EQ(plainTrees.Size(plain), st.uncollapsedSize);
+    else
+      EXPECT_GE(plainTrees.Size(plain), st.uncollapsedSize);
     // The exact baseline never keeps more distinct nodes than Alg. 2 (which may keep regions
     // it cannot certify empty).
     EXPECT_LE(TreeSizes(c.Core(), naylor).collapsedSize, TreeSizes(c.Core(), alg2).collapsedSize);
+    const NodeId plainAsTree = Collapsed(c.Core(), plainTrees, plain);
     for (size_t i = 0; i < pts.size(); ++i) {
       int mb = Member(c.Core(), b, pts[i]);
       if (ref[i] < 0 || mb < 0) {
@@ -91,6 +113,8 @@ void CheckChain(const std::vector<PolyMesh>& shapes, const std::vector<Op>& ops,
       ref[i] = kernel::Apply(t, NodeId(ref[i]), NodeId(mb));
       int mn = Member(c.Core(), naylor, pts[i]), ma = Member(c.Core(), alg2, pts[i]);
       ASSERT_EQ(mn, ref[i]) << "baseline, step " << k << ", point " << i;
+      ASSERT_EQ(Member(c.Core(), plainAsTree, pts[i]), ref[i])
+          << "Alg. 1 off, step " << k << ", point " << i;
       ASSERT_EQ(ma, ref[i]) << "Alg. 2, step " << k << ", point " << i;
       ++stats->compared;
     }
