@@ -471,6 +471,13 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
     if (p.v.size() >= 3) polys.push_back(std::move(p));
   }
 
+  // Each output vertex's correctly rounded position (its exact point was made by the weld).
+  std::vector<std::array<double, 3>> rounded(rep.size());
+  for (size_t i = 0; i < rep.size(); ++i) {
+    const double* r = core.verts.Exact(rep[i]).rounded;
+    rounded[i] = {r[0], r[1], r[2]};
+  }
+
   // 2. T-junctions. Directed edges are counted with multiplicity; an edge whose reverse count
   // differs marks its end vertices. Every edge at a marked vertex is then split at the vertices
   // lying exactly on it, found by walking from its ends along all edges on the same line.
@@ -510,49 +517,72 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
     SmallVec<HalfSpace, 8> ne;
     std::vector<uint32_t> seenAt(rep.size(), 0);  // the walk that last saw each vertex
     uint32_t walk = 0;
+    // An edge and its twin lie on one line, so one walk serves both: the vertices found inside
+    // each undirected edge, in order from its lower to its higher id (runs into `inside`).
+    struct Run {
+      uint32_t start, count;
+    };
+    FlatMap64<uint32_t> walked(polys.size() * 2);
+    std::vector<Run> runs;
+    std::vector<uint32_t> inside;
+    // Exact order of two output vertices along coordinate k (their rounded positions first).
+    auto compare = [&](uint32_t x, uint32_t y, int k) {
+      if (x == y) return 0;
+      const double rx = rounded[x][k], ry = rounded[y][k];
+      if (rx != ry) return rx < ry ? -1 : 1;
+      return CompareCoord(core.verts, rep[x], rep[y], k);
+    };
     for (OutPoly& p : polys) {
       nv.clear();
       ne.clear();
       bool changed = false;
       for (size_t i = 0; i < p.v.size(); ++i) {
-        uint32_t a = p.v[i], b = p.v[(i + 1) % p.v.size()];
+        const uint32_t a = p.v[i], b = p.v[(i + 1) % p.v.size()];
         nv.push_back(a);
         ne.push_back(p.e[i]);
         if (!marked[a] && !marked[b]) continue;
-        // Order along the line exactly: by one coordinate in which a and b differ (along a
-        // line every coordinate is affine in the line parameter).
-        int axis = 0;
-        while (axis < 2 && CompareCoord(core.verts, rep[a], rep[b], axis) == 0) ++axis;
-        int dir = CompareCoord(core.verts, rep[a], rep[b], axis);  // -1: coordinate grows a → b
-        auto onLine = [&](uint32_t w) {
-          return core.verts.Side(p.support, rep[w]) == 0 && core.verts.Side(p.e[i], rep[w]) == 0;
-        };
-        ++walk;
-        stack.assign({a, b});
-        seenAt[a] = seenAt[b] = walk;
-        found.clear();
-        while (!stack.empty()) {
-          uint32_t x = stack.back();
-          stack.pop_back();
-          for (uint32_t j = adjStart[x]; j < adjStart[x + 1]; ++j) {
-            uint32_t w = adj[j];
-            if (seenAt[w] == walk) continue;
-            seenAt[w] = walk;
-            // Walk the whole run of edges on this line: a covering edge on the other side may
-            // start beyond this edge's ends.
-            if (!onLine(w)) continue;
-            if (CompareCoord(core.verts, rep[w], rep[a], axis) == -dir &&
-                CompareCoord(core.verts, rep[w], rep[b], axis) == dir)
-              found.push_back(w);  // strictly between a and b
-            stack.push_back(w);
+        const uint32_t lo = std::min(a, b), hi = std::max(a, b);
+        bool fresh;
+        uint32_t* runOf = walked.Emplace(EdgeKey(lo, hi), 0, &fresh);
+        if (fresh) {
+          // Order along the line exactly: by one coordinate in which lo and hi differ (along
+          // a line every coordinate is affine in the line parameter).
+          int axis = 0;
+          while (axis < 2 && compare(lo, hi, axis) == 0) ++axis;
+          const int dir = compare(lo, hi, axis);  // -1: the coordinate grows lo → hi
+          // On the line: on the support and on the edge's plane (two planes through it).
+          auto onLine = [&](uint32_t w) {
+            return core.verts.Side(p.support, rep[w]) == 0 && core.verts.Side(p.e[i], rep[w]) == 0;
+          };
+          ++walk;
+          stack.assign({lo, hi});
+          seenAt[lo] = seenAt[hi] = walk;
+          found.clear();
+          while (!stack.empty()) {
+            uint32_t x = stack.back();
+            stack.pop_back();
+            for (uint32_t j = adjStart[x]; j < adjStart[x + 1]; ++j) {
+              uint32_t w = adj[j];
+              if (seenAt[w] == walk) continue;
+              seenAt[w] = walk;
+              // Walk the whole run of edges on this line: a covering edge on the other side may
+              // start beyond this edge's ends.
+              if (!onLine(w)) continue;
+              if (compare(w, lo, axis) == -dir && compare(w, hi, axis) == dir)
+                found.push_back(w);  // strictly between lo and hi
+              stack.push_back(w);
+            }
           }
+          std::sort(found.begin(), found.end(),
+                    [&](uint32_t x, uint32_t y) { return compare(x, y, axis) == dir; });
+          *runOf = uint32_t(runs.size());
+          runs.push_back({uint32_t(inside.size()), uint32_t(found.size())});
+          inside.insert(inside.end(), found.begin(), found.end());
         }
-        if (found.empty()) continue;
-        std::sort(found.begin(), found.end(), [&](uint32_t x, uint32_t y) {
-          return CompareCoord(core.verts, rep[x], rep[y], axis) == dir;
-        });
-        for (uint32_t w : found) {
-          nv.push_back(w);
+        const Run r = runs[*runOf];
+        if (r.count == 0) continue;
+        for (uint32_t c = 0; c < r.count; ++c) {
+          nv.push_back(inside[a == lo ? r.start + c : r.start + r.count - 1 - c]);
           ne.push_back(p.e[i]);
         }
         changed = true;
@@ -576,7 +606,7 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
   for (size_t i = 0; i < rep.size(); ++i) {
     if (outId[i] == UINT32_MAX) continue;
     outId[i] = uint32_t(mesh.vertices.size());
-    const double* x = core.verts.Exact(rep[i]).rounded;
+    const double* x = rounded[i].data();
     mesh.vertices.push_back({x[0] * gridStep, x[1] * gridStep, x[2] * gridStep});
   }
   std::vector<HalfSpace> triSupport;  // each triangle's oriented support plane
