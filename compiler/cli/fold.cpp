@@ -344,7 +344,9 @@ class Executor {
       return true;
     }
     std::lock_guard lock(v.importing);
-    return k.Import(*v.kernel, v.solid, out);
+    // An unbuilt mesh solid with one user moves as its faces (its tree, if ever needed, is
+    // built in k); with several users its tree is built once here and copied to each.
+    return k.Import(*v.kernel, v.solid, out, tasks_[o].users > 1);
   }
 
   // One use of operand o is over; the last one frees its kernel.

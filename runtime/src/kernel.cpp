@@ -1096,19 +1096,28 @@ bool CopySolid(const Core& a, Core& b, const AxisMap& m, const int64_t lo[3], co
 }
 }  // namespace
 
-bool Kernel::Import(const Kernel& from, const Solid& s, Solid* out) {
+bool Kernel::Import(const Kernel& from, const Solid& s, Solid* out, bool shared) {
   const Impl& src = *from.impl_;
   Impl& dst = *impl_;
   for (int k = 0; k < 3; ++k)
     if (src.lo[k] != dst.lo[k] || src.hi[k] != dst.hi[k]) return false;
   if (src.exponent != dst.exponent) return false;
+  using Kind = Solid::Pending::Kind;
+  const bool unbuilt =
+      !shared && s.pending_ && !s.pending_->done && s.pending_->kind == Kind::kBuild;
   Solid r;
   auto boundary = std::make_shared<Solid::Boundary>();
-  if (!CopySolid(src.core, dst.core, AxisMap{}, dst.lo, dst.hi, from.TreeOf(s),
+  if (!CopySolid(src.core, dst.core, AxisMap{}, dst.lo, dst.hi, unbuilt ? kOut : from.TreeOf(s),
                  s.boundary_ ? &s.boundary_->faces : nullptr, &r.root_, &boundary->faces))
     return false;
   boundary->bounded = s.boundary_ && s.boundary_->bounded;
   boundary->SetBox(impl_->core);
+  if (unbuilt) {  // as FromMesh leaves a clean mesh: built when first needed
+    auto pending = std::make_shared<Solid::Pending>();
+    pending->kind = Kind::kBuild;
+    pending->boundary = boundary;
+    r.pending_ = std::move(pending);
+  }
   r.boundary_ = std::move(boundary);
   *out = std::move(r);
   return true;

@@ -128,8 +128,11 @@ class Kernel {
   // Copies a solid made by another kernel into this one (planes, vertices and nodes
   // re-interned exactly, so the result is the same set with the same boundary). Both kernels
   // must have been made with the same bounds (same grid); returns false otherwise. This is
-  // how independent subtrees are built on other threads, each in its own kernel.
-  bool Import(const Kernel& from, const Solid& s, Solid* out);
+  // how independent subtrees are built on other threads, each in its own kernel. A mesh solid
+  // whose tree is not built yet is copied as its faces only unless `shared` (the solid goes to
+  // several kernels: its tree is then built once, in `from`, and copied); its tree is built
+  // here when first needed, or only in part by a boolean whose result is only meshed.
+  bool Import(const Kernel& from, const Solid& s, Solid* out, bool shared = true);
 
   // The exact image of a solid under y_i = sign[i] * x[axis[i]] + offset[i] (offset in grid
   // units; axis a permutation of 0..2, sign ±1): translations by grid vectors, mirrors and
