@@ -310,5 +310,24 @@ TEST(Fold2Nary, MorePartsThanTheLimitTakeTheBinaryFold) {
     EXPECT_EQ(f.result.stats.naryParts, count <= Kernel::kMaxNaryOperands ? count : 0u);
   }
 }
+// The last boolean's operands are meshes built in two tasks' kernels; one moves into the other's
+// kernel as its faces only, so both trees are built on demand, inside the operands' overlap
+// (KernelStats::lazyTrees), not whole. The same solid as with whole trees (treeSizes merges them).
+TEST(Fold2Lazy, ImportedMeshOperandOfTheLastBooleanIsNotBuiltWhole) {
+  const std::string s =
+      "rotate_extrude($fn = 24) polygon([[0, 0], [3, 0], [3, 1], [1, 2], [1, 4], [0, 4]]);\n"
+      "translate([0, 0, 4.5]) sphere(1.5, $fn = 24);\n";
+  Folded lazy = FoldScript(s);
+  FoldOptions o;
+  o.treeSizes = true;
+  Folded whole = FoldScript(s, o);
+  ASSERT_EQ(lazy.result.error, "");
+  ASSERT_EQ(whole.result.error, "");
+  ASSERT_TRUE(CheckEdges(lazy.result.mesh).ClosedManifold());
+  EXPECT_EQ(lazy.result.stats.leaves, 2u);
+  EXPECT_EQ(lazy.result.stats.kernel.lazyTrees, 2u);
+  EXPECT_NEAR(Volume(lazy.result.mesh), Volume(whole.result.mesh), 1e-9);
+  EXPECT_GT(Volume(lazy.result.mesh), 30.0);
+}
 }  // namespace
 }  // namespace bspcsg::cli
