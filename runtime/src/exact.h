@@ -130,4 +130,93 @@ inline double RoundedQuotient(const Int256& num, const Int256& den) {
   return RoundedQuotientByDivision(num, den);
 }
 
+// 256-bit two's-complement integers as four 64-bit limbs (little end first), for the one hot
+// product sum of the kernel: a vertex's homogeneous coordinates, sums of three products of
+// 128-bit integers (|products| < 2^190, exact.h's budget), which boost's int256 takes several
+// times longer to form. Converted to Int256 once, for storage.
+struct Limbs256 {
+  uint64_t w[4] = {0, 0, 0, 0};
+  bool Negative() const { return (w[3] >> 63) != 0; }
+  bool Zero() const { return (w[0] | w[1] | w[2] | w[3]) == 0; }
+};
+
+inline void Negate(Limbs256* x) {
+  uint64_t carry = 1;
+  for (uint64_t& v : x->w) {
+    v = ~v + carry;
+    carry = carry && v == 0;
+  }
+}
+
+inline void AddTo(Limbs256* x, const Limbs256& y) {
+  unsigned __int128 carry = 0;
+  for (int i = 0; i < 4; ++i) {
+    const unsigned __int128 s = static_cast<unsigned __int128>(x->w[i]) + y.w[i] + carry;
+    x->w[i] = static_cast<uint64_t>(s);
+    carry = s >> 64;
+  }
+}
+
+// a * b exactly (|a|, |b| < 2^127).
+inline Limbs256 Product(Int128 a, Int128 b) {
+  using U = unsigned __int128;
+  const bool neg = (a < 0) != (b < 0);
+  const U ua = a < 0 ? U(-a) : U(a), ub = b < 0 ? U(-b) : U(b);
+  const uint64_t a0 = uint64_t(ua), a1 = uint64_t(ua >> 64), b0 = uint64_t(ub),
+                 b1 = uint64_t(ub >> 64);
+  const U p00 = U(a0) * b0, p01 = U(a0) * b1, p10 = U(a1) * b0, p11 = U(a1) * b1;
+  Limbs256 r;
+  r.w[0] = uint64_t(p00);
+  const U mid = (p00 >> 64) + uint64_t(p01) + uint64_t(p10);  // < 3 * 2^64
+  r.w[1] = uint64_t(mid);
+  const U high = (mid >> 64) + (p01 >> 64) + (p10 >> 64) + uint64_t(p11);  // < 2^66
+  r.w[2] = uint64_t(high);
+  r.w[3] = uint64_t(high >> 64) + uint64_t(p11 >> 64);
+  if (neg) Negate(&r);
+  return r;
+}
+
+inline Int256 ToInt256(const Limbs256& x) {
+  Limbs256 m = x;
+  const bool neg = x.Negative();
+  if (neg) Negate(&m);
+  Int256 r = m.w[3];
+  for (int i = 2; i >= 0; --i) {
+    r <<= 64;
+    r += m.w[i];
+  }
+  return neg ? Int256(-r) : r;
+}
+
+// The 64 leading bits of |x| (x != 0): |x| = (top + f) * 2^shift, 2^63 <= top < 2^64, 0 <= f < 1.
+inline uint64_t LeadingBits(const Limbs256& x, int* shift) {
+  Limbs256 m = x;
+  if (x.Negative()) Negate(&m);
+  int top = 3;
+  while (m.w[top] == 0) --top;
+  const int msb = 64 * top + 63 - __builtin_clzll(m.w[top]);
+  *shift = msb - 63;
+  if (*shift <= 0) return m.w[0] << -*shift;
+  const int limb = *shift / 64, bit = *shift % 64;
+  const uint64_t lo = m.w[limb], hi = limb + 1 < 4 ? m.w[limb + 1] : 0;
+  return bit ? (lo >> bit) | (hi << (64 - bit)) : lo;
+}
+
+// RoundedQuotient of limbs: the same 64-bit fast path, the division of the Int256s otherwise.
+inline double RoundedQuotient(const Limbs256& num, const Limbs256& den) {
+  if (num.Zero()) return 0.0;
+  int sn, sd;
+  const uint64_t n = LeadingBits(num, &sn), d = LeadingBits(den, &sd);
+  const uint64_t q = static_cast<uint64_t>((static_cast<unsigned __int128>(n) << 63) / d);
+  const uint64_t e = (q >> 59) + 1;  // 2^62 < q < 2^64
+  if (q < UINT64_MAX - e) {
+    const double lo = static_cast<double>(q - e), hi = static_cast<double>(q + e);
+    if (lo == hi) {
+      const double v = std::ldexp(lo, sn - sd - 63);
+      return num.Negative() != den.Negative() ? -v : v;
+    }
+  }
+  return RoundedQuotientByDivision(ToInt256(num), ToInt256(den));
+}
+
 }  // namespace bspcsg::exact

@@ -220,20 +220,19 @@ const ExactPoint& VertexTable::Exact(VertexId vid) const {
         cof[r][c] = (r + c) % 2 ? -minor : minor;
       }
     }
-    Int256 rhs[3], wide[3][3];
+    // X = sum_r (-d_r) cof(r, 0) etc., W = sum_r N(r, 0) cof(r, 0): products below 2^187 and
+    // 2^160, summed in 256-bit limbs (exact::Product), then stored as Int256.
+    exact::Limbs256 c[4];
     for (int r = 0; r < 3; ++r) {
-      rhs[r] = exact::Wide(-rows[r]->d);
-      for (int c = 0; c < 3; ++c) wide[r][c] = exact::Wide(cof[r][c]);
+      const exact::Int128 rhs = -rows[r]->d;
+      for (int k = 0; k < 3; ++k) exact::AddTo(&c[k], exact::Product(rhs, cof[r][k]));
+      exact::AddTo(&c[3], exact::Product(exact::Int128(rows[r]->n[0]), cof[r][0]));
     }
-    E.X = rhs[0] * wide[0][0] + rhs[1] * wide[1][0] + rhs[2] * wide[2][0];
-    E.Y = rhs[0] * wide[0][1] + rhs[1] * wide[1][1] + rhs[2] * wide[2][1];
-    E.Z = rhs[0] * wide[0][2] + rhs[1] * wide[1][2] + rhs[2] * wide[2][2];
-    E.W = Int256(rows[0]->n[0]) * wide[0][0] + Int256(rows[1]->n[0]) * wide[1][0] +
-          Int256(rows[2]->n[0]) * wide[2][0];
-    if (E.W.sign() < 0) E.X = -E.X, E.Y = -E.Y, E.Z = -E.Z, E.W = -E.W;
-    E.rounded[0] = exact::RoundedQuotient(E.X, E.W);
-    E.rounded[1] = exact::RoundedQuotient(E.Y, E.W);
-    E.rounded[2] = exact::RoundedQuotient(E.Z, E.W);
+    if (c[3].Negative())
+      for (auto& x : c) exact::Negate(&x);
+    E.X = exact::ToInt256(c[0]), E.Y = exact::ToInt256(c[1]), E.Z = exact::ToInt256(c[2]);
+    E.W = exact::ToInt256(c[3]);
+    for (int k = 0; k < 3; ++k) E.rounded[k] = exact::RoundedQuotient(c[k], c[3]);
   }
   const_cast<Vertex&>(V).exact = int32_t(exact_.size());
   exact_.push_back(std::move(E));

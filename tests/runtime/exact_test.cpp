@@ -38,3 +38,40 @@ TEST(RoundedQuotient, FastPathAgreesWithDivisionOnRandomAndMidpointRationals) {
   EXPECT_EQ(RoundedQuotient((Int256(1) << 53) + 1, Int256(1)), 0x1p53);
   EXPECT_EQ(RoundedQuotient((Int256(1) << 53) + 3, Int256(1)), 0x1p53 + 4);
 }
+
+// The limb arithmetic of vertex coordinates (sums of three 128-bit products) against boost's
+// int256, with the budgets' extreme magnitudes and both signs, and its rounded quotient.
+TEST(Limbs256, ProductSumsAndQuotientsEqualInt256) {
+  using bspcsg::exact::Int128;
+  using bspcsg::exact::Limbs256;
+  std::mt19937_64 g(20261221);
+  auto wide = [&](int bits) {  // |v| < 2^bits, random sign and length
+    const int b = 1 + int(g() % uint64_t(bits));
+    unsigned __int128 u = (static_cast<unsigned __int128>(g()) << 64) | g();
+    u >>= 128 - b;
+    return (g() & 1) ? -Int128(u) : Int128(u);
+  };
+  for (int i = 0; i < 20000; ++i) {
+    Limbs256 num, den;
+    Int256 ref = 0, refDen = 0;
+    for (int r = 0; r < 3; ++r) {
+      const Int128 a = wide(80), b = wide(107), c = wide(53), d = wide(107);
+      bspcsg::exact::AddTo(&num, bspcsg::exact::Product(a, b));
+      bspcsg::exact::AddTo(&den, bspcsg::exact::Product(c, d));
+      ref += Int256(a) * Int256(b);
+      refDen += Int256(c) * Int256(d);
+    }
+    ASSERT_EQ(bspcsg::exact::ToInt256(num), ref) << i;
+    ASSERT_EQ(bspcsg::exact::ToInt256(den), refDen) << i;
+    if (refDen == 0) continue;
+    ASSERT_EQ(RoundedQuotient(num, den), RoundedQuotient(ref, refDen)) << ref << " / " << refDen;
+  }
+  // Zero, exact halves and the smallest values.
+  Limbs256 zero, one = bspcsg::exact::Product(1, 1), three = bspcsg::exact::Product(3, 1);
+  EXPECT_EQ(RoundedQuotient(zero, three), 0.0);
+  EXPECT_EQ(RoundedQuotient(one, three), 1.0 / 3.0);
+  Limbs256 minusOne = one;
+  bspcsg::exact::Negate(&minusOne);
+  EXPECT_EQ(bspcsg::exact::ToInt256(minusOne), Int256(-1));
+  EXPECT_EQ(RoundedQuotient(minusOne, bspcsg::exact::Product(2, 1)), -0.5);
+}
