@@ -550,8 +550,30 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
           int axis = 0;
           while (axis < 2 && compare(lo, hi, axis) == 0) ++axis;
           const int dir = compare(lo, hi, axis);  // -1: the coordinate grows lo → hi
-          // On the line: on the support and on the edge's plane (two planes through it).
+          // On the line: on the support and on the edge's plane (two planes through it). First
+          // a float filter on the rounded positions that only rejects: w is off the line when
+          // the cross product of hi - lo and w - lo is beyond its error bound (each rounded
+          // coordinate is within 2^-53 relative of the exact one; 4x slack). A vertex of high
+          // degree is walked once per edge at it, so most neighbours are rejected here.
+          const std::array<double, 3>&L = rounded[lo], &H = rounded[hi];
+          const double a[3] = {H[0] - L[0], H[1] - L[1], H[2] - L[2]};
+          const double aMax = std::max({std::fabs(a[0]), std::fabs(a[1]), std::fabs(a[2])});
+          const double mLoHi = std::max({std::fabs(L[0]), std::fabs(L[1]), std::fabs(L[2]),
+                                         std::fabs(H[0]), std::fabs(H[1]), std::fabs(H[2])});
+          auto offLine = [&](uint32_t w) {
+            const std::array<double, 3>& W = rounded[w];
+            const double b[3] = {W[0] - L[0], W[1] - L[1], W[2] - L[2]};
+            const double bMax = std::max({std::fabs(b[0]), std::fabs(b[1]), std::fabs(b[2])});
+            const double m = std::max({mLoHi, std::fabs(W[0]), std::fabs(W[1]), std::fabs(W[2])});
+            const double e = 3 * m * 0x1p-52;  // error of a difference of rounded coordinates
+            const double bound =
+                4 * (2 * (aMax + bMax) * e + e * e + 0x1p-51 * aMax * bMax) + 1e-300;
+            return std::fabs(a[1] * b[2] - a[2] * b[1]) > bound ||
+                   std::fabs(a[2] * b[0] - a[0] * b[2]) > bound ||
+                   std::fabs(a[0] * b[1] - a[1] * b[0]) > bound;
+          };
           auto onLine = [&](uint32_t w) {
+            if (offLine(w)) return false;
             return core.verts.Side(p.support, rep[w]) == 0 && core.verts.Side(p.e[i], rep[w]) == 0;
           };
           ++walk;
