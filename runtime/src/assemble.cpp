@@ -425,6 +425,7 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
   FlatMap64<uint32_t> weldHead(faces.size() * 2);
   std::vector<uint32_t> sameHash;
   std::vector<VertexId> rep;  // output vertex → one exact vertex at that point
+  std::vector<std::array<double, 3>> rounded;  // output vertex → its correctly rounded position
   std::vector<OutPoly> polys;
   polys.reserve(faces.size());
   // Most corners repeat a vertex id already seen (fragments share their split vertices): the
@@ -437,12 +438,12 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
       uint32_t id = outOfId[f.v[i]];
       if (id == UINT32_MAX) {
         const double* rp = core.verts.Exact(f.v[i]).rounded;
-        const double r[3] = {rp[0], rp[1], rp[2]};  // (Exact below may grow the table)
+        const double r[3] = {rp[0], rp[1], rp[2]};  // (SamePoint below may grow the table)
         const uint64_t key = RoundedKey(r);
         bool fresh;
         uint32_t* head = weldHead.Emplace(key, UINT32_MAX, &fresh);
         for (uint32_t c = *head; c != UINT32_MAX; c = sameHash[c]) {
-          const double* q = core.verts.Exact(rep[c]).rounded;
+          const std::array<double, 3>& q = rounded[c];
           if (q[0] == r[0] && q[1] == r[1] && q[2] == r[2] &&
               SamePoint(core.verts, rep[c], f.v[i])) {
             id = c;
@@ -452,6 +453,7 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
         if (id == UINT32_MAX) {
           id = uint32_t(rep.size());
           rep.push_back(f.v[i]);
+          rounded.push_back({r[0], r[1], r[2]});
           sameHash.push_back(*head);
           *head = id;
         }
@@ -469,13 +471,6 @@ TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep
       p.e.pop_back();
     }
     if (p.v.size() >= 3) polys.push_back(std::move(p));
-  }
-
-  // Each output vertex's correctly rounded position (its exact point was made by the weld).
-  std::vector<std::array<double, 3>> rounded(rep.size());
-  for (size_t i = 0; i < rep.size(); ++i) {
-    const double* r = core.verts.Exact(rep[i]).rounded;
-    rounded[i] = {r[0], r[1], r[2]};
   }
 
   // 2. T-junctions. Directed edges are counted with multiplicity; an edge whose reverse count

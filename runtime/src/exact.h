@@ -114,19 +114,26 @@ inline uint64_t LeadingBits(const Int256& v, int* shift) {
 // relative of num/den (two truncations below 2^-63, the floor below 2^-62); when q ± q/2^59
 // round to one double, so does num/den (rounding is monotone; the scaling by 2^k is exact).
 // Otherwise (num/den within 2^-59 of a midpoint between doubles: rare) the division decides.
+// The fast path on the leading bits n·2^sn of |num| and d·2^sd of |den|: false when the
+// quotient is too near a midpoint to decide.
+inline bool RoundedFromLeadingBits(uint64_t n, int sn, uint64_t d, int sd, bool negative,
+                                   double* out) {
+  const uint64_t q = static_cast<uint64_t>((static_cast<unsigned __int128>(n) << 63) / d);
+  const uint64_t e = (q >> 59) + 1;  // 2^62 < q < 2^64
+  if (q >= UINT64_MAX - e) return false;
+  const double lo = static_cast<double>(q - e), hi = static_cast<double>(q + e);
+  if (lo != hi) return false;
+  const double v = std::ldexp(lo, sn - sd - 63);
+  *out = negative ? -v : v;
+  return true;
+}
+
 inline double RoundedQuotient(const Int256& num, const Int256& den) {
   if (num == 0) return 0.0;
   int sn, sd;
   const uint64_t n = LeadingBits(num, &sn), d = LeadingBits(den, &sd);
-  const uint64_t q = static_cast<uint64_t>((static_cast<unsigned __int128>(n) << 63) / d);
-  const uint64_t e = (q >> 59) + 1;  // 2^62 < q < 2^64
-  if (q < UINT64_MAX - e) {
-    const double lo = static_cast<double>(q - e), hi = static_cast<double>(q + e);
-    if (lo == hi) {
-      const double v = std::ldexp(lo, sn - sd - 63);
-      return (num.sign() < 0) != (den.sign() < 0) ? -v : v;
-    }
-  }
+  double v;
+  if (RoundedFromLeadingBits(n, sn, d, sd, (num.sign() < 0) != (den.sign() < 0), &v)) return v;
   return RoundedQuotientByDivision(num, den);
 }
 
@@ -207,15 +214,8 @@ inline double RoundedQuotient(const Limbs256& num, const Limbs256& den) {
   if (num.Zero()) return 0.0;
   int sn, sd;
   const uint64_t n = LeadingBits(num, &sn), d = LeadingBits(den, &sd);
-  const uint64_t q = static_cast<uint64_t>((static_cast<unsigned __int128>(n) << 63) / d);
-  const uint64_t e = (q >> 59) + 1;  // 2^62 < q < 2^64
-  if (q < UINT64_MAX - e) {
-    const double lo = static_cast<double>(q - e), hi = static_cast<double>(q + e);
-    if (lo == hi) {
-      const double v = std::ldexp(lo, sn - sd - 63);
-      return num.Negative() != den.Negative() ? -v : v;
-    }
-  }
+  double v;
+  if (RoundedFromLeadingBits(n, sn, d, sd, num.Negative() != den.Negative(), &v)) return v;
   return RoundedQuotientByDivision(ToInt256(num), ToInt256(den));
 }
 
