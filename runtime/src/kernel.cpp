@@ -50,6 +50,10 @@ struct Solid::Pending {
   enum class Kind : uint8_t { kBuild, kMerge, kJoin };
   Kind kind = Kind::kMerge;
   bool done = false;
+  // A mesh solid whose tree nobody has asked for yet: its faces alone stand for it.
+  static bool Unbuilt(const Solid& s) {
+    return s.pending_ && !s.pending_->done && s.pending_->kind == Kind::kBuild;
+  }
   NodeId root = kOut;
   // kBuild: the solid's own boundary; the full build's check may replace its faces in place.
   std::shared_ptr<Solid::Boundary> boundary;
@@ -727,8 +731,7 @@ Solid Kernel::Boolean(Op op, const Solid& a, const Solid& b, ResultTree tree) {
   using Kind = Solid::Pending::Kind;
   // An operand whose build is pending stays unbuilt when the result is only meshed (below).
   auto unbuilt = [&](const Solid& s) {
-    return tree == ResultTree::kOnDemand && s.pending_ && !s.pending_->done &&
-           s.pending_->kind == Kind::kBuild;
+    return tree == ResultTree::kOnDemand && Solid::Pending::Unbuilt(s);
   };
   const bool lazyA = unbuilt(a), lazyB = unbuilt(b);
   constexpr NodeId kNotBuilt = ~NodeId(0);  // not a leaf: an unbuilt solid has faces
@@ -881,7 +884,7 @@ Solid Kernel::BooleanN(Op op, const std::vector<Solid>& operands) {
   std::vector<NodeId> roots(n);
   for (size_t i = 0; i < n; ++i) {
     const Solid& s = operands[i];
-    if (s.pending_ && !s.pending_->done && s.pending_->kind == Kind::kBuild) {
+    if (Solid::Pending::Unbuilt(s)) {
       lazy[i] = std::make_unique<LazyBsp>(core, s.boundary_->faces, impl_->options.heuristic,
                                           impl_->options.seed);
       roots[i] = lazy[i]->Root();
@@ -1103,8 +1106,7 @@ bool Kernel::Import(const Kernel& from, const Solid& s, Solid* out, bool shared)
     if (src.lo[k] != dst.lo[k] || src.hi[k] != dst.hi[k]) return false;
   if (src.exponent != dst.exponent) return false;
   using Kind = Solid::Pending::Kind;
-  const bool unbuilt =
-      !shared && s.pending_ && !s.pending_->done && s.pending_->kind == Kind::kBuild;
+  const bool unbuilt = !shared && Solid::Pending::Unbuilt(s);
   Solid r;
   auto boundary = std::make_shared<Solid::Boundary>();
   if (!CopySolid(src.core, dst.core, AxisMap{}, dst.lo, dst.hi, unbuilt ? kOut : from.TreeOf(s),
