@@ -12,6 +12,7 @@ add_library(bspcsg_runtime
   src/extract.cpp
   src/assemble.cpp
   src/cells.cpp
+  src/winding.cpp
   src/kernel.cpp
 )
 target_include_directories(bspcsg_runtime

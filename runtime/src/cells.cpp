@@ -1,5 +1,6 @@
-// cells.cpp — volume of a BSP's IN cells: each cell is the box clipped by the half-spaces on
-// its path (convex polytope clipping in doubles), its volume by the divergence theorem.
+// cells.cpp — walks over a BSP's cells: each cell is the box clipped by the half-spaces on its
+// path (convex polytope clipping in doubles). CellVolume: the IN cells' volume by the divergence
+// theorem. RelabelCells: the cells' labels from a winding-number oracle.
 // An independent check of the boundary mesh (tests compare the two). Sides of a node that the
 // region test certifies empty are skipped: merges share subtrees whose nodes are not pruned to
 // their cells, and clipping a cell in doubles by a plane that only grazes it makes slivers.
@@ -8,6 +9,7 @@
 #include <cmath>
 
 #include "internal.h"
+#include "winding.h"
 
 namespace bspcsg::kernel {
 
@@ -127,9 +129,48 @@ struct CellWalker {
     }
   }
 };
-}  // namespace
 
-double CellVolume(const Core& core, NodeId root, const int64_t lo[3], const int64_t hi[3]) {
+// Rebuilds a tree with every cell of measurable volume labelled by the oracle at its vertex
+// centroid. Sides certified empty collapse into their sibling; thin sides keep their subtree.
+constexpr NodeId kEmptySide = ~NodeId(0);
+
+struct Relabeler {
+  Core& core;
+  const WindingOracle& oracle;
+  Region region;
+  NodeId Walk(NodeId n, const Polytope& cell) {
+    if (n == kIn || n == kOut) {
+      if (cell.size() < 4) return n;
+      double c[3] = {0, 0, 0};
+      size_t k = 0;
+      for (const Face& f : cell)
+        for (const P3& p : f) c[0] += p[0], c[1] += p[1], c[2] += p[2], ++k;
+      for (double& x : c) x /= double(k);
+      return oracle.Winding(c) > 0 ? kIn : kOut;
+    }
+    const Node N = core.nodes.Get(n);
+    const Plane& P = core.planes.Get(N.plane);
+    if (int side = region.SideOnStack(N.plane)) return Walk(side < 0 ? N.below : N.above, cell);
+    const double un[3] = {P.un[0], P.un[1], P.un[2]}, ud = P.ud;
+    const double neg[3] = {-un[0], -un[1], -un[2]};
+    const HalfSpace h = N.plane << 1;
+    NodeId below = kEmptySide, above = kEmptySide;
+    if (region.Push(h)) {
+      below = region.Thin() ? N.below : Walk(N.below, Clip(cell, un, ud));
+      region.Pop();
+    }
+    if (region.Push(Flip(h))) {
+      above = region.Thin() ? N.above : Walk(N.above, Clip(cell, neg, -ud));
+      region.Pop();
+    }
+    if (below == kEmptySide && above == kEmptySide) return n;
+    if (below == kEmptySide) return above;
+    if (above == kEmptySide) return below;
+    return core.nodes.MakeNode(h, below, above);
+  }
+};
+
+Polytope BoxPolytope(const int64_t lo[3], const int64_t hi[3]) {
   Polytope box;
   auto V = [&](int i) {
     return P3{double((i & 1) ? hi[0] : lo[0]), double((i & 2) ? hi[1] : lo[1]),
@@ -138,9 +179,20 @@ double CellVolume(const Core& core, NodeId root, const int64_t lo[3], const int6
   int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
                      {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (auto& f : faces) box.push_back({V(f[0]), V(f[1]), V(f[2]), V(f[3])});
+  return box;
+}
+}  // namespace
+
+double CellVolume(const Core& core, NodeId root, const int64_t lo[3], const int64_t hi[3]) {
   CellWalker w{core, Region(&core.planes, core.box, core.boxCenter, core.scale)};
-  w.Walk(root, box);
+  w.Walk(root, BoxPolytope(lo, hi));
   return w.volume;
+}
+
+NodeId RelabelCells(Core& core, NodeId root, const int64_t lo[3], const int64_t hi[3],
+                    const WindingOracle& oracle) {
+  Relabeler r{core, oracle, Region(&core.planes, core.box, core.boxCenter, core.scale)};
+  return r.Walk(root, BoxPolytope(lo, hi));
 }
 
 }  // namespace bspcsg::kernel

@@ -181,6 +181,12 @@ bool ConsumedMatchTree(const Core& core, const LazyBsp& tree, const int64_t* lo,
 std::vector<Poly> ExtractBoundary(Core& core, NodeId root, const std::vector<Poly>& hint);
 
 double CellVolume(const Core& core, NodeId root, const int64_t lo[3], const int64_t hi[3]);
+// The same tree with each cell (of measurable volume) IN exactly when the oracle's winding number
+// at the cell's vertex centroid is positive: for a tree built from a surface that self-intersects
+// once snapped, whose path-end faces can label a large cell wrongly.
+class WindingOracle;
+NodeId RelabelCells(Core& core, NodeId root, const int64_t lo[3], const int64_t hi[3],
+                    const WindingOracle& oracle);
 
 TriMesh AssembleMesh(Core& core, const std::vector<Poly>& faces, double gridStep);
 

@@ -3,13 +3,14 @@
 #include "bspcsg/kernel.h"
 
 #include <array>
-#include <initializer_list>
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
 #include <unordered_map>
 
 #include "flat_map.h"
 #include "internal.h"
+#include "winding.h"
 
 namespace bspcsg {
 
@@ -74,6 +75,19 @@ struct Kernel::Impl {
 };
 
 namespace {
+// Fans of convex grid polygons, in grid coordinates (exact: grid vertices are integers).
+std::vector<WindingOracle::Tri> GridTriangles(const Core& core, const std::vector<Poly>& polys) {
+  std::vector<WindingOracle::Tri> tris;
+  auto at = [&](VertexId v) {
+    const double* x = core.verts.Get(v).x;
+    return std::array<int64_t, 3>{std::llround(x[0]), std::llround(x[1]), std::llround(x[2])};
+  };
+  for (const Poly& p : polys)
+    for (size_t i = 2; i < p.v.size(); ++i)
+      tris.push_back({at(p.v[0]), at(p.v[i - 1]), at(p.v[i])});
+  return tris;
+}
+
 double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -407,7 +421,13 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
             }
           }
         }
-        // A needle (or a cap that cannot flip): collapse the shortest edge.
+        // A needle: collapse the shortest edge. A cap that cannot flip stays folded (collapsing
+        // its long edges would move a vertex far: 0.33 units in a measured case); the build
+        // below sees its faces disagree with the tree and labels the cells by the surface.
+        if (shortest > kNeedleEdge2) {
+          snapChanged = true;
+          continue;
+        }
         if (ab <= bc && ab <= ca)
           rep.Join(b, a);
         else if (bc <= ca)
@@ -553,8 +573,19 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
       auto error = [&](NodeId root) {
         return std::fabs(kernel::CellVolume(core, root, impl_->lo, impl_->hi) - target);
       };
+      // Each build is also tried with its cells labelled by the snapped surface's winding
+      // number (a folded sliver ending a path then labels only its own sliver of space).
+      const WindingOracle oracle(GridTriangles(core, boundary->faces));
       NodeId best = s.root_;
       double bestError = error(best);
+      auto consider = [&](NodeId root) {
+        NodeId relabelled = RelabelCells(core, root, impl_->lo, impl_->hi, oracle);
+        for (NodeId r : {root, relabelled}) {
+          double e = r == best ? bestError : error(r);
+          if (e < bestError) best = r, bestError = e;
+        }
+      };
+      consider(s.root_);
       for (int k = 1;
            k <= kRebuildSeeds && !ok && bestError > kRebuildTolerance * std::fabs(target); ++k) {
         s.root_ = BuildBsp(core, boundary->faces, impl_->options.heuristic,
@@ -562,8 +593,7 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
                            kSplinterSteps);
         ok = matches();
         if (ok) break;
-        double e = error(s.root_);
-        if (e < bestError) best = s.root_, bestError = e;
+        consider(s.root_);
       }
       if (!ok) s.root_ = best;
     }

@@ -264,12 +264,23 @@ TEST(CliDiff, DifferentCubesExit3) {
 // A file full of sub-grid slivers (bspcsg's own float output of a tetrahedron minus a sphere)
 // cannot be read exactly onto the grid: diff says by how much, instead of a silent verdict.
 TEST(CliDiff, SubGridSliversAreReported) {
+  // A file whose snapped faces fold: read 1.6e-9 off its own volume (3.4e-6 before cells were
+  // labelled by the winding number, 2.4e-3 before splinters were consumed). Under the default
+  // tolerance (warnings from 1e-7) nothing is said; asked for 1e-9, the residue is reported.
   TempDir dir;
   std::string f = std::string(BSPCSG_TEST_DATA) + "/runtime/reimport_tetra_minus_sphere.off";
+  const std::string warn = "bspcsg: warning: '" + f + "' read onto the grid encloses ";
   RunResult r = RunBspcsg(dir, {"diff", f, f});
   EXPECT_EQ(r.exitCode, 0) << r.err;  // the same solid twice: no difference
   EXPECT_NE(r.out.find("\"relative\":0,"), std::string::npos) << r.out;
-  const std::string warn = "bspcsg: warning: '" + f + "' read onto the grid encloses ";
+  EXPECT_EQ(r.err.find(warn), std::string::npos) << r.err;
+  size_t at = r.out.find("\"read_error_a\":");
+  ASSERT_NE(at, std::string::npos);
+  double e = std::atof(r.out.c_str() + at + 15);
+  EXPECT_GT(e, 0);  // not exact: the day it is, this test must change
+  EXPECT_LT(e, 1e-8);
+  r = RunBspcsg(dir, {"diff", f, f, "--tolerance", "1e-9"});
+  EXPECT_EQ(r.exitCode, 0) << r.err;
   size_t first = r.err.find(warn), second = r.err.find(warn, first + 1);
   EXPECT_NE(first, std::string::npos) << r.err;
   EXPECT_NE(second, std::string::npos) << r.err;
@@ -277,11 +288,6 @@ TEST(CliDiff, SubGridSliversAreReported) {
                        "accurate than that\n"),
             std::string::npos)
       << r.err;
-  size_t at = r.out.find("\"read_error_a\":");
-  ASSERT_NE(at, std::string::npos);
-  double e = std::atof(r.out.c_str() + at + 15);
-  EXPECT_GT(e, 1e-7);  // 3.4e-6 today (2.4e-3 before splinters were consumed); the day
-  EXPECT_LT(e, 1e-5);  // reading back is exact this test must change
 }
 
 // bspcsg's own output of OpenSCAD's example001 (sphere minus three cylinders): once snapped, a few

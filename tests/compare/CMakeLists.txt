@@ -2,13 +2,11 @@
 # package, installed by scripts/setup.sh) and by bspcsg; `bspcsg diff` must find them equal to
 # 1e-5 relative symmetric difference. (1e-5, not 1e-6: OpenSCAD 2021.01 writes OFF/STL with 6
 # significant digits, which alone moves curved models' volumes by about 1e-6.)
-# Known failures, kept visible as DISABLED.
-# oscad_old_example017: reading bspcsg's own output back is 1.4e-3 off: the interlocking parts
-# leave sub-grid slits whose two faces snap onto one plane with opposite orientations, and the
-# snapped rebuild labels a cell next to them by their area vote, wrongly (kernel issue 2).
-# Passed before the build heuristic changed (random faces under axis splits, splinter
-# consumption), which fixed the read-back of five other examples.
-set(compare_disabled oscad_old_example017)
+# Known failures are kept visible as DISABLED (none now). oscad_old_example017 was: reading
+# bspcsg's own output back was 1.4e-3 off (sub-grid slits snapped onto one plane with opposite
+# orientations labelled a cell next to them wrongly), until such trees got their cells labelled
+# by the snapped surface's winding number.
+set(compare_disabled)
 file(GLOB models CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/*.scad)
 foreach(m ${models})
   get_filename_component(name ${m} NAME_WE)

@@ -5,15 +5,10 @@
 #   mcad.messages.<name>  ECHO/WARNING/DEPRECATED lines equal to OpenSCAD's (tests/lang runner)
 #   mcad.depfile.<name>   `-d` lists the MCAD files OpenSCAD's own depfile lists
 # Without MCAD every test fails with a message saying so (never a skip).
-# Known failures, kept visible as DISABLED: reading OpenSCAD's reference mesh back fails, a
-# kernel / mesh reader problem (repro/README.md has the repros). Their messages tests run, and
-# bspcsg's own meshes have the reference's volume to ~1e-7.
-# trochoids_demo: bspcsg's own OFF read back onto the grid is 2.1e-5 smaller than the file
-#   (sub-grid slivers); OpenSCAD's reads since 883b712 (its edges in four faces).
-# lego_options, gears_demo: OpenSCAD's result read onto the grid is 5.7e-5 / 1.1e-5 off its own
-#   volume (sub-grid slivers), more than the 1e-5 tolerance (gears_demo: 6.4e-4 before the
-#   read-back's seed retry).
-set(mcad_disabled trochoids_demo lego_options gears_demo)
+# Known failures are kept visible as DISABLED (none now). trochoids_demo, lego_options and
+# gears_demo were, until meshes whose snapped faces disagree with their tree got their cells
+# labelled by the surface's winding number: their read-backs were 2.1e-5 / 5.7e-5 / 1.1e-5 off.
+set(mcad_disabled)
 # Models whose MCAD file includes others (units, materials, math, curves...): depfile checked.
 set(mcad_depfile bearing multiply screw_auger servos stepper motors bitmap_name_tag utilities)
 if(NOT EXISTS /usr/share/openscad/libraries/MCAD/involute_gears.scad AND NOT DEFINED ENV{OPENSCADPATH})

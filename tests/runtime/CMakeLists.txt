@@ -4,6 +4,7 @@ add_executable(runtime_tests
   boolean_test.cpp
   differential_test.cpp
   exact_test.cpp
+  winding_test.cpp
 )
 target_link_libraries(runtime_tests PRIVATE bspcsg_runtime GTest::gtest_main)
 target_include_directories(runtime_tests PRIVATE ${CMAKE_SOURCE_DIR}/runtime/src ${CMAKE_SOURCE_DIR}/tests)

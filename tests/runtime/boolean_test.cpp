@@ -407,10 +407,11 @@ TEST(Boolean, ReimportWithFoldedSliversGivesAClosedConsistentSolid) {
   // bspcsg's own output of samples/import_mesh.bspcsg (a tetrahedron minus a sphere), read
   // back. Rounding to doubles turned some of its needle triangles over already, and snapping
   // folds more: the faces do not bound the tree built from them. The kernel keeps that tree
-  // and its own boundary: closed, equal to the cell volume, stable under A op A. The tree is
+  // and its own boundary: closed, equal to the cell volume, stable under A op A. The tree was
   // 3.4e-6 off the file's volume (2.4e-3 before face pieces crumpled across a face plane by
   // snapping were consumed by that plane's node: split on later, they labelled a slab through
-  // the whole model IN).
+  // the whole model IN); 1.6e-9 since the cells of a tree whose faces disagree with it are
+  // labelled by the snapped surface's winding number.
   std::ifstream in(std::string(BSPCSG_TEST_DATA) + "/runtime/reimport_tetra_minus_sphere.off");
   ASSERT_TRUE(in.good());
   std::string head;
@@ -440,11 +441,72 @@ TEST(Boolean, ReimportWithFoldedSliversGivesAClosedConsistentSolid) {
   // CellVolume clips the cells in doubles and misreads sliver cells (see the DISABLED test
   // above): 5e-6 here, so this oracle is held to 1e-5.
   EXPECT_NEAR(v, k.CellVolume(s), 1e-5 * v);
-  EXPECT_NEAR(v, fileVolume, 1e-5 * fileVolume);
+  EXPECT_NEAR(v, fileVolume, 1e-7 * fileVolume);
   EXPECT_TRUE(k.ToMesh(k.Boolean(Op::kDifference, s, s)).triangles.empty());
   TriMesh u = k.ToMesh(k.Boolean(Op::kUnion, s, s));
   ExpectClosedManifold(u);
   EXPECT_NEAR(SignedVolume(u), v, 1e-9 * v);
+}
+
+namespace {
+// Six cubes minus spheres, turned by 0, 15, ..., 75 degrees about z and set 3 apart (they
+// overlap), unioned: the sphere's cuts leave sub-grid caps and needles at the turned faces.
+// Returns the output, its vertices rounded to floats when `asFloat` (an STL file's).
+PolyMesh TurnedCubesMinusSpheres(bool asFloat, double* volume) {
+  std::vector<PolyMesh> parts;
+  for (int i = 0; i < 6; ++i) {
+    const double a = i * 15 * M_PI / 180, c = std::cos(a), s = std::sin(a);
+    for (PolyMesh m : {BoxMesh({-2, -2, -2}, {2, 2, 2}), ScadSphere({0, 0, 0}, 2.5, 20)}) {
+      for (Vec3& v : m.vertices) v = {c * v[0] - s * v[1] + 3 * i, s * v[0] + c * v[1], v[2]};
+      parts.push_back(std::move(m));
+    }
+  }
+  std::vector<const PolyMesh*> ptrs;
+  for (auto& m : parts) ptrs.push_back(&m);
+  Kernel k(BoundsOf(ptrs));
+  std::vector<Solid> s(parts.size());
+  std::string msg;
+  for (size_t i = 0; i < parts.size(); ++i)
+    EXPECT_EQ(k.FromMesh(parts[i], 0, &s[i], &msg), Status::kOk);
+  Solid u = k.Boolean(Op::kDifference, s[0], s[1]);
+  for (size_t i = 2; i < s.size(); i += 2)
+    u = k.Boolean(Op::kUnion, u, k.Boolean(Op::kDifference, s[i], s[i + 1]));
+  TriMesh t = k.ToMesh(u);
+  ExpectClosedManifold(t);
+  PolyMesh out;
+  for (const Vec3& v : t.vertices)
+    out.vertices.push_back(asFloat ? Vec3{float(v[0]), float(v[1]), float(v[2])} : v);
+  for (auto& tri : t.triangles) out.faces.push_back({tri[0], tri[1], tri[2]});
+  *volume = 0;
+  for (const auto& f : out.faces) {
+    const Vec3 &a = out.vertices[f[0]], &b = out.vertices[f[1]], &c = out.vertices[f[2]];
+    *volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                a[2] * (b[0] * c[1] - b[1] * c[0])) /
+               6;
+  }
+  return out;
+}
+}  // namespace
+
+// Read back, these meshes fold once snapped, and no build's path-end faces label every cell
+// right: a cap whose flip was refused had its shortest (long) edge collapsed, moving a vertex
+// 0.33 units (the file's double output: 2.5e-4 too much volume), and a folded sliver ending a
+// path labelled a large cell (float output: 8.7e-3). Now a refused cap stays folded and the
+// cells are labelled by the snapped surface's winding number.
+TEST(Boolean, ReimportOfTurnedCubesMinusSpheresKeepsTheFilesVolume) {
+  for (bool asFloat : {false, true}) {
+    SCOPED_TRACE(asFloat ? "float vertices" : "double vertices");
+    double fileVolume = 0;
+    PolyMesh m = TurnedCubesMinusSpheres(asFloat, &fileVolume);
+    Kernel k(BoundsOf({&m}));
+    Solid s;
+    std::string msg;
+    ASSERT_EQ(k.FromMesh(m, 0, &s, &msg), Status::kOk) << msg;
+    TriMesh t = k.ToMesh(s);
+    ExpectClosedManifold(t);
+    EXPECT_NEAR(SignedVolume(t), fileVolume, 1e-6 * fileVolume);
+    EXPECT_NEAR(fileVolume, 60.8556, 1e-3);
+  }
 }
 
 // Operands an axis plane separates skip the merge (Kernel::Boolean): the result must still be
