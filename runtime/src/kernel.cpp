@@ -75,17 +75,19 @@ struct Kernel::Impl {
 };
 
 namespace {
-// Fans of convex grid polygons, in grid coordinates (exact: grid vertices are integers).
-std::vector<WindingOracle::Tri> GridTriangles(const Core& core, const std::vector<Poly>& polys) {
-  std::vector<WindingOracle::Tri> tris;
-  auto at = [&](VertexId v) {
-    const double* x = core.verts.Get(v).x;
-    return std::array<int64_t, 3>{std::llround(x[0]), std::llround(x[1]), std::llround(x[2])};
-  };
-  for (const Poly& p : polys)
+// Fans of convex grid polygons, in grid coordinates; false (and no triangles) when a vertex is
+// not a grid point (the faces of a boolean's result).
+bool GridTriangles(const Core& core, const std::vector<Poly>& polys,
+                   std::vector<WindingOracle::Tri>* tris) {
+  tris->clear();
+  for (const Poly& p : polys) {
+    for (VertexId v : p.v)
+      if (!core.verts.Get(v).isGrid) return tris->clear(), false;
     for (size_t i = 2; i < p.v.size(); ++i)
-      tris.push_back({at(p.v[0]), at(p.v[i - 1]), at(p.v[i])});
-  return tris;
+      tris->push_back({core.verts.Get(p.v[0]).grid, core.verts.Get(p.v[i - 1]).grid,
+                       core.verts.Get(p.v[i]).grid});
+  }
+  return true;
 }
 
 double Now() {
@@ -575,7 +577,9 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
       };
       // Each build is also tried with its cells labelled by the snapped surface's winding
       // number (a folded sliver ending a path then labels only its own sliver of space).
-      const WindingOracle oracle(GridTriangles(core, boundary->faces));
+      std::vector<WindingOracle::Tri> tris;
+      GridTriangles(core, boundary->faces, &tris);  // imported: every vertex is a grid point
+      const WindingOracle oracle(std::move(tris));
       NodeId best = s.root_;
       double bestError = error(best);
       auto consider = [&](NodeId root) {
@@ -688,6 +692,11 @@ NodeId BuildChecked(Kernel::Impl& k, Solid::Boundary* boundary) {
   Core& core = k.core;
   NodeId root = BuildBsp(core, boundary->faces, k.options.heuristic, k.options.seed);
   if (!CentroidsMatchTree(core, boundary->faces, root)) {
+    // The faces cross each other: the solid is where they wind positively around (the union
+    // of overlapping shells), not what the cells' last faces happen to say.
+    std::vector<WindingOracle::Tri> tris;
+    if (GridTriangles(core, boundary->faces, &tris))
+      root = RelabelCells(core, root, k.lo, k.hi, WindingOracle(std::move(tris)));
     boundary->faces = ExtractBoundary(core, root, boundary->faces);
     boundary->SetBox(core);
     ++k.stats.boundaryFallbacks;

@@ -370,8 +370,11 @@ TreeSolid BuildTakingTreeBoundary(const PolyMesh& m) {
 
 TEST(Boolean, SelfIntersectingInputBecomesTheTreesSolid) {
   // One mesh made of two overlapping boxes: its faces are not the boundary of any solid. The
-  // kernel keeps the BSP built from them as the solid and takes that tree's own boundary, so
-  // the output is closed, matches membership, and booleans with it stay consistent.
+  // kernel keeps the BSP built from them, its cells labelled by where the faces wind around
+  // (positively: the union, as a slicer reads such a file), and takes that tree's own boundary,
+  // so the output is closed, matches membership, and booleans with it stay consistent. (Before
+  // the winding-number labels, the cells' last faces decided: some set between the overlap and
+  // the union.)
   PolyMesh a = BoxMesh({0, 0, 0}, {2, 2, 2}), b = BoxMesh({1, 1, 1}, {3, 3, 3});
   PolyMesh m = a;
   for (const Vec3& v : b.vertices) m.vertices.push_back(v);
@@ -386,8 +389,11 @@ TEST(Boolean, SelfIntersectingInputBecomesTheTreesSolid) {
   const double v = ts.volume;
   const TriMesh t = k.ToMesh(s);
   EXPECT_DOUBLE_EQ(v, k.CellVolume(s));
-  EXPECT_GE(v, 1.0);  // at least the overlap, at most the union
-  EXPECT_LE(v, 15.0);
+  EXPECT_DOUBLE_EQ(v, 15.0);                                       // the union
+  EXPECT_EQ(k.Classify(s, {0.5, 0.5, 0.5}), Membership::kInside);  // A only
+  EXPECT_EQ(k.Classify(s, {2.5, 2.5, 2.5}), Membership::kInside);  // B only
+  EXPECT_EQ(k.Classify(s, {1.5, 1.5, 1.5}), Membership::kInside);  // both
+  EXPECT_EQ(k.Classify(s, {0.5, 2.5, 0.5}), Membership::kOutside);
   EXPECT_TRUE(k.ToMesh(k.Boolean(Op::kDifference, s, s)).triangles.empty());
   EXPECT_DOUBLE_EQ(SignedVolume(k.ToMesh(k.Boolean(Op::kUnion, s, s))), v);
   PolyMesh back;  // the output read back is a valid solid with the same points inside
