@@ -213,7 +213,11 @@ void EarClip(const std::vector<GridPoint>& pts, const std::vector<VertexId>& ids
     ++guard;
     size_t n = idx.size();
     bool clipped = false;
-    for (size_t i = 0; i < n; ++i) {
+    // Ears from the second corner on: a convex polygon becomes the fan from its first corner,
+    // the usual reading of a non-planar face (trimesh, Manifold; 0.36 % of quadknot.obj's
+    // volume lies between the two diagonals of its non-planar quads).
+    for (size_t j = 0; j < n; ++j) {
+      const size_t i = (j + 1) % n;
       size_t a = idx[(i + n - 1) % n], b = idx[i], c = idx[(i + 1) % n];
       if (Orient2(pts[a], pts[b], pts[c], drop, flip) <= 0) continue;
       bool inside = false;

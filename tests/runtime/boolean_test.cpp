@@ -515,6 +515,41 @@ TEST(Boolean, ReimportOfTurnedCubesMinusSpheresKeepsTheFilesVolume) {
   }
 }
 
+// A box whose top is turned by 10 degrees: its four side quads are not planar, so each is two
+// triangles, and which diagonal splits it changes the volume (by 12 % here). The kernel reads
+// such a face as the fan from its first corner, as trimesh and Manifold do (quadknot.obj was
+// 0.36 % off that reading when the first ear cut the other diagonal).
+TEST(Boolean, NonPlanarQuadsAreFannedFromTheirFirstCorner) {
+  PolyMesh m;
+  const double t = 10 * M_PI / 180;
+  const double sq[4][2] = {{-2, -2}, {2, -2}, {2, 2}, {-2, 2}};
+  for (const auto& p : sq) m.vertices.push_back({p[0], p[1], 0});
+  for (const auto& p : sq)
+    m.vertices.push_back(
+        {std::cos(t) * p[0] - std::sin(t) * p[1], std::sin(t) * p[0] + std::cos(t) * p[1], 4});
+  m.faces = {{3, 2, 1, 0}, {4, 5, 6, 7}};
+  for (uint32_t i = 0; i < 4; ++i) m.faces.push_back({i, (i + 1) % 4, 4 + (i + 1) % 4, 4 + i});
+  double fan = 0, other = 0;  // volumes with the diagonals from the first / second corner
+  auto tet = [&](uint32_t a, uint32_t b, uint32_t c) {
+    const Vec3 &x = m.vertices[a], &y = m.vertices[b], &z = m.vertices[c];
+    return (x[0] * (y[1] * z[2] - y[2] * z[1]) - x[1] * (y[0] * z[2] - y[2] * z[0]) +
+            x[2] * (y[0] * z[1] - y[1] * z[0])) /
+           6;
+  };
+  for (const auto& f : m.faces) {
+    fan += tet(f[0], f[1], f[2]) + tet(f[0], f[2], f[3]);
+    other += tet(f[1], f[2], f[3]) + tet(f[1], f[3], f[0]);
+  }
+  ASSERT_GT(std::fabs(fan - other), 1e-3 * fan);
+  Kernel k(BoundsOf({&m}));
+  Solid s;
+  std::string msg;
+  ASSERT_EQ(k.FromMesh(m, 0, &s, &msg), Status::kOk) << msg;
+  TriMesh out = k.ToMesh(s);
+  ExpectClosedManifold(out);
+  EXPECT_NEAR(SignedVolume(out), fan, 1e-7 * fan);  // snapping the turned corners: 3.8e-8
+}
+
 // Operands an axis plane separates skip the merge (Kernel::Boolean): the result must still be
 // the exact set, with both boundaries, and later merges must see a valid tree.
 TEST(Separated, BoxesApartAllOpsWithoutMerge) {
