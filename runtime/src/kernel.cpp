@@ -95,10 +95,6 @@ double Now() {
 }
 constexpr int kMaxSnapRepairPasses = 8;  // folded slivers rarely cascade further
 constexpr double kSplinterSteps = 1.5;   // snapping moves a vertex by < 0.87 steps off its plane
-// Snapped faces that disagree with their tree: this many more builds (other random choices)
-// are tried, keeping the nearest in volume, until one is within the tolerance (relative).
-constexpr int kRebuildSeeds = 4;
-constexpr double kRebuildTolerance = 1e-7;
 constexpr int64_t kGridLimit = (int64_t(1) << (Kernel::kGridBits - 1)) - 8;  // box margin
 constexpr int kMinGridExponent = -1020;  // grid step at least 2^-1020: a normal double
 
@@ -570,40 +566,15 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
     ok = matches();
     if (!ok) {
       // The faces still disagree with the tree, so the tree's own boundary will be used, and
-      // which cells it calls IN depends on the build's choices (a folded sliver's plane can
-      // label a large cell). Of up to kRebuildSeeds builds, keep the one whose volume is
-      // nearest the file's own (its float faces, divergence theorem about their first vertex;
-      // the snapped faces' volume is no guide: folded slivers count negative), or the first
-      // whose faces match it.
-      const double target = SignedVolume(mesh) / (impl_->step * impl_->step * impl_->step);
-      auto error = [&](NodeId root) {
-        return std::fabs(kernel::CellVolume(core, root, impl_->lo, impl_->hi) - target);
-      };
-      // Each build is also tried with its cells labelled by the snapped surface's winding
-      // number (a folded sliver ending a path then labels only its own sliver of space).
+      // which cells its leaves call IN depends on the build's choices (a folded sliver's plane
+      // can label a large cell). Label each cell by the snapped surface's winding number
+      // instead: wrong then only in cells inside the folds themselves. (Before, up to 4 more
+      // builds were tried, keeping the one nearest the file's volume: every model measured
+      // came out the same or better with one build labelled this way, at a fraction of the
+      // cost: `bspcsg diff` of a 55k-triangle float STL with itself took 68 s, now 23 s.)
       std::vector<WindingOracle::Tri> tris;
       GridTriangles(core, boundary->faces, &tris);  // imported: every vertex is a grid point
-      const WindingOracle oracle(std::move(tris));
-      NodeId best = s.root_;
-      double bestError = error(best);
-      auto consider = [&](NodeId root) {
-        NodeId relabelled = RelabelCells(core, root, impl_->lo, impl_->hi, oracle);
-        for (NodeId r : {root, relabelled}) {
-          double e = r == best ? bestError : error(r);
-          if (e < bestError) best = r, bestError = e;
-        }
-      };
-      consider(s.root_);
-      for (int k = 1;
-           k <= kRebuildSeeds && !ok && bestError > kRebuildTolerance * std::fabs(target); ++k) {
-        s.root_ = BuildBsp(core, boundary->faces, impl_->options.heuristic,
-                           impl_->options.seed + 0x9E3779B97F4A7C15ull * uint64_t(k),
-                           kSplinterSteps);
-        ok = matches();
-        if (ok) break;
-        consider(s.root_);
-      }
-      if (!ok) s.root_ = best;
+      s.root_ = RelabelCells(core, s.root_, impl_->lo, impl_->hi, WindingOracle(std::move(tris)));
     }
   }
   if (!ok) {

@@ -291,10 +291,10 @@ TEST(CliDiff, SubGridSliversAreReported) {
 }
 
 // bspcsg's own output of OpenSCAD's example001 (sphere minus three cylinders): once snapped, a few
-// of its sliver faces fold, so the faces cannot match any tree and which cells come out IN
-// depends on the build's random choices. The kernel now tries more seeds and keeps the tree whose
-// volume is nearest the file's: read error 1.5e-4 before, 7.4e-10 now.
-TEST(CliDiff, FoldedSliversKeepTheTreeNearestTheFileVolume) {
+// of its sliver faces fold, so the faces cannot match any tree, and which cells the leaves call
+// IN depends on the build's random choices: read error 1.5e-4. Keeping the tree of 5 builds
+// nearest the file's volume: 7.4e-10; cells labelled by the winding number (one build): 1.1e-10.
+TEST(CliDiff, FoldedSliversAreLabelledByTheWindingNumber) {
   TempDir dir;
   std::string f = std::string(BSPCSG_TEST_DATA) + "/runtime/reimport_example001.off";
   RunResult r = RunBspcsg(dir, {"diff", f, f});

@@ -636,7 +636,7 @@ TEST(Overlap, PartlyOverlappingBoxesAllOpsBothOrders) {
       EXPECT_DOUBLE_EQ(SignedVolume(t), order ? c.ba : c.ab);
       EXPECT_DOUBLE_EQ(p.k->CellVolume(r), order ? c.ba : c.ab);
       // A point of A only, of B only, of both, of neither (inside the overlap box's slabs).
-      const bool inA = order == 0, inB = order == 1;
+      const bool inA = order == 0;  // A is the left operand
       auto expect = [&](bool a, bool b) {
         bool x = inA ? a : b, y = inA ? b : a;  // (left operand, right operand)
         bool v = c.op == Op::kUnion ? x || y : c.op == Op::kIntersection ? x && y
