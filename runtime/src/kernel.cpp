@@ -377,8 +377,6 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
       return s;
     };
     constexpr double kNeedleEdge2 = 12;  // (2 * sqrt(3))^2 grid units: two snap displacements
-    constexpr double kSliverSteps2 = 16;  // sliver: under 4 grid steps high (squared) over its
-                                          // longest edge (snapping: at most ~2)
     for (int pass = 0; pass < kMaxSnapRepairPasses; ++pass) {
       bool changed = false;
       currentPass = pass;
@@ -399,19 +397,8 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
         double shortest = std::min({ab, bc, ca});
         // Folded: against its own float orientation, or (when the float triangle was a sliver
         // already turned over by rounding) exactly coplanar with a larger neighbour that faces
-        // the other way — never so in a closed, consistently oriented surface. Only a sliver
-        // can have been turned over by rounding (snapping moves its apex by under a grid step
-        // from the long edge's line), so only slivers look for such a neighbour: the hash
-        // lookups cost every face of every import otherwise.
-        if (!folded(a, b, c, &flat)) {
-          if (flat) continue;
-          exact::Int128 n[3];
-          gridNormal(a, b, c, n);
-          const double area2 = double(n[0]) * double(n[0]) + double(n[1]) * double(n[1]) +
-                               double(n[2]) * double(n[2]);  // (2 area)^2
-          const double longest = std::max({ab, bc, ca});
-          if (area2 > kSliverSteps2 * longest || !OpposedNeighbour(t, a, b, c)) continue;
-        }
+        // the other way — never so in a closed, consistently oriented surface.
+        if (!folded(a, b, c, &flat) && (flat || !OpposedNeighbour(t, a, b, c))) continue;
         if (shortest > kNeedleEdge2) {
           // A cap: long edge p → q, apex r; the neighbour (q, p, s) becomes (p, s, r), (r, s, q).
           uint32_t p = a, q = b, r = c;
