@@ -59,7 +59,10 @@ struct Clipper {
   // all of it stays in the result is emitted whole, not as the pieces the planes made (most
   // splits of a boundary happen away from the other solid). The pieces' vertices on the
   // splitting planes are not lost: assembly splits edges at vertices lying on them.
+  // From its second node on, a fragment tests its box first (PolyBox).
   Fate Clip(const Poly& f, NodeId nf, NodeId nb) {
+    PolyBox box;
+    int nodes = 0;
     for (;;) {
       NodeId n = !IsLeaf(nf) ? nf : nb;
       if (IsLeaf(n)) return AtLeaf(nf, nb);
@@ -70,7 +73,10 @@ struct Clipper {
         continue;
       }
       Poly back, front;
-      PolySide side = SplitPoly(f, N.plane << 1, core.verts, &back, &front);
+      PolySide side = PolySide::kSpanning;  // not known yet
+      if (++nodes == 2) box.Of(core.verts, f);
+      if (nodes >= 2) side = box.Side(core.planes, N.plane << 1);
+      if (side == PolySide::kSpanning) side = SplitPoly(f, N.plane << 1, core.verts, &back, &front);
       auto step = [&](NodeId cur, NodeId child) { return cur == n ? child : cur; };
       if (side == PolySide::kBack) {
         nf = step(nf, N.below), nb = step(nb, N.below);

@@ -7,6 +7,8 @@
 //   assemble.cpp  fragments → welded, T-junction-free, triangulated 2-manifold mesh
 //   kernel.cpp    the public API (bspcsg/kernel.h)
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -112,6 +114,42 @@ SolidSizes TreeSizes(const Core& core, NodeId root);
 // follows only the sides that meet x's neighbourhood within the path (an exact cone test).
 Membership ClassifyPoint(const Core& core, NodeId root, const double x[3]);
 
+// Margin (grid units) for deciding from rounded coordinates that boxes miss each other: far
+// above a correctly rounded coordinate's error (< 2^-27 at |x| < 2^25).
+constexpr double kBoxMargin = 1e-3;
+
+// A box holding a polygon's exact vertices (their enclosures widened by kBoxMargin): a plane
+// clear of it by the float bound has every vertex strictly on one side, which is what the
+// exact vertex tests would find, without loading the vertices. Descents that carry a fragment
+// past several planes test its box first.
+struct PolyBox {
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  void Of(const VertexTable& verts, const Poly& f) {
+    for (int k = 0; k < 3; ++k) lo[k] = INFINITY, hi[k] = -INFINITY;
+    for (VertexId v : f.v) {
+      double l[3], h[3];
+      verts.Enclose(v, l, h);
+      for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], l[k]), hi[k] = std::max(hi[k], h[k]);
+    }
+    for (int k = 0; k < 3; ++k) lo[k] -= kBoxMargin, hi[k] += kBoxMargin;
+  }
+  // kBack / kFront when the box lies strictly on that side of h (an unflipped half-space),
+  // kSpanning when the float bound cannot tell.
+  PolySide Side(const PlaneTable& planes, HalfSpace h) const {
+    const Plane& P = planes.Get(PlaneOf(h));
+    double top[3], bottom[3];  // the corners where n·x + d is largest / smallest
+    for (int k = 0; k < 3; ++k) {
+      top[k] = P.n[k] > 0 ? hi[k] : lo[k];
+      bottom[k] = P.n[k] > 0 ? lo[k] : hi[k];
+    }
+    double err, v = planes.EvalFloat(h, top, &err);
+    if (v < -err) return PolySide::kBack;
+    v = planes.EvalFloat(h, bottom, &err);
+    if (v > err) return PolySide::kFront;
+    return PolySide::kSpanning;
+  }
+};
+
 // Two-sided descent (Naylor et al. 1990) of polygon f in a tree: nf / nb follow the points just
 // in front of / just behind f. Away from the tree's planes both move together, f split where a
 // plane spans it; on a node plane coplanar with f they part. At the leaves calls
@@ -119,6 +157,8 @@ Membership ClassifyPoint(const Core& core, NodeId root, const double x[3]);
 template <class Leaf>
 bool DescendTwoSided(Core& core, Poly f, NodeId nf, NodeId nb, Leaf& leaf) {
   Poly back, front;
+  PolyBox box;
+  int nodes = 0;  // planes f met since its last split: the box from the second on
   for (;;) {
     NodeId n = !IsLeaf(nf) ? nf : nb;
     if (IsLeaf(n)) return leaf(std::move(f), nf, nb);
@@ -128,7 +168,10 @@ bool DescendTwoSided(Core& core, Poly f, NodeId nf, NodeId nb, Leaf& leaf) {
       if (nb == n) nb = core.nodes.Behind(n, f.support);
       continue;
     }
-    PolySide side = SplitPoly(f, N.plane << 1, core.verts, &back, &front);
+    PolySide side = PolySide::kSpanning;
+    if (++nodes == 2) box.Of(core.verts, f);
+    if (nodes >= 2) side = box.Side(core.planes, N.plane << 1);
+    if (side == PolySide::kSpanning) side = SplitPoly(f, N.plane << 1, core.verts, &back, &front);
     auto step = [&](NodeId cur, NodeId child) { return cur == n ? child : cur; };
     if (side == PolySide::kBack) {
       nf = step(nf, N.below), nb = step(nb, N.below);
@@ -138,6 +181,7 @@ bool DescendTwoSided(Core& core, Poly f, NodeId nf, NodeId nb, Leaf& leaf) {
       if (!DescendTwoSided(core, std::move(back), step(nf, N.below), step(nb, N.below), leaf))
         return false;
       f = std::move(front);
+      nodes = 0;
       back = Poly(), front = Poly();
       nf = step(nf, N.above), nb = step(nb, N.above);
     }
@@ -160,10 +204,6 @@ void ClipBoundary(Core& core, const std::vector<Poly>& faces, NodeId other, OpTa
 void ClipBoundary(Core& core, const std::vector<Poly>& faces, LazyBsp& tree, NodeId other,
                   OpTable op, bool facesAreA, std::vector<Poly>* out, const double* otherLo,
                   const double* otherHi, const BoxedTree* boxed);
-
-// Margin (grid units) for deciding from rounded coordinates that boxes miss each other: far
-// above a correctly rounded coordinate's error (< 2^-27 at |x| < 2^25).
-constexpr double kBoxMargin = 1e-3;
 
 // True when every piece of every face separates OUT (in front) from IN (behind) in `root`:
 // the faces are the tree's boundary, as booleans assume. False for a self-intersecting input.
