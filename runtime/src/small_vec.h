@@ -21,7 +21,14 @@ class SmallVec {
  public:
   SmallVec() = default;
   SmallVec(std::initializer_list<T> init) { Assign(init.begin(), init.size()); }
-  SmallVec(const SmallVec& o) { Assign(o.data(), o.size_); }
+  SmallVec(const SmallVec& o) {
+    if (o.heap_) {
+      Assign(o.heap_, o.size_);
+    } else {  // the whole inline buffer: a fixed-size copy, inlined (no library call)
+      std::memcpy(inline_, o.inline_, sizeof(inline_));
+      size_ = o.size_;
+    }
+  }
   SmallVec(SmallVec&& o) noexcept { Steal(o); }
   explicit SmallVec(size_t n) { resize(n); }
   ~SmallVec() { Release(); }
@@ -117,7 +124,7 @@ class SmallVec {
       o.heap_ = nullptr;
       o.cap_ = N;
     } else {
-      std::memcpy(inline_, o.inline_, o.size_ * sizeof(T));
+      std::memcpy(inline_, o.inline_, sizeof(inline_));  // fixed size: inlined
     }
     o.size_ = 0;
   }
