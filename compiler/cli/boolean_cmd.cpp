@@ -369,7 +369,9 @@ int RunDiff(const std::vector<std::string>& args) {
                          "self-intersect once snapped to the grid\n");
   // Each solid against its own file: sub-grid slivers (vertices closer than a grid step, as in
   // any exact kernel's float output of curved booleans) cannot all be represented on the grid,
-  // so the solid read can differ from the file. Say by how much: the comparison is no better.
+  // so the solid read can differ from the file; a file whose faces cross each other is read as
+  // the space they wind around (overlapping shells: their union, less than the faces' signed
+  // volume). Say by how much: the comparison is no better.
   double fileA = SignedVolume(Triangulate(inputs[0].mesh));
   double fileB = SignedVolume(Triangulate(inputs[1].mesh));
   double readErrA = fileA != 0 ? std::fabs(va - fileA) / std::fabs(fileA) : std::fabs(va);
@@ -379,7 +381,8 @@ int RunDiff(const std::vector<std::string>& args) {
     if (e > 0.1 * tolerance)  // grid snapping alone moves volumes by ~1e-9: only what matters
       std::fprintf(stderr,
                    "bspcsg: warning: '%s' read onto the grid encloses %.3g relative %s than the "
-                   "file (sub-grid slivers); the comparison is no more accurate than that\n",
+                   "file (sub-grid slivers, or faces crossing each other); the comparison is "
+                   "no more accurate than that\n",
                    inputs[i].path.c_str(), e,
                    (i == 0 ? va - fileA : vb - fileB) > 0 ? "more" : "less");
   }

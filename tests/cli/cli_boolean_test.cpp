@@ -284,8 +284,8 @@ TEST(CliDiff, SubGridSliversAreReported) {
   size_t first = r.err.find(warn), second = r.err.find(warn, first + 1);
   EXPECT_NE(first, std::string::npos) << r.err;
   EXPECT_NE(second, std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("relative more than the file (sub-grid slivers); the comparison is no more "
-                       "accurate than that\n"),
+  EXPECT_NE(r.err.find("relative more than the file (sub-grid slivers, or faces crossing each "
+                       "other); the comparison is no more accurate than that\n"),
             std::string::npos)
       << r.err;
 }
