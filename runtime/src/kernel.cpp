@@ -241,6 +241,35 @@ void EarClip(const std::vector<GridPoint>& pts, const std::vector<VertexId>& ids
 }  // namespace
 
 namespace {
+// True when some face repeats another exactly (the same corners in the same cyclic order, as
+// in a shell given twice). Each copy lies on the other, so they pass every check of faces
+// against their tree, yet the boundary of the space they wind around has them once.
+template <class FaceT>
+bool HasRepeatedFaces(const std::vector<FaceT>& faces) {
+  auto start = [](const std::vector<VertexId>& v) {
+    return size_t(std::min_element(v.begin(), v.end()) - v.begin());
+  };
+  FlatMap64<uint32_t> seen(faces.size());  // hash of the cycle from its least corner → face
+  for (uint32_t i = 0; i < faces.size(); ++i) {
+    const auto& v = faces[i].v;
+    const size_t s0 = start(v);
+    uint64_t h = v.size();
+    for (size_t k = 0; k < v.size(); ++k) h = (h ^ v[(s0 + k) % v.size()]) * 0x9E3779B97F4A7C15ull;
+    h >>= 1;  // never the map's empty key
+    bool added;
+    const uint32_t j = *seen.Emplace(h, i, &added);
+    if (added) continue;
+    const auto& w = faces[j].v;  // the same hash: the same cycle, unless a 64-bit collision
+    if (w.size() != v.size()) continue;
+    const size_t s1 = start(w);
+    bool same = true;
+    for (size_t k = 0; k < v.size() && same; ++k)
+      same = v[(s0 + k) % v.size()] == w[(s1 + k) % w.size()];
+    if (same) return true;
+  }
+  return false;
+}
+
 // Removes the edge-connected pieces of a closed mesh that enclose (next to) nothing on the
 // grid: exactly zero volume (faces back to back, a flat fan, a solid thinner than the grid
 // step snapped flat), or a mean thickness 2V/A under kFlatSteps grid steps. OpenSCAD drops
@@ -511,8 +540,10 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
       e[0] += a < b ? 1 : -1;
       ++e[1];
     }
-  size_t open = 0, odd = 0;
-  balance.ForEach([&](uint64_t, const std::array<int, 2>& c) { open += c[0] != 0, odd += c[1] % 2; });
+  size_t open = 0, odd = 0, shared = 0;  // shared: edges in more than two faces
+  balance.ForEach([&](uint64_t, const std::array<int, 2>& c) {
+    open += c[0] != 0, odd += c[1] % 2, shared += c[1] > 2;
+  });
   if (open && !odd)  // every edge has a partner, but some run the same way: a face turned over
     return fail(Status::kOpenMesh, "mesh faces are not consistently oriented (" +
                                        std::to_string(open) +
@@ -521,6 +552,9 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
     return fail(Status::kOpenMesh,
                 "mesh is not closed (" + std::to_string(open) + " unmatched edges)");
   DropFlatComponents(core, &faces);
+  // Taken as a self-intersecting mesh. (A repeated face's edges are in four faces or more:
+  // meshes without such edges, nearly all, skip the search.)
+  const bool repeated = shared > 0 && HasRepeatedFaces(faces);
   if (faces.empty()) {  // every piece enclosed nothing on the grid: the empty solid
     *out = Solid();
     impl_->stats.secondsBuild += Now() - t0;
@@ -536,7 +570,7 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
   Solid s;
   auto boundary = std::make_shared<Solid::Boundary>();
   boundary->bounded = true;
-  if (!snapChanged) {
+  if (!snapChanged && !repeated) {
     // A clean mesh: its tree is built when first needed (TreeOf), or only in part by a boolean
     // whose result is only meshed.
     boundary->faces = std::move(polys);
@@ -553,7 +587,7 @@ Status Kernel::FromMesh(const PolyMesh& mesh, uint32_t material, Solid* out, std
   boundary->faces = polys;
   s.root_ = BuildBsp(core, std::move(polys), impl_->options.heuristic, impl_->options.seed);
   auto matches = [&] {
-    return CentroidsMatchTree(core, boundary->faces, s.root_) &&
+    return !repeated && CentroidsMatchTree(core, boundary->faces, s.root_) &&
            BoundaryMatchesTree(core, boundary->faces, s.root_);
   };
   bool ok = matches();

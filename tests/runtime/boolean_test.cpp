@@ -409,6 +409,30 @@ TEST(Boolean, SelfIntersectingInputBecomesTheTreesSolid) {
         ASSERT_EQ(k2.Classify(s2, {x, y, z}), k.Classify(s, {x, y, z})) << x << " " << y << " " << z;
 }
 
+TEST(Boolean, ShellGivenTwiceIsReadOnce) {
+  // One mesh holding the same closed box twice (every face repeated, same orientation): each
+  // copy lies on the other, so the faces pass the checks against their tree, and used as the
+  // boundary they gave a doubled surface of volume 2. The solid is where they wind around
+  // (twice here): the box, with one surface.
+  PolyMesh a = BoxMesh({0, 0, 0}, {1, 2, 3});
+  PolyMesh m = a;
+  for (auto f : a.faces) {
+    for (uint32_t& i : f) i += uint32_t(a.vertices.size());
+    m.faces.push_back(f);
+  }
+  for (const Vec3& v : a.vertices) m.vertices.push_back(v);
+  Kernel k(BoundsOf({&m}));
+  Solid s;
+  std::string msg;
+  ASSERT_EQ(k.FromMesh(m, 0, &s, &msg), Status::kOk) << msg;
+  TriMesh t = k.ToMesh(s);
+  ExpectClosedManifold(t);
+  EXPECT_DOUBLE_EQ(SignedVolume(t), 6.0);
+  EXPECT_EQ(t.vertices.size(), 8u);
+  EXPECT_DOUBLE_EQ(SignedVolume(k.ToMesh(k.Boolean(Op::kUnion, s, s))), 6.0);
+  EXPECT_EQ(k.Classify(s, {0.5, 1, 1.5}), Membership::kInside);
+}
+
 TEST(Boolean, ReimportWithFoldedSliversGivesAClosedConsistentSolid) {
   // bspcsg's own output of samples/import_mesh.bspcsg (a tetrahedron minus a sphere), read
   // back. Rounding to doubles turned some of its needle triangles over already, and snapping
