@@ -59,9 +59,12 @@ struct Clipper {
   // all of it stays in the result is emitted whole, not as the pieces the planes made (most
   // splits of a boundary happen away from the other solid). The pieces' vertices on the
   // splitting planes are not lost: assembly splits edges at vertices lying on them.
-  // From its second node on, a fragment tests its box first (PolyBox).
-  Fate Clip(const Poly& f, NodeId nf, NodeId nb) {
+  // From its second node on, a fragment tests its box first (PolyBox); from its first when
+  // the caller has its box already (`known`, widened).
+  Fate Clip(const Poly& f, NodeId nf, NodeId nb, const PolyBox* known = nullptr) {
     PolyBox box;
+    if (known) box = *known;
+    bool haveBox = known != nullptr;
     int nodes = 0;
     for (;;) {
       NodeId n = !IsLeaf(nf) ? nf : nb;
@@ -74,8 +77,8 @@ struct Clipper {
       }
       Poly back, front;
       PolySide side = PolySide::kSpanning;  // not known yet
-      if (++nodes == 2) box.Of(core.verts, f);
-      if (nodes >= 2) side = box.Side(core.planes, N.plane << 1);
+      if (!haveBox && ++nodes == 2) box.Of(core.verts, f), haveBox = true;
+      if (haveBox) side = box.Side(core.planes, N.plane << 1);
       if (side == PolySide::kSpanning) side = SplitPoly(f, N.plane << 1, core.verts, &back, &front);
       auto step = [&](NodeId cur, NodeId child) { return cur == n ? child : cur; };
       if (side == PolySide::kBack) {
@@ -106,22 +109,21 @@ void Clip(Core& core, const std::vector<Poly>& faces, Tree& tree, NodeId other, 
   const Fate away = c.AtLeaf(kOut, kOut);  // a face where the other solid is not
   for (const Poly& f : faces) {
     bool apart = false, within = boxed != nullptr;
+    // Set when the boxes are compared; the descent then starts with it.
+    PolyBox box;
     if (otherLo || boxed) {  // the face's box against the other's (by a margin, so exactly)
-      double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-      for (VertexId v : f.v) {
-        double l[3], h[3];
-        core.verts.Enclose(v, l, h);
-        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], l[k]), hi[k] = std::max(hi[k], h[k]);
-      }
+      box.Enclose(core.verts, f);
+      const double *lo = box.lo, *hi = box.hi;
       for (int k = 0; k < 3; ++k) {
         if (otherLo) apart |= hi[k] < otherLo[k] - kBoxMargin || lo[k] > otherHi[k] + kBoxMargin;
         if (boxed)
           within = within && lo[k] > double(boxed->lo[k]) + kBoxMargin &&
                    hi[k] < double(boxed->hi[k]) - kBoxMargin;
       }
+      box.Widen();
     }
     const NodeId start = within ? boxed->inner : other;
-    Fate fate = apart ? away : c.Clip(f, start, start);
+    Fate fate = apart ? away : c.Clip(f, start, start, otherLo || boxed ? &box : nullptr);
     if (fate == Fate::kKeep || fate == Fate::kKeepFlipped) c.Emit(Poly(f), fate);
   }
 }

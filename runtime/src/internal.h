@@ -125,12 +125,19 @@ constexpr double kBoxMargin = 1e-3;
 struct PolyBox {
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
   void Of(const VertexTable& verts, const Poly& f) {
+    Enclose(verts, f);
+    Widen();
+  }
+  // The union of the vertices' enclosures (VertexTable::Enclose), not widened.
+  void Enclose(const VertexTable& verts, const Poly& f) {
     for (int k = 0; k < 3; ++k) lo[k] = INFINITY, hi[k] = -INFINITY;
     for (VertexId v : f.v) {
       double l[3], h[3];
       verts.Enclose(v, l, h);
       for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], l[k]), hi[k] = std::max(hi[k], h[k]);
     }
+  }
+  void Widen() {
     for (int k = 0; k < 3; ++k) lo[k] -= kBoxMargin, hi[k] += kBoxMargin;
   }
   // kBack / kFront when the box lies strictly on that side of h (an unflipped half-space),
