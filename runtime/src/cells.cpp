@@ -87,6 +87,52 @@ Polytope Clip(const Polytope& poly, const double n[3], double d) {
   return out;
 }
 
+P3 VertexCentroid(const Polytope& cell) {
+  P3 c = {0, 0, 0};
+  size_t k = 0;
+  for (const Face& f : cell)
+    for (const P3& p : f) c[0] += p[0], c[1] += p[1], c[2] += p[2], ++k;
+  for (double& x : c) x /= double(k);
+  return c;
+}
+
+// Visits the sides of node N that the path's region keeps, as visit(child, sub, isBelow) with
+// the side on the region: sub is the cell clipped to the side, or null for a side kept without
+// a certified witness (Region::Thin: of no measurable volume). Sides certified empty are not
+// visited. A plane already on the path: only the side the path is on, the cell unclipped
+// (clipping in doubles by a plane through one of the cell's faces would cut it along float
+// noise).
+template <class Visit>
+void ForEachSide(const Core& core, Region& region, const Node N, const Polytope& cell,
+                 Visit&& visit) {
+  if (int side = region.SideOnStack(N.plane)) {
+    visit(side < 0 ? N.below : N.above, &cell, side < 0);
+    return;
+  }
+  const Plane& P = core.planes.Get(N.plane);
+  const double un[3] = {P.un[0], P.un[1], P.un[2]}, ud = P.ud;
+  const double neg[3] = {-un[0], -un[1], -un[2]};
+  const HalfSpace h = N.plane << 1;  // behind h = N.below
+  if (region.Push(h)) {
+    if (region.Thin()) {
+      visit(N.below, nullptr, true);
+    } else {
+      const Polytope sub = Clip(cell, un, ud);
+      visit(N.below, &sub, true);
+    }
+    region.Pop();
+  }
+  if (region.Push(Flip(h))) {
+    if (region.Thin()) {
+      visit(N.above, nullptr, false);
+    } else {
+      const Polytope sub = Clip(cell, neg, -ud);
+      visit(N.above, &sub, false);
+    }
+    region.Pop();
+  }
+}
+
 struct CellWalker {
   const Core& core;
   Region region;  // the path's half-spaces: sides certified empty are not clipped at all
@@ -96,11 +142,7 @@ struct CellWalker {
     if (n == kIn) {
       // Relative to a point of the cell: an ill-ordered cap of a sliver cell then costs about
       // its area times the cell's thickness, not times its distance from the origin.
-      P3 c = {0, 0, 0};
-      size_t k = 0;
-      for (const Face& f : cell)
-        for (const P3& p : f) c[0] += p[0], c[1] += p[1], c[2] += p[2], ++k;
-      for (double& x : c) x /= double(k);
+      const P3 c = VertexCentroid(cell);
       for (const Face& f : cell) {
         Face g = f;
         for (P3& p : g) p[0] -= c[0], p[1] -= c[1], p[2] -= c[2];
@@ -109,24 +151,10 @@ struct CellWalker {
       return;
     }
     if (n == kOut) return;
-    const Node& N = core.nodes.Get(n);
-    const Plane& P = core.planes.Get(N.plane);
-    double neg[3] = {-P.un[0], -P.un[1], -P.un[2]};
-    // A plane already on the path: the cell lies on one side of it, unclipped (clipping in
-    // doubles by a plane through one of the cell's faces would cut it along float noise).
-    if (int side = region.SideOnStack(N.plane)) {
-      Walk(side < 0 ? N.below : N.above, cell);
-      return;
-    }
-    const HalfSpace h = N.plane << 1;  // behind h = N.below
-    if (region.Push(h)) {
-      if (!region.Thin()) Walk(N.below, Clip(cell, P.un, P.ud));
-      region.Pop();
-    }
-    if (region.Push(Flip(h))) {
-      if (!region.Thin()) Walk(N.above, Clip(cell, neg, -P.ud));
-      region.Pop();
-    }
+    ForEachSide(core, region, core.nodes.Get(n), cell,
+                [&](NodeId child, const Polytope* sub, bool) {
+                  if (sub) Walk(child, *sub);  // thin sides: no volume
+                });
   }
 };
 
@@ -141,32 +169,18 @@ struct Relabeler {
   NodeId Walk(NodeId n, const Polytope& cell) {
     if (n == kIn || n == kOut) {
       if (cell.size() < 4) return n;
-      double c[3] = {0, 0, 0};
-      size_t k = 0;
-      for (const Face& f : cell)
-        for (const P3& p : f) c[0] += p[0], c[1] += p[1], c[2] += p[2], ++k;
-      for (double& x : c) x /= double(k);
-      return oracle.Winding(c) > 0 ? kIn : kOut;
+      const P3 c = VertexCentroid(cell);
+      return oracle.Winding(c.data()) > 0 ? kIn : kOut;
     }
-    const Node N = core.nodes.Get(n);
-    const Plane& P = core.planes.Get(N.plane);
-    if (int side = region.SideOnStack(N.plane)) return Walk(side < 0 ? N.below : N.above, cell);
-    const double un[3] = {P.un[0], P.un[1], P.un[2]}, ud = P.ud;
-    const double neg[3] = {-un[0], -un[1], -un[2]};
-    const HalfSpace h = N.plane << 1;
+    const Node N = core.nodes.Get(n);  // a copy: MakeNode below may move the arena
     NodeId below = kEmptySide, above = kEmptySide;
-    if (region.Push(h)) {
-      below = region.Thin() ? N.below : Walk(N.below, Clip(cell, un, ud));
-      region.Pop();
-    }
-    if (region.Push(Flip(h))) {
-      above = region.Thin() ? N.above : Walk(N.above, Clip(cell, neg, -ud));
-      region.Pop();
-    }
+    ForEachSide(core, region, N, cell, [&](NodeId child, const Polytope* sub, bool isBelow) {
+      (isBelow ? below : above) = sub ? Walk(child, *sub) : child;
+    });
     if (below == kEmptySide && above == kEmptySide) return n;
     if (below == kEmptySide) return above;
     if (above == kEmptySide) return below;
-    return core.nodes.MakeNode(h, below, above);
+    return core.nodes.MakeNode(N.plane << 1, below, above);
   }
 };
 
