@@ -1,6 +1,7 @@
 // Booleans of boxes: exact analytic volumes, closed manifold output, membership.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 
 #include "bspcsg/kernel.h"
@@ -320,9 +321,7 @@ Reimported ReimportLattice() {
   ExpectClosedManifold(t);
   Reimported out;
   out.meshVolume = SignedVolume(t);
-  PolyMesh back;
-  back.vertices = t.vertices;
-  for (auto& tri : t.triangles) back.faces.push_back({tri[0], tri[1], tri[2]});
+  PolyMesh back = AsPolyMesh(t);
   out.k = std::make_unique<Kernel>(BoundsOf({&back}));
   EXPECT_EQ(out.k->FromMesh(back, 0, &out.r, &msg), Status::kOk) << msg;
   return out;
@@ -375,13 +374,7 @@ TEST(Boolean, SelfIntersectingInputBecomesTheTreesSolid) {
   // so the output is closed, matches membership, and booleans with it stay consistent. (Before
   // the winding-number labels, the cells' last faces decided: some set between the overlap and
   // the union.)
-  PolyMesh a = BoxMesh({0, 0, 0}, {2, 2, 2}), b = BoxMesh({1, 1, 1}, {3, 3, 3});
-  PolyMesh m = a;
-  for (const Vec3& v : b.vertices) m.vertices.push_back(v);
-  for (auto f : b.faces) {
-    for (uint32_t& i : f) i += uint32_t(a.vertices.size());
-    m.faces.push_back(f);
-  }
+  const PolyMesh m = Joined(BoxMesh({0, 0, 0}, {2, 2, 2}), BoxMesh({1, 1, 1}, {3, 3, 3}));
   TreeSolid ts = BuildTakingTreeBoundary(m);
   Kernel& k = *ts.k;
   const Solid& s = ts.s;
@@ -396,9 +389,7 @@ TEST(Boolean, SelfIntersectingInputBecomesTheTreesSolid) {
   EXPECT_EQ(k.Classify(s, {0.5, 2.5, 0.5}), Membership::kOutside);
   EXPECT_TRUE(k.ToMesh(k.Boolean(Op::kDifference, s, s)).triangles.empty());
   EXPECT_DOUBLE_EQ(SignedVolume(k.ToMesh(k.Boolean(Op::kUnion, s, s))), v);
-  PolyMesh back;  // the output read back is a valid solid with the same points inside
-  back.vertices = t.vertices;
-  for (auto& tri : t.triangles) back.faces.push_back({tri[0], tri[1], tri[2]});
+  const PolyMesh back = AsPolyMesh(t);  // read back: a valid solid with the same points inside
   Kernel k2(BoundsOf({&m}));
   Solid s2;
   ASSERT_EQ(k2.FromMesh(back, 0, &s2, &msg), Status::kOk) << msg;
@@ -414,21 +405,12 @@ TEST(Boolean, ShellGivenTwiceIsReadOnce) {
   // copy lies on the other, so the faces pass the checks against their tree, and used as the
   // boundary they gave a doubled surface of volume 2. The solid is where they wind around
   // (twice here): the box, with one surface.
-  PolyMesh a = BoxMesh({0, 0, 0}, {1, 2, 3});
-  PolyMesh m = a;
-  for (auto f : a.faces) {
-    for (uint32_t& i : f) i += uint32_t(a.vertices.size());
-    m.faces.push_back(f);
-  }
-  for (const Vec3& v : a.vertices) m.vertices.push_back(v);
-  Kernel k(BoundsOf({&m}));
-  Solid s;
-  std::string msg;
-  ASSERT_EQ(k.FromMesh(m, 0, &s, &msg), Status::kOk) << msg;
-  TriMesh t = k.ToMesh(s);
-  ExpectClosedManifold(t);
-  EXPECT_DOUBLE_EQ(SignedVolume(t), 6.0);
-  EXPECT_EQ(t.vertices.size(), 8u);
+  const PolyMesh a = BoxMesh({0, 0, 0}, {1, 2, 3}), m = Joined(a, a);
+  TreeSolid ts = BuildTakingTreeBoundary(m);
+  Kernel& k = *ts.k;
+  const Solid& s = ts.s;
+  EXPECT_DOUBLE_EQ(ts.volume, 6.0);
+  EXPECT_EQ(k.ToMesh(s).vertices.size(), 8u);
   EXPECT_DOUBLE_EQ(SignedVolume(k.ToMesh(k.Boolean(Op::kUnion, s, s))), 6.0);
   EXPECT_EQ(k.Classify(s, {0.5, 1, 1.5}), Membership::kInside);
 }
@@ -458,12 +440,7 @@ TEST(Boolean, ReimportWithFoldedSliversGivesAClosedConsistentSolid) {
     m.faces.push_back(f);
   }
   ASSERT_EQ(m.faces.size(), 1658u);
-  double fileVolume = 0;
-  for (const auto& f : m.faces) {
-    const Vec3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
-    fileVolume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-                   a[2] * (b[0] * c[1] - b[1] * c[0])) / 6;
-  }
+  const double fileVolume = SignedVolume(m);
   TreeSolid ts = BuildTakingTreeBoundary(m);
   Kernel& k = *ts.k;
   const Solid& s = ts.s;
@@ -503,17 +480,10 @@ PolyMesh TurnedCubesMinusSpheres(bool asFloat, double* volume) {
     u = k.Boolean(Op::kUnion, u, k.Boolean(Op::kDifference, s[i], s[i + 1]));
   TriMesh t = k.ToMesh(u);
   ExpectClosedManifold(t);
-  PolyMesh out;
-  for (const Vec3& v : t.vertices)
-    out.vertices.push_back(asFloat ? Vec3{float(v[0]), float(v[1]), float(v[2])} : v);
-  for (auto& tri : t.triangles) out.faces.push_back({tri[0], tri[1], tri[2]});
-  *volume = 0;
-  for (const auto& f : out.faces) {
-    const Vec3 &a = out.vertices[f[0]], &b = out.vertices[f[1]], &c = out.vertices[f[2]];
-    *volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
-                a[2] * (b[0] * c[1] - b[1] * c[0])) /
-               6;
-  }
+  PolyMesh out = AsPolyMesh(t);
+  if (asFloat)
+    for (Vec3& v : out.vertices) v = {float(v[0]), float(v[1]), float(v[2])};
+  *volume = SignedVolume(out);
   return out;
 }
 }  // namespace
@@ -527,14 +497,8 @@ TEST(Boolean, ReimportOfTurnedCubesMinusSpheresKeepsTheFilesVolume) {
   for (bool asFloat : {false, true}) {
     SCOPED_TRACE(asFloat ? "float vertices" : "double vertices");
     double fileVolume = 0;
-    PolyMesh m = TurnedCubesMinusSpheres(asFloat, &fileVolume);
-    Kernel k(BoundsOf({&m}));
-    Solid s;
-    std::string msg;
-    ASSERT_EQ(k.FromMesh(m, 0, &s, &msg), Status::kOk) << msg;
-    TriMesh t = k.ToMesh(s);
-    ExpectClosedManifold(t);
-    EXPECT_NEAR(SignedVolume(t), fileVolume, 1e-6 * fileVolume);
+    const PolyMesh m = TurnedCubesMinusSpheres(asFloat, &fileVolume);
+    EXPECT_NEAR(BuildTakingTreeBoundary(m).volume, fileVolume, 1e-6 * fileVolume);
     EXPECT_NEAR(fileVolume, 60.8556, 1e-3);
   }
 }
@@ -553,17 +517,9 @@ TEST(Boolean, NonPlanarQuadsAreFannedFromTheirFirstCorner) {
         {std::cos(t) * p[0] - std::sin(t) * p[1], std::sin(t) * p[0] + std::cos(t) * p[1], 4});
   m.faces = {{3, 2, 1, 0}, {4, 5, 6, 7}};
   for (uint32_t i = 0; i < 4; ++i) m.faces.push_back({i, (i + 1) % 4, 4 + (i + 1) % 4, 4 + i});
-  double fan = 0, other = 0;  // volumes with the diagonals from the first / second corner
-  auto tet = [&](uint32_t a, uint32_t b, uint32_t c) {
-    const Vec3 &x = m.vertices[a], &y = m.vertices[b], &z = m.vertices[c];
-    return (x[0] * (y[1] * z[2] - y[2] * z[1]) - x[1] * (y[0] * z[2] - y[2] * z[0]) +
-            x[2] * (y[0] * z[1] - y[1] * z[0])) /
-           6;
-  };
-  for (const auto& f : m.faces) {
-    fan += tet(f[0], f[1], f[2]) + tet(f[0], f[2], f[3]);
-    other += tet(f[1], f[2], f[3]) + tet(f[1], f[3], f[0]);
-  }
+  PolyMesh turned = m;  // the same faces fanned from their second corner
+  for (auto& f : turned.faces) std::rotate(f.begin(), f.begin() + 1, f.end());
+  const double fan = SignedVolume(m), other = SignedVolume(turned);
   ASSERT_GT(std::fabs(fan - other), 1e-3 * fan);
   Kernel k(BoundsOf({&m}));
   Solid s;
@@ -902,14 +858,7 @@ TEST(Boolean, UnbuiltOperandWithoutFacesInTheOverlapIsBuiltWhole) {
 // is built first. (One away from the other operand's box is not looked for: the faces there
 // are passed through as they are.)
 TEST(Boolean, SelfIntersectionInsideTheOverlapBoxFallsBackToTheWholeCheckedTree) {
-  PolyMesh m = BoxMesh({0, 0, 0}, {2, 2, 2});
-  const PolyMesh b = BoxMesh({1, 1, 1}, {3, 3, 3});
-  const uint32_t n = uint32_t(m.vertices.size());
-  for (const Vec3& v : b.vertices) m.vertices.push_back(v);
-  for (auto f : b.faces) {
-    for (uint32_t& i : f) i += n;
-    m.faces.push_back(f);
-  }
+  const PolyMesh m = Joined(BoxMesh({0, 0, 0}, {2, 2, 2}), BoxMesh({1, 1, 1}, {3, 3, 3}));
   const PolyMesh c = BoxMesh({-1, -1, -1}, {2.5, 2.5, 1.5});  // meets [1, 2]^3, where they cross
   Pair lazy = MakePair(m, c), eager = MakePair(m, c);
   eager.k->ToMesh(eager.a);  // checked whole first: takes the tree's boundary

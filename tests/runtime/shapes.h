@@ -43,6 +43,25 @@ inline PolyMesh TetraMesh(Vec3 a, Vec3 b, Vec3 c, Vec3 d) {
   return m;
 }
 
+// m with `more`'s vertices and faces appended: one soup, whose shells may overlap or repeat.
+inline PolyMesh Joined(PolyMesh m, const PolyMesh& more) {
+  const uint32_t n = uint32_t(m.vertices.size());
+  m.vertices.insert(m.vertices.end(), more.vertices.begin(), more.vertices.end());
+  for (auto f : more.faces) {
+    for (uint32_t& i : f) i += n;
+    m.faces.push_back(f);
+  }
+  return m;
+}
+
+// A kernel output as a polygon soup, to read it back.
+inline PolyMesh AsPolyMesh(const TriMesh& t) {
+  PolyMesh m;
+  m.vertices = t.vertices;
+  for (const auto& tri : t.triangles) m.faces.push_back({tri[0], tri[1], tri[2]});
+  return m;
+}
+
 inline double BoxVolume(Vec3 lo, Vec3 hi) {
   return (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
 }
